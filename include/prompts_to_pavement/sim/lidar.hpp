@@ -1,0 +1,53 @@
+#pragma once
+
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include "prompts_to_pavement/geometry/oriented_box.hpp"
+#include "prompts_to_pavement/geometry/pose2d.hpp"
+#include "prompts_to_pavement/world/road.hpp"
+
+namespace p2p::sim {
+
+struct LidarConfig {
+  int beam_count = 360;
+  double fov_rad = 6.283185307179586;  ///< centred on the sensor's forward axis
+  double max_range_m = 50.0;
+  double noise_std_m = 0.0;  ///< Gaussian range noise, seeded
+  double rate_hz = 10.0;
+  double mount_forward_m = 1.5;  ///< ahead of the rear axle
+};
+
+/// A planar scan in the convention of sensor_msgs/LaserScan (REP 117): beam i points at
+/// angle_min + i * angle_increment in the sensor frame; a beam without a return holds
+/// +infinity.
+struct LidarScan {
+  double stamp_s = 0.0;
+  geometry::Pose2D sensor_pose;  ///< world pose of the sensor when the scan was taken
+  double angle_min_rad = 0.0;
+  double angle_increment_rad = 0.0;
+  double range_max_m = 0.0;
+  std::vector<float> ranges;
+
+  /// World positions of the beams that returned.
+  std::vector<geometry::Vec2> hitPoints() const;
+};
+
+/// Raycasts against the road edges (shoulder boundaries, as curbs) and obstacle boxes.
+class Lidar {
+ public:
+  explicit Lidar(const LidarConfig& config, std::uint64_t seed = 0);
+
+  const LidarConfig& config() const { return config_; }
+
+  /// One scan from `sensor_pose` (world) against `boxes` (obstacle footprints now).
+  LidarScan scan(const geometry::Pose2D& sensor_pose, const world::Road& road,
+                 const std::vector<geometry::OrientedBox>& boxes, double stamp_s);
+
+ private:
+  LidarConfig config_;
+  std::mt19937_64 rng_;
+};
+
+}  // namespace p2p::sim

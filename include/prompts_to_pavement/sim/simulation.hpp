@@ -1,0 +1,97 @@
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "prompts_to_pavement/sim/bicycle_model.hpp"
+#include "prompts_to_pavement/sim/camera.hpp"
+#include "prompts_to_pavement/sim/lidar.hpp"
+#include "prompts_to_pavement/sim/renderer.hpp"
+#include "prompts_to_pavement/world/collision.hpp"
+#include "prompts_to_pavement/world/scenario.hpp"
+#include "prompts_to_pavement/world/vehicle.hpp"
+
+namespace p2p::sim {
+
+struct SimulationConfig {
+  double dt_s = 0.02;  ///< fixed integration step
+  LidarConfig lidar;
+  CameraModel camera;
+  std::uint64_t seed = 0;  ///< LiDAR noise; equal seeds give equal runs
+};
+
+/// The simulated world: a scenario, the car in it and its sensors. Time advances in fixed
+/// steps; obstacles move with time; a LiDAR scan is taken whenever a step crosses the next
+/// scan time (LidarConfig::rate_hz); the camera renders on demand. Contacts are checked
+/// after every step; collisionCount() counts contact onsets (a contact that persists over
+/// many steps counts once).
+class Simulation {
+ public:
+  Simulation(world::Scenario scenario, const world::VehicleParams& vehicle,
+             const SimulationConfig& config = {});
+
+  const world::Scenario& scenario() const { return scenario_; }
+  const world::VehicleParams& vehicleParams() const { return model_.params(); }
+  const SimulationConfig& config() const { return config_; }
+
+  /// Back to t = 0: ego at the scenario start, no scans, no collisions; same seed.
+  void reset();
+
+  /// Held until the next call; the model applies its limits.
+  void setCommand(const VelocityCommand& command) { command_ = command; }
+  const VelocityCommand& command() const { return command_; }
+
+  /// Advances by one dt_s.
+  void step();
+  /// Advances by whole steps until at least `duration_s` has passed.
+  void advance(double duration_s);
+
+  double time() const { return time_s_; }
+  const VehicleState& vehicle() const { return state_; }
+  /// Teleports the car (tests, `~reset`); contacts are re-evaluated.
+  void setVehicleState(const VehicleState& state);
+  geometry::OrientedBox vehicleFootprint() const;
+
+  /// Adds an obstacle at the current time: its pose is where it is now and its path times
+  /// count from now. Returns its index.
+  std::size_t spawnObstacle(world::Obstacle obstacle);
+  std::vector<geometry::OrientedBox> obstacleFootprints() const;
+
+  /// The newest LiDAR scan, nullopt before the first. scanCount() tells consumers whether
+  /// a new one has arrived.
+  const std::optional<LidarScan>& latestScan() const { return latest_scan_; }
+  std::uint64_t scanCount() const { return scan_count_; }
+  /// Takes a scan right now, independent of the rate (does not replace latestScan()).
+  LidarScan scanNow();
+
+  /// The front-camera frame now (BGR).
+  cv::Mat renderCamera() const;
+
+  const std::vector<world::Collision>& contacts() const { return contacts_; }
+  bool isColliding() const { return !contacts_.empty(); }
+  int collisionCount() const { return collision_count_; }
+
+ private:
+  void updateContacts();
+  void takeScheduledScans();
+
+  world::Scenario scenario_;
+  SimulationConfig config_;
+  BicycleModel model_;
+  Lidar lidar_;
+  CameraRenderer renderer_;
+  VehicleState state_;
+  VelocityCommand command_;
+  double time_s_ = 0.0;
+  std::int64_t step_count_ = 0;
+  std::int64_t scans_due_ = 0;
+  std::optional<LidarScan> latest_scan_;
+  std::uint64_t scan_count_ = 0;
+  std::vector<world::Collision> contacts_;
+  int collision_count_ = 0;
+};
+
+}  // namespace p2p::sim
