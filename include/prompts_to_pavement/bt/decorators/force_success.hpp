@@ -1,0 +1,16 @@
+#pragma once
+
+#include "prompts_to_pavement/bt/node.hpp"
+
+namespace p2p::bt {
+
+/// Returns SUCCESS whenever the child completes; RUNNING passes through.
+class ForceSuccess : public DecoratorNode {
+ public:
+  using DecoratorNode::DecoratorNode;
+
+ protected:
+  NodeStatus tick() override;
+};
+
+}  // namespace p2p::bt

@@ -1,0 +1,37 @@
+#pragma once
+
+#include <optional>
+
+#include "prompts_to_pavement/bt/node.hpp"
+#include "prompts_to_pavement/bt/script.hpp"
+
+namespace p2p::bt {
+
+/// The `Script` leaf: runs `code` against the blackboard; SUCCESS, or FAILURE when the
+/// script fails (missing key, type error).
+class ScriptNode : public SyncActionNode {
+ public:
+  ScriptNode(const std::string& name, const NodeConfig& config);
+  static PortsList providedPorts();
+
+ protected:
+  NodeStatus tick() override;
+
+ private:
+  std::optional<Script> script_;
+};
+
+/// The `ScriptCondition` leaf: SUCCESS when `code` evaluates to true, else FAILURE.
+class ScriptCondition : public ConditionNode {
+ public:
+  ScriptCondition(const std::string& name, const NodeConfig& config);
+  static PortsList providedPorts();
+
+ protected:
+  NodeStatus tick() override;
+
+ private:
+  std::optional<Script> script_;
+};
+
+}  // namespace p2p::bt

@@ -1,0 +1,28 @@
+#pragma once
+
+#include <cstdint>
+#include <string_view>
+
+namespace p2p::bt {
+
+/// What a node returned from its last tick. SKIPPED is returned to the parent but never
+/// stored: a skipped node stays IDLE (as in BehaviorTree.CPP v4).
+enum class NodeStatus : std::uint8_t { IDLE, RUNNING, SUCCESS, FAILURE, SKIPPED };
+
+/// The role of a node, which fixes how many children it takes.
+enum class NodeType : std::uint8_t { Action, Condition, Control, Decorator, SubTree };
+
+std::string_view toString(NodeStatus status);
+std::string_view toString(NodeType type);
+
+/// SUCCESS or FAILURE.
+inline bool isCompleted(NodeStatus status) {
+  return status == NodeStatus::SUCCESS || status == NodeStatus::FAILURE;
+}
+
+/// Neither IDLE nor SKIPPED.
+inline bool isActive(NodeStatus status) {
+  return status != NodeStatus::IDLE && status != NodeStatus::SKIPPED;
+}
+
+}  // namespace p2p::bt
