@@ -1,0 +1,86 @@
+#pragma once
+
+// Strict reading of YAML maps for the world's config loaders: every failure names the line
+// and the field path, and keys nobody asked for are errors.
+
+#include <initializer_list>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+#include "prompts_to_pavement/world/result.hpp"
+
+namespace p2p::world::yaml_reader {
+
+/// Raised inside a loader and turned into "<file>:<line>: <field>: <message>" at its
+/// boundary.
+struct FieldError {
+  int line = 0;
+  std::string field;
+  std::string message;
+};
+
+/// 1-based line of `node`, or `fallback` when the node carries no position.
+int lineOf(const YAML::Node& node, int fallback);
+
+/// "<field>[<index>]".
+std::string indexed(const std::string& field, std::size_t index);
+
+double toNumber(const YAML::Node& node, const std::string& field, int fallback_line);
+std::vector<YAML::Node> toSequence(const YAML::Node& node, const std::string& field,
+                                   int fallback_line);
+
+/// A YAML map with a fixed set of allowed keys.
+class MapReader {
+ public:
+  /// Fails when `node` is not a map or holds a key outside `allowed_keys`.
+  MapReader(const YAML::Node& node, std::string field, int fallback_line,
+            std::initializer_list<const char*> allowed_keys);
+
+  const std::string& field() const { return field_; }
+  int line() const { return line_; }
+  /// "<field>.<key>" (or just key at the top level).
+  std::string fieldOf(const std::string& key) const;
+
+  bool has(const std::string& key) const { return static_cast<bool>(node_[key]); }
+  YAML::Node required(const std::string& key) const;
+  /// Line of a present key's value, or of the map.
+  int lineOf(const std::string& key) const;
+
+  double number(const std::string& key) const;
+  double number(const std::string& key, double default_value) const;
+  double positiveNumber(const std::string& key) const;
+  double positiveNumber(const std::string& key, double default_value) const;
+  double nonNegativeNumber(const std::string& key, double default_value) const;
+  std::string string(const std::string& key) const;
+  std::string string(const std::string& key, const std::string& default_value) const;
+
+  [[noreturn]] void fail(const std::string& key, const std::string& message) const;
+
+ private:
+  YAML::Node node_;
+  std::string field_;
+  int line_ = 0;
+};
+
+/// The whole file as text; nullopt when it cannot be opened.
+std::optional<std::string> readFile(const std::string& path);
+
+/// Parses `text` and runs `read(document)`; a FieldError or a YAML syntax error becomes an
+/// Error "<source>:<line>: ...".
+template <typename T, typename Reader>
+Result<T> readDocument(const std::string& text, const std::string& source, Reader read) {
+  try {
+    return read(YAML::Load(text));
+  } catch (const FieldError& error) {
+    return Error{source + ":" + std::to_string(error.line) + ": " + error.field + ": " +
+                 error.message};
+  } catch (const YAML::Exception& error) {
+    return Error{source + ":" + std::to_string(error.mark.line + 1) +
+                 ": invalid YAML: " + error.msg};
+  }
+}
+
+}  // namespace p2p::world::yaml_reader

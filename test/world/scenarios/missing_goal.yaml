@@ -1,0 +1,8 @@
+name: missing_goal
+road:
+  centerline: [[0, 0], [100, 0]]
+  lanes:
+    - {id: ego, offset: -1.75, width: 3.5, direction: forward}
+ego: {x: 5, y: -1.75}
+expect: {baseline: success, agentic: success}
+time_limit: 60

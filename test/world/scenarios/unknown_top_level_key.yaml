@@ -1,0 +1,10 @@
+name: unknown_top_level_key
+road:
+  centerline: [[0, 0], [100, 0]]
+  lanes:
+    - {id: ego, offset: -1.75, width: 3.5, direction: forward}
+ego: {x: 5, y: -1.75}
+goal: {x: 90, y: -1.75}
+weather: rain
+expect: {baseline: success, agentic: success}
+time_limit: 60

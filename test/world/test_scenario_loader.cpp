@@ -1,0 +1,175 @@
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "prompts_to_pavement/geometry/angles.hpp"
+#include "prompts_to_pavement/world/scenario.hpp"
+#include "prompts_to_pavement/world/vehicle.hpp"
+
+namespace p2p::world {
+namespace {
+
+std::string configPath(const std::string& relative) {
+  return std::string(P2P_SOURCE_DIR) + "/config/" + relative;
+}
+
+std::string brokenPath(const std::string& name) {
+  return std::string(P2P_SOURCE_DIR) + "/test/world/scenarios/" + name;
+}
+
+// The loader's message for a broken test file, which must start with the file's path.
+std::string loadError(const std::string& name) {
+  const Result<Scenario> result = loadScenario(brokenPath(name));
+  EXPECT_FALSE(result.ok()) << name << " loaded although it is broken";
+  if (result.ok()) return "";
+  const std::string prefix = brokenPath(name) + ":";
+  EXPECT_EQ(result.error().rfind(prefix, 0), 0u) << result.error();
+  return result.error().substr(prefix.size());
+}
+
+TEST(ScenarioLoader, LoadsTheFireTruckScenario) {
+  const Result<Scenario> result = loadScenario(configPath("scenarios/fire_truck_blockage.yaml"));
+  ASSERT_TRUE(result.ok()) << result.error();
+  const Scenario& scenario = result.value();
+  EXPECT_EQ(scenario.name, "fire_truck_blockage");
+  EXPECT_DOUBLE_EQ(scenario.road.length(), 200.0);
+  ASSERT_EQ(scenario.road.lanes().size(), 2u);
+  EXPECT_EQ(scenario.road.lanes()[1].id, "oncoming");
+  EXPECT_EQ(scenario.road.lanes()[1].direction, LaneDirection::backward);
+  EXPECT_DOUBLE_EQ(scenario.road.shoulderWidth(), 1.0);
+  EXPECT_DOUBLE_EQ(scenario.grid_resolution_m, 0.2);
+  EXPECT_DOUBLE_EQ(scenario.ego.x, 10.0);
+  EXPECT_DOUBLE_EQ(scenario.goal.x, 120.0);
+  ASSERT_EQ(scenario.obstacles.size(), 2u);
+  EXPECT_EQ(scenario.obstacles[0].type, ObstacleType::fire_truck);
+  EXPECT_DOUBLE_EQ(scenario.obstacles[0].length, 10.0);
+  EXPECT_FALSE(scenario.obstacles[0].isMoving());
+  EXPECT_EQ(scenario.obstacles[1].type, ObstacleType::car);
+  EXPECT_DOUBLE_EQ(scenario.obstacles[1].speed, 8.0);
+  EXPECT_EQ(scenario.expect.baseline, ExpectedOutcome::failure);
+  EXPECT_EQ(scenario.expect.agentic, ExpectedOutcome::success);
+  EXPECT_DOUBLE_EQ(scenario.time_limit_s, 180.0);
+}
+
+TEST(ScenarioLoader, LoadsTheOpenRoadWithoutObstacles) {
+  const Result<Scenario> result = loadScenario(configPath("scenarios/open_road.yaml"));
+  ASSERT_TRUE(result.ok()) << result.error();
+  EXPECT_TRUE(result->obstacles.empty());
+  EXPECT_EQ(result->expect.baseline, ExpectedOutcome::success);
+}
+
+TEST(ScenarioLoader, LoadsACurvedRoadWithATimedPath) {
+  const Result<Scenario> result = loadScenario(brokenPath("curved_road.yaml"));
+  ASSERT_TRUE(result.ok()) << result.error();
+  EXPECT_NEAR(result->road.length(), 50.0 * geometry::kPi / 2 + 50.0, 0.01);
+  ASSERT_EQ(result->obstacles.size(), 1u);
+  EXPECT_EQ(result->obstacles[0].path.size(), 3u);
+  EXPECT_DOUBLE_EQ(result->obstacles[0].pose.x, 54.0);  // the path's start
+}
+
+TEST(ScenarioLoader, NamesFileLineAndFieldOfANegativeLength) {
+  EXPECT_EQ(loadError("negative_obstacle_length.yaml"),
+            "14: obstacles[2].length: expected a positive number");
+}
+
+TEST(ScenarioLoader, RejectsUnknownObstacleKey) {
+  EXPECT_EQ(loadError("unknown_obstacle_key.yaml"),
+            "9: obstacles[0].colour: unknown key (expected one of: type, x, y, yaw, length, "
+            "width, height, speed, path)");
+}
+
+TEST(ScenarioLoader, RejectsUnknownTopLevelKey) {
+  EXPECT_EQ(loadError("unknown_top_level_key.yaml"),
+            "8: weather: unknown key (expected one of: name, description, road, ego, goal, "
+            "obstacles, expect, time_limit)");
+}
+
+TEST(ScenarioLoader, RejectsMisspelledLaneDirection) {
+  EXPECT_EQ(loadError("bad_lane_direction.yaml"),
+            "6: road.lanes[1].direction: expected forward or backward, got 'backwards'");
+}
+
+TEST(ScenarioLoader, ReportsMissingRequiredKey) {
+  EXPECT_EQ(loadError("missing_goal.yaml"), "1: goal: required key is missing");
+}
+
+TEST(ScenarioLoader, ListsTheKnownObstacleTypes) {
+  EXPECT_EQ(loadError("unknown_obstacle_type.yaml"),
+            "9: obstacles[0].type: unknown obstacle type 'firetruck' (expected one of: "
+            "fire_truck, car, truck, bus, pedestrian, cyclist, cone, barrier)");
+}
+
+TEST(ScenarioLoader, RequiresIncreasingPathTimes) {
+  EXPECT_EQ(loadError("path_time_not_increasing.yaml"),
+            "16: obstacles[0].path[2][2]: expected a time later than the previous waypoint's");
+}
+
+TEST(ScenarioLoader, RejectsTextWhereANumberBelongs) {
+  EXPECT_EQ(loadError("text_time_limit.yaml"), "9: time_limit: expected a number");
+}
+
+TEST(ScenarioLoader, ReportsYamlSyntaxErrorsWithTheirLine) {
+  const std::string error = loadError("invalid_yaml.yaml");
+  EXPECT_EQ(error.rfind("4: invalid YAML: ", 0), 0u) << error;
+}
+
+TEST(ScenarioLoader, ReportsAMissingFile) {
+  const Result<Scenario> result = loadScenario("/nonexistent/scenario.yaml");
+  ASSERT_FALSE(result.ok());
+  EXPECT_EQ(result.error(), "/nonexistent/scenario.yaml: cannot open scenario file");
+}
+
+TEST(ScenarioLoader, RejectsAnEgoOffTheRoad) {
+  const Result<Scenario> result = parseScenario(R"(name: off
+road:
+  centerline: [[0, 0], [100, 0]]
+  lanes: [{id: ego, offset: -1.75, width: 3.5, direction: forward}]
+ego: {x: 5, y: 30}
+goal: {x: 90, y: -1.75}
+expect: {baseline: success, agentic: success}
+time_limit: 60
+)",
+                                                "inline.yaml");
+  ASSERT_FALSE(result.ok());
+  EXPECT_EQ(result.error(),
+            "inline.yaml:5: ego.x: the ego position is off the road (expected a point on a "
+            "lane or shoulder)");
+}
+
+TEST(ScenarioLoader, RejectsSpeedTogetherWithPath) {
+  const Result<Scenario> result = parseScenario(R"(name: both
+road:
+  centerline: [[0, 0], [100, 0]]
+  lanes: [{id: ego, offset: -1.75, width: 3.5, direction: forward}]
+ego: {x: 5, y: -1.75}
+goal: {x: 90, y: -1.75}
+obstacles:
+  - {type: cyclist, length: 1.8, width: 0.6, height: 1.7, speed: 4, path: [[20, -1, 0], [40, -1, 5]]}
+expect: {baseline: success, agentic: success}
+time_limit: 60
+)",
+                                                "inline.yaml");
+  ASSERT_FALSE(result.ok());
+  EXPECT_EQ(result.error(),
+            "inline.yaml:8: obstacles[0].speed: not allowed together with path (the path gives "
+            "the motion)");
+}
+
+TEST(VehicleParams, LoadsTheShippedFile) {
+  const Result<VehicleParams> result = loadVehicleParams(configPath("vehicle.yaml"));
+  ASSERT_TRUE(result.ok()) << result.error();
+  EXPECT_DOUBLE_EQ(result->wheelbase_m, 2.9);
+  EXPECT_DOUBLE_EQ(result->length_m, 4.7);
+  EXPECT_DOUBLE_EQ(result->width_m, 1.9);
+  EXPECT_DOUBLE_EQ(result->max_steering_rad, 0.6);
+  EXPECT_DOUBLE_EQ(result->min_speed_m_s, -3.0);
+  EXPECT_DOUBLE_EQ(result->max_speed_m_s, 12.0);
+  EXPECT_DOUBLE_EQ(result->max_accel_m_s2, 3.0);
+  EXPECT_NEAR(result->frontOverhang(), 0.9, 1e-12);
+  EXPECT_NEAR(result->footprint().frontOffset(), 3.8, 1e-12);
+  EXPECT_NEAR(result->footprint().rearOffset(), 0.9, 1e-12);
+  EXPECT_NEAR(result->minTurningRadius(), 2.9 / std::tan(0.6), 1e-12);
+}
+
+}  // namespace
+}  // namespace p2p::world
