@@ -1,0 +1,28 @@
+# agents: chat-completions client, Descriptor/Planner/Generator, validation + repair pipeline.
+find_package(CURL REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+pkg_check_modules(CPP_HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+
+add_library(p2p_agents
+  src/agents/agents.cpp
+  src/agents/catalog_text.cpp
+  src/agents/chat_client.cpp
+  src/agents/config.cpp
+  src/agents/error.cpp
+  src/agents/image.cpp
+  src/agents/pipeline.cpp
+  src/agents/prompts.cpp
+  src/agents/report.cpp
+  src/agents/subtree.cpp
+  src/agents/tokens.cpp
+)
+target_include_directories(p2p_agents SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(p2p_agents
+  PUBLIC nlohmann_json::nlohmann_json opencv_core
+  PRIVATE CURL::libcurl yaml-cpp opencv_imgproc opencv_imgcodecs PkgConfig::TINYXML2 Threads::Threads)
+
+p2p_add_gtest(test_agents_client
+  SOURCES test/agents/test_chat_client.cpp test/agents/fake_server.cpp
+  LIBS p2p_agents PkgConfig::CPP_HTTPLIB gtest_main)

@@ -1,0 +1,66 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "prompts_to_pavement/agents/chat_client.hpp"
+#include "prompts_to_pavement/agents/prompts.hpp"
+
+namespace p2p::agents {
+
+/// A symbol of the Descriptor's chain of symbols: one object in the frame.
+struct SceneObject {
+  std::string symbol;
+  std::string type;
+  std::string lane;
+  double distance_m = 0;
+  double lateral_m = 0;  ///< left positive
+  std::string description;
+};
+
+/// The Descriptor's answer.
+struct SceneReport {
+  std::vector<SceneObject> objects;
+  nlohmann::json relations;  ///< [{expression, meaning}]
+  std::string verification;
+  int confidence = 0;  ///< 0-100
+  bool isCritical = false;
+  std::string issueExplanation;
+  std::string sceneDescription;
+};
+
+/// The Planner's answer: ordered plain-English sub-goals, each of which must succeed.
+struct Plan {
+  std::string reasoning;
+  std::vector<std::string> subgoals;
+};
+
+/// Descriptor request: system prompt, few-shots, then the failure report and the frame.
+Result<ChatRequest> buildDescriptorRequest(const AgentPrompt& prompt, const std::string& model,
+                                           const AgentSettings& settings, const ImagePart& frame,
+                                           const nlohmann::json& failure_context);
+Result<SceneReport> parseSceneReport(const nlohmann::json& content);
+
+/// Planner request; an empty operator instruction is shown as "none".
+Result<ChatRequest> buildPlannerRequest(const AgentPrompt& prompt, const std::string& model,
+                                        const AgentSettings& settings, const nlohmann::json& scene,
+                                        const nlohmann::json& failure_context,
+                                        const std::string& operator_instruction);
+Result<Plan> parsePlan(const nlohmann::json& content);
+
+/// Generator request for one sub-goal; `catalog_text` is renderCatalogText's output.
+Result<ChatRequest> buildGeneratorRequest(const AgentPrompt& prompt, const std::string& model,
+                                          const AgentSettings& settings,
+                                          const std::string& catalog_text,
+                                          const std::string& subgoal);
+/// Continues a Generator conversation after a rejected answer: the answer as the assistant
+/// turn, then the validator's messages (one per line) as the next user turn.
+Result<ChatRequest> appendRepairTurn(const AgentPrompt& prompt, ChatRequest request,
+                                     const std::string& rejected_answer,
+                                     const std::vector<std::string>& problems);
+/// The subtree XML of a Generator answer.
+Result<std::string> parseGeneratedXml(const nlohmann::json& content);
+
+}  // namespace p2p::agents

@@ -1,0 +1,58 @@
+#pragma once
+
+#include <string>
+
+#include "prompts_to_pavement/agents/error.hpp"
+
+namespace p2p::agents {
+
+/// OpenAI image `detail`: low sends one 512-px view, high adds 512-px tiles.
+enum class ImageDetail { kLow, kHigh };
+
+const char* toString(ImageDetail detail);
+
+/// Where the chat-completions server is and how patiently to talk to it.
+struct EndpointConfig {
+  std::string base_url = "http://127.0.0.1:8765/v1";
+  std::string model = "p2p-rules-v1";
+  std::string api_key_env = "OPENAI_API_KEY";  ///< empty or unset variable: no Authorization
+  long connect_timeout_ms = 2000;
+  long total_timeout_ms = 60000;
+  int max_retries = 2;            ///< retries after the first attempt
+  double max_retry_after_s = 60;  ///< larger Retry-After values fall back to backoff
+};
+
+/// One agent's request settings; an empty model inherits the endpoint's.
+struct AgentSettings {
+  std::string model;
+  double temperature = 0.0;
+  int max_tokens = 1000;
+  ImageDetail image_detail = ImageDetail::kLow;
+  int image_width = 640;  ///< frames are resized to this width before encoding; 0 keeps them
+};
+
+struct PipelineSettings {
+  int max_reasks = 2;  ///< Generator re-asks per sub-goal after a failed validation
+  std::string prompts_dir = "prompts";
+  std::string catalog = "trees/catalog.xml";
+};
+
+struct AgentsConfig {
+  EndpointConfig endpoint;
+  AgentSettings descriptor;
+  AgentSettings planner;
+  AgentSettings generator;
+  PipelineSettings pipeline;
+  int offline_port = 8765;
+
+  /// The model an agent's requests name: its override or the endpoint's.
+  const std::string& modelFor(const AgentSettings& agent) const {
+    return agent.model.empty() ? endpoint.model : agent.model;
+  }
+};
+
+/// Reads `config/agents.yaml`; relative prompts/catalog paths stay relative (callers resolve
+/// them against the package root). Missing keys keep their defaults.
+Result<AgentsConfig> loadAgentsConfig(const std::string& path);
+
+}  // namespace p2p::agents

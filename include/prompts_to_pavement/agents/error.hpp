@@ -1,0 +1,56 @@
+#pragma once
+
+#include <string>
+#include <utility>
+#include <variant>
+
+namespace p2p::agents {
+
+/// What went wrong in a chat-completions exchange or in an agent's answer.
+enum class ErrorKind {
+  kConfig,           ///< bad or missing configuration (file, key, prompt file)
+  kConnection,       ///< could not connect / connection reset (retried)
+  kTimeout,          ///< connect or total timeout (retried)
+  kHttpStatus,       ///< non-2xx answer; `http_status` and the server's message are kept
+  kInvalidResponse,  ///< 2xx body that is not a chat-completions JSON object
+  kRefusal,          ///< the model refused (`message.refusal`)
+  kTruncated,        ///< `finish_reason: length`: the answer was cut at max_tokens
+  kContentNotJson,   ///< the message content is not a JSON object
+  kMissingKeys,      ///< the content lacks keys the agent's schema requires
+};
+
+const char* toString(ErrorKind kind);
+
+/// An error as a value: kind, an actionable message, and how many HTTP attempts were made.
+struct Error {
+  ErrorKind kind = ErrorKind::kConfig;
+  std::string message;
+  int http_status = 0;  ///< set for kHttpStatus
+  int attempts = 0;     ///< HTTP attempts made before giving up (0 when none was made)
+
+  std::string describe() const;
+};
+
+/// Either a value or an Error. Accessing the wrong alternative throws std::bad_variant_access.
+template <typename T>
+class Result {
+ public:
+  Result(T value) : data_(std::move(value)) {}
+  Result(Error error) : data_(std::move(error)) {}
+
+  bool ok() const { return std::holds_alternative<T>(data_); }
+  explicit operator bool() const { return ok(); }
+
+  const T& value() const& { return std::get<T>(data_); }
+  T& value() & { return std::get<T>(data_); }
+  T&& value() && { return std::get<T>(std::move(data_)); }
+  const T* operator->() const { return &value(); }
+  T* operator->() { return &value(); }
+
+  const Error& error() const { return std::get<Error>(data_); }
+
+ private:
+  std::variant<T, Error> data_;
+};
+
+}  // namespace p2p::agents

@@ -1,0 +1,87 @@
+#include "prompts_to_pavement/agents/config.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+namespace p2p::agents {
+namespace {
+
+template <typename T>
+void readIfPresent(const YAML::Node& node, const char* key, T& target) {
+  if (node && node[key]) target = node[key].as<T>();
+}
+
+Result<ImageDetail> parseDetail(const std::string& text, const std::string& where) {
+  if (text == "low") return ImageDetail::kLow;
+  if (text == "high") return ImageDetail::kHigh;
+  return Error{ErrorKind::kConfig, where + ": image_detail '" + text + "', expected low or high"};
+}
+
+Result<AgentSettings> readAgent(const YAML::Node& agents, const char* name, AgentSettings agent,
+                                const std::string& path) {
+  const YAML::Node node = agents ? agents[name] : YAML::Node();
+  if (!node) return agent;
+  readIfPresent(node, "model", agent.model);
+  readIfPresent(node, "temperature", agent.temperature);
+  readIfPresent(node, "max_tokens", agent.max_tokens);
+  readIfPresent(node, "image_width", agent.image_width);
+  if (node["image_detail"]) {
+    auto detail = parseDetail(node["image_detail"].as<std::string>(), path + ": agents." + name);
+    if (!detail.ok()) return detail.error();
+    agent.image_detail = detail.value();
+  }
+  return agent;
+}
+
+}  // namespace
+
+const char* toString(ImageDetail detail) {
+  return detail == ImageDetail::kHigh ? "high" : "low";
+}
+
+Result<AgentsConfig> loadAgentsConfig(const std::string& path) {
+  AgentsConfig config;
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    return Error{ErrorKind::kConfig, "cannot read agents config " + path + ": " + e.what()};
+  }
+  try {
+    const YAML::Node endpoint = root["endpoint"];
+    readIfPresent(endpoint, "base_url", config.endpoint.base_url);
+    readIfPresent(endpoint, "model", config.endpoint.model);
+    readIfPresent(endpoint, "api_key_env", config.endpoint.api_key_env);
+    readIfPresent(endpoint, "connect_timeout_ms", config.endpoint.connect_timeout_ms);
+    readIfPresent(endpoint, "total_timeout_ms", config.endpoint.total_timeout_ms);
+    readIfPresent(endpoint, "max_retries", config.endpoint.max_retries);
+    readIfPresent(endpoint, "max_retry_after_s", config.endpoint.max_retry_after_s);
+
+    const YAML::Node pipeline = root["pipeline"];
+    readIfPresent(pipeline, "max_reasks", config.pipeline.max_reasks);
+    readIfPresent(pipeline, "prompts_dir", config.pipeline.prompts_dir);
+    readIfPresent(pipeline, "catalog", config.pipeline.catalog);
+    readIfPresent(root["offline"], "port", config.offline_port);
+
+    const YAML::Node agents = root["agents"];
+    AgentSettings planner_defaults;
+    planner_defaults.max_tokens = 600;
+    auto descriptor = readAgent(agents, "descriptor", AgentSettings{}, path);
+    auto planner = readAgent(agents, "planner", planner_defaults, path);
+    auto generator = readAgent(agents, "generator", AgentSettings{}, path);
+    for (const auto* agent : {&descriptor, &planner, &generator}) {
+      if (!agent->ok()) return agent->error();
+    }
+    config.descriptor = descriptor.value();
+    config.planner = planner.value();
+    config.generator = generator.value();
+  } catch (const YAML::Exception& e) {
+    return Error{ErrorKind::kConfig, "bad value in agents config " + path + ": " + e.what()};
+  }
+  if (config.endpoint.max_retries < 0 || config.pipeline.max_reasks < 0) {
+    return Error{ErrorKind::kConfig,
+                 path + ": endpoint.max_retries and pipeline.max_reasks must be >= 0"};
+  }
+  return config;
+}
+
+}  // namespace p2p::agents

@@ -1,0 +1,116 @@
+#include "prompts_to_pavement/agents/prompts.hpp"
+
+#include <fstream>
+#include <sstream>
+
+namespace p2p::agents {
+namespace {
+
+constexpr char kUserMarker[] = "<!-- user -->";
+constexpr char kRepairMarker[] = "<!-- repair -->";
+
+Result<std::string> readFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return Error{ErrorKind::kConfig, "cannot read prompt file " + path};
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+std::string trimNewlines(const std::string& text) {
+  const auto first = text.find_first_not_of("\r\n");
+  if (first == std::string::npos) return "";
+  return text.substr(first, text.find_last_not_of("\r\n") - first + 1);
+}
+
+// Splits `text` at `marker`: the part before stays in `text`, the part after is returned.
+std::string splitAt(std::string& text, const std::string& marker) {
+  const auto at = text.find(marker);
+  if (at == std::string::npos) return "";
+  std::string after = text.substr(at + marker.size());
+  text.erase(at);
+  return trimNewlines(after);
+}
+
+Result<AgentPrompt> loadAgent(const std::string& directory, const std::string& name) {
+  AgentPrompt prompt;
+  prompt.name = name;
+  const std::string base = directory + "/" + name;
+  auto markdown = readFile(base + ".md");
+  if (!markdown.ok()) return markdown.error();
+  std::string text = markdown.value();
+  prompt.repair_template = splitAt(text, kRepairMarker);
+  prompt.user_template = splitAt(text, kUserMarker);
+  prompt.system_template = trimNewlines(text);
+  if (prompt.user_template.empty()) {
+    return Error{ErrorKind::kConfig, base + ".md has no '" + kUserMarker + "' section"};
+  }
+
+  auto schema_text = readFile(base + ".schema.json");
+  if (!schema_text.ok()) return schema_text.error();
+  prompt.schema = nlohmann::json::parse(schema_text.value(), nullptr, false);
+  if (prompt.schema.is_discarded() || !prompt.schema.is_object()) {
+    return Error{ErrorKind::kConfig, base + ".schema.json is not a JSON object"};
+  }
+
+  auto examples_text = readFile(base + ".examples.json");
+  if (!examples_text.ok()) return examples_text.error();
+  const auto examples = nlohmann::json::parse(examples_text.value(), nullptr, false);
+  if (!examples.is_array()) {
+    return Error{ErrorKind::kConfig, base + ".examples.json must be an array of {role, content}"};
+  }
+  for (size_t i = 0; i < examples.size(); ++i) {
+    const auto& turn = examples[i];
+    if (!turn.is_object() || !turn.contains("role") || !turn.contains("content") ||
+        !turn["role"].is_string()) {
+      return Error{ErrorKind::kConfig, base + ".examples.json[" + std::to_string(i) +
+                                           "]: expected {\"role\": ..., \"content\": ...}"};
+    }
+    const auto& content = turn["content"];
+    prompt.examples.push_back(
+        ChatMessage{turn["role"].get<std::string>(),
+                    content.is_string() ? content.get<std::string>() : content.dump(),
+                    {}});
+  }
+  return prompt;
+}
+
+}  // namespace
+
+Result<PromptLibrary> PromptLibrary::load(const std::string& directory) {
+  PromptLibrary library;
+  for (auto [name, target] :
+       {std::pair{"descriptor", &library.descriptor}, std::pair{"planner", &library.planner},
+        std::pair{"generator", &library.generator}}) {
+    auto prompt = loadAgent(directory, name);
+    if (!prompt.ok()) return prompt.error();
+    *target = std::move(prompt).value();
+  }
+  if (library.generator.repair_template.empty()) {
+    return Error{ErrorKind::kConfig,
+                 directory + "/generator.md has no '" + kRepairMarker + "' section"};
+  }
+  return library;
+}
+
+Result<std::string> fillTemplate(const std::string& text,
+                                 const std::map<std::string, std::string>& values) {
+  std::string out;
+  size_t position = 0;
+  while (true) {
+    const auto open = text.find("{{", position);
+    if (open == std::string::npos) break;
+    const auto close = text.find("}}", open);
+    if (close == std::string::npos) break;
+    const std::string key = text.substr(open + 2, close - open - 2);
+    const auto value = values.find(key);
+    if (value == values.end()) {
+      return Error{ErrorKind::kConfig, "prompt placeholder {{" + key + "}} has no value"};
+    }
+    out += text.substr(position, open - position) + value->second;
+    position = close + 2;
+  }
+  return out + text.substr(position);
+}
+
+}  // namespace p2p::agents

@@ -1,0 +1,84 @@
+#include "prompts_to_pavement/agents/report.hpp"
+
+#include <cstdio>
+#include <sstream>
+
+namespace p2p::agents {
+
+const char* toString(PipelineOutcome outcome) {
+  switch (outcome) {
+    case PipelineOutcome::kPatched:
+      return "patched";
+    case PipelineOutcome::kNotCritical:
+      return "not_critical";
+    case PipelineOutcome::kFailSafe:
+      return "fail_safe";
+  }
+  return "unknown";
+}
+
+int RunReport::totalTokens() const {
+  int total = 0;
+  for (const auto& call : calls) total += call.prompt_tokens + call.completion_tokens;
+  return total;
+}
+
+bool RunReport::anyTokensEstimated() const {
+  for (const auto& call : calls) {
+    if (call.tokens_estimated) return true;
+  }
+  return false;
+}
+
+nlohmann::json RunReport::toJson() const {
+  nlohmann::json agents = nlohmann::json::array();
+  for (const auto& call : calls) {
+    nlohmann::json entry = {{"agent", call.agent},
+                            {"latency_ms", call.latency_ms},
+                            {"prompt_tokens", call.prompt_tokens},
+                            {"completion_tokens", call.completion_tokens},
+                            {"tokens", call.tokens_estimated ? "estimated" : "usage"},
+                            {"http_attempts", call.http_attempts},
+                            {"output", call.output}};
+    if (call.subgoal_index >= 0) {
+      entry["subgoal_index"] = call.subgoal_index;
+      entry["attempt"] = call.attempt;
+    }
+    if (!call.error.empty()) entry["error"] = call.error;
+    agents.push_back(std::move(entry));
+  }
+  return {{"outcome", toString(outcome)},
+          {"reason", reason},
+          {"total_ms", total_ms},
+          {"total_tokens", totalTokens()},
+          {"tokens_estimated", anyTokensEstimated()},
+          {"agents", agents},
+          {"scene", scene},
+          {"plan", plan},
+          {"validator_messages", validator_messages},
+          {"final_xml", final_xml}};
+}
+
+std::string RunReport::summary() const {
+  std::ostringstream out;
+  out << "outcome: " << toString(outcome) << '\n';
+  if (!reason.empty()) out << "reason: " << reason << '\n';
+  for (const auto& call : calls) {
+    char line[256];
+    std::snprintf(line, sizeof(line), "  %-10s %s%7.1f ms  %6d + %5d tokens%s%s\n",
+                  call.agent.c_str(),
+                  call.subgoal_index >= 0 ? ("#" + std::to_string(call.subgoal_index + 1) + "." +
+                                             std::to_string(call.attempt) + " ")
+                                                .c_str()
+                                          : "",
+                  call.latency_ms, call.prompt_tokens, call.completion_tokens,
+                  call.tokens_estimated ? " (estimated)" : "", call.error.empty() ? "" : "  ERROR");
+    out << line;
+  }
+  out << "validator messages: " << validator_messages.size() << '\n';
+  out << "total: " << total_ms << " ms, " << totalTokens() << " tokens"
+      << (anyTokensEstimated() ? " (some estimated)" : "") << '\n';
+  return out.str();
+}
+
+}  // namespace p2p::agents

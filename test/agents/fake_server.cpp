@@ -1,0 +1,79 @@
+#include "fake_server.hpp"
+
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <chrono>
+
+namespace p2p::agents::testing {
+
+std::string completionBody(const std::string& content, const std::string& finish_reason,
+                           int prompt_tokens, int completion_tokens) {
+  nlohmann::json body = {
+      {"id", "chatcmpl-test"},
+      {"object", "chat.completion"},
+      {"model", "fake-model"},
+      {"choices",
+       {{{"index", 0},
+         {"message", {{"role", "assistant"}, {"content", content}, {"refusal", nullptr}}},
+         {"finish_reason", finish_reason}}}}};
+  if (prompt_tokens > 0 || completion_tokens > 0) {
+    body["usage"] = {{"prompt_tokens", prompt_tokens},
+                     {"completion_tokens", completion_tokens},
+                     {"total_tokens", prompt_tokens + completion_tokens}};
+  }
+  return body.dump();
+}
+
+std::string errorBody(const std::string& message) {
+  return nlohmann::json{{"error", {{"message", message}, {"type", "invalid_request_error"}}}}
+      .dump();
+}
+
+FakeChatServer::FakeChatServer(std::vector<ScriptedReply> script) : script_(std::move(script)) {
+  server_.Post("/v1/chat/completions",
+               [this](const httplib::Request& request, httplib::Response& response) {
+                 ScriptedReply reply;
+                 {
+                   std::lock_guard<std::mutex> lock(mutex_);
+                   requests_.push_back(nlohmann::json::parse(request.body, nullptr, false));
+                   const size_t index = std::min(requests_.size(), script_.size()) - 1;
+                   reply = script_[index];
+                 }
+                 if (reply.delay_ms > 0)
+                   std::this_thread::sleep_for(std::chrono::milliseconds(reply.delay_ms));
+                 response.status = reply.status;
+                 for (const auto& [name, value] : reply.headers) response.set_header(name, value);
+                 response.set_content(reply.body, "application/json");
+               });
+  port_ = server_.bind_to_any_port("127.0.0.1");
+  thread_ = std::thread([this] { server_.listen_after_bind(); });
+  while (!server_.is_running()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+}
+
+FakeChatServer::~FakeChatServer() {
+  server_.stop();
+  thread_.join();
+}
+
+std::vector<nlohmann::json> FakeChatServer::requests() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return requests_;
+}
+
+int unusedLoopbackPort() {
+  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in address{};
+  address.sin_family = AF_INET;
+  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  address.sin_port = 0;
+  ::bind(fd, reinterpret_cast<sockaddr*>(&address), sizeof(address));
+  socklen_t length = sizeof(address);
+  ::getsockname(fd, reinterpret_cast<sockaddr*>(&address), &length);
+  ::close(fd);
+  return ntohs(address.sin_port);
+}
+
+}  // namespace p2p::agents::testing
