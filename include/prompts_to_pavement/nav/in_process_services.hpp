@@ -1,0 +1,84 @@
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "prompts_to_pavement/nav/services.hpp"
+#include "prompts_to_pavement/planning/costmap.hpp"
+#include "prompts_to_pavement/planning/planner.hpp"
+#include "prompts_to_pavement/sim/simulation.hpp"
+#include "prompts_to_pavement/world/scenario.hpp"
+#include "prompts_to_pavement/world/vehicle.hpp"
+
+namespace p2p::nav {
+
+struct InProcessSettings {
+  world::VehicleParams vehicle;
+  sim::SimulationConfig simulation;
+  planning::PlannerSettings planner;
+  /// How often the controller (MPPI, drive primitives) computes a command, sim time.
+  double control_rate_hz = 20.0;
+  /// Straight drives stop short of an obstacle by this much.
+  double drive_clearance_m = 0.5;
+  /// Perception ignores LiDAR returns closer than this to the road edge (the curb).
+  double curb_margin_m = 0.3;
+  /// Half-width margin of the corridor IsObstacleAhead looks along.
+  double corridor_margin_m = 0.3;
+};
+
+/// Services over the simulator, the planner and the controller in one process. Nothing runs
+/// on its own: `step()` advances the simulation and runs the controller at its rate, so a
+/// caller interleaves ticks of the tree with steps of sim time; runs are deterministic and
+/// faster than real time. Perception queries use the LiDAR scans and the costmap marked
+/// from them, plus the road map (which a car has as its HD map); never the obstacle list.
+class InProcessServices : public Services {
+ public:
+  explicit InProcessServices(world::Scenario scenario, const InProcessSettings& settings = {});
+  ~InProcessServices() override;
+
+  /// Sets the goal that goal() reports.
+  void setGoal(const Pose2D& goal);
+  /// Advances sim time by `duration_s` (whole simulation steps).
+  void step(double duration_s);
+
+  const sim::Simulation& simulation() const;
+  sim::Simulation& simulation();
+  const planning::Costmap& costmap() const;
+  const InProcessSettings& settings() const;
+  /// The path the controller follows, when a FollowPath motion is running.
+  std::optional<Path> activePath() const;
+
+  PlanResult plan(const Pose2D& goal, const std::string& planner_id) override;
+  bool isPathValid(const Path& path) override;
+  MotionId follow(const Path& path, const std::string& controller_id) override;
+  MotionId drive(const DriveRequest& request) override;
+  MotionId wait(double duration_s) override;
+  MotionState motionState(MotionId id) const override;
+  void cancelMotion(MotionId id) override;
+  void stop() override;
+  void clearCostmap() override;
+  void setLanePolicy(LanePolicy policy) override;
+  LanePolicy lanePolicy() const override;
+  void setSpeedLimit(double speed_m_s) override;
+  std::optional<double> speedLimit() const override;
+  std::optional<LaneInfo> currentLane() const override;
+  std::optional<std::string> resolveLane(const std::string& lane) const override;
+  std::optional<bool> isLaneClear(const std::string& lane, double ahead_m,
+                                  double behind_m) const override;
+  bool isObstacleAhead(double distance_m) const override;
+  std::optional<Pose2D> lanePoseAhead(const std::string& lane, double ahead_m) const override;
+  Pose2D pose() const override;
+  Velocity velocity() const override;
+  std::optional<Pose2D> goal() const override;
+  void requestOperator(const std::string& message) override;
+  std::optional<OperatorRequest> operatorRequest() const override;
+  double now() const override;
+
+  struct Impl;
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace p2p::nav

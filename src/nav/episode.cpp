@@ -1,0 +1,142 @@
+#include "prompts_to_pavement/nav/episode.hpp"
+
+#include <chrono>
+#include <cmath>
+
+#include "prompts_to_pavement/nav/port_types.hpp"
+#include "prompts_to_pavement/nav/register_nodes.hpp"
+
+namespace p2p::nav {
+
+namespace {
+
+/// The tree's clock reads sim time, so RateController and Timeout follow the simulation.
+class SimClock : public bt::Clock {
+ public:
+  explicit SimClock(const InProcessServices& services) : services_(services) {}
+  bt::Duration now() const override {
+    return std::chrono::duration_cast<bt::Duration>(std::chrono::duration<double>(services_.now()));
+  }
+
+ private:
+  const InProcessServices& services_;
+};
+
+double distanceBetween(const Pose2D& a, const Pose2D& b) {
+  return std::hypot(a.x - b.x, a.y - b.y);
+}
+
+}  // namespace
+
+const char* toString(EpisodeOutcome outcome) {
+  switch (outcome) {
+    case EpisodeOutcome::goal_reached:
+      return "goal_reached";
+    case EpisodeOutcome::finished_off_goal:
+      return "finished_off_goal";
+    case EpisodeOutcome::root_failure:
+      return "root_failure";
+    case EpisodeOutcome::operator_requested:
+      return "operator_requested";
+    case EpisodeOutcome::timeout:
+      return "timeout";
+  }
+  return "unknown";
+}
+
+struct Episode::State {
+  EpisodeSettings settings;
+  world::Scenario scenario;
+  std::shared_ptr<InProcessServices> services;
+  bt::BehaviorTreeFactory factory;  // must outlive the tree
+  bt::Tree tree;
+};
+
+Episode::Episode(std::unique_ptr<State> state) : state_(std::move(state)) {}
+Episode::~Episode() = default;
+
+world::Result<std::unique_ptr<Episode>> Episode::create(world::Scenario scenario,
+                                                        const EpisodeSettings& settings) {
+  auto state = std::make_unique<State>();
+  state->settings = settings;
+  state->scenario = scenario;
+  state->services = std::make_shared<InProcessServices>(std::move(scenario), settings.services);
+  state->services->setGoal(state->scenario.goal);
+  state->factory.setClock(std::make_shared<SimClock>(*state->services));
+  registerNodes(state->factory, state->services);
+
+  auto blackboard = bt::Blackboard::create();
+  blackboard->set<Pose2D>("goal", state->scenario.goal);
+  auto tree = state->factory.createTreeFromFile(settings.tree_path, blackboard);
+  if (!tree) {
+    return world::Error{settings.tree_path + ": the tree does not load:\n" + tree.errorText()};
+  }
+  state->tree = std::move(tree).value();
+  return std::unique_ptr<Episode>(new Episode(std::move(state)));
+}
+
+EpisodeResult Episode::run(const FailureHandler& on_failure) {
+  State& s = *state_;
+  const double limit_s =
+      s.settings.time_limit_s > 0.0 ? s.settings.time_limit_s : s.scenario.time_limit_s;
+  const double tick_period_s = 1.0 / s.settings.tick_rate_hz;
+  EpisodeResult result;
+  auto finish = [&](EpisodeOutcome outcome) {
+    result.outcome = outcome;
+    result.end_time_s = s.services->now();
+    result.distance_to_goal_m = distanceBetween(s.services->pose(), s.scenario.goal);
+    result.collision_count = s.services->simulation().collisionCount();
+    if (const auto request = s.services->operatorRequest()) {
+      result.operator_message = request->message;
+    }
+    return result;
+  };
+
+  while (true) {
+    const bt::NodeStatus status = s.tree.tickOnce();
+    result.trajectory.push_back(
+        {s.services->now(), s.services->pose(), s.services->velocity().speed_m_s});
+    if (s.services->operatorRequest()) return finish(EpisodeOutcome::operator_requested);
+    if (status == bt::NodeStatus::SUCCESS) {
+      const bool at_goal =
+          distanceBetween(s.services->pose(), s.scenario.goal) <= s.settings.goal_tolerance_m;
+      return finish(at_goal ? EpisodeOutcome::goal_reached : EpisodeOutcome::finished_off_goal);
+    }
+    if (status == bt::NodeStatus::FAILURE) {
+      s.services->stop();
+      RootFailure failure{s.services->now(), s.services->pose(), ""};
+      if (auto reason = s.tree.rootBlackboard()->get<std::string>(kLastFailureKey)) {
+        failure.reason = *reason;
+      }
+      // A later failure must not repeat this reason when its leaf gives none.
+      s.tree.rootBlackboard()->set<std::string>(kLastFailureKey, "");
+      result.failures.push_back(failure);
+      if (!on_failure || on_failure(*this, failure) != FailureResponse::resume) {
+        return finish(EpisodeOutcome::root_failure);
+      }
+    }
+    if (s.services->now() >= limit_s) return finish(EpisodeOutcome::timeout);
+    s.services->step(tick_period_s);
+  }
+}
+
+bt::Tree& Episode::tree() {
+  return state_->tree;
+}
+bt::BehaviorTreeFactory& Episode::factory() {
+  return state_->factory;
+}
+InProcessServices& Episode::services() {
+  return *state_->services;
+}
+const std::shared_ptr<InProcessServices>& Episode::servicesPtr() const {
+  return state_->services;
+}
+const world::Scenario& Episode::scenario() const {
+  return state_->scenario;
+}
+const EpisodeSettings& Episode::settings() const {
+  return state_->settings;
+}
+
+}  // namespace p2p::nav

@@ -1,0 +1,469 @@
+#include "prompts_to_pavement/nav/in_process_services.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <memory>
+
+#include "path_follower.hpp"
+#include "prompts_to_pavement/geometry/angles.hpp"
+#include "prompts_to_pavement/planning/road_costmap.hpp"
+
+namespace p2p::nav {
+
+using geometry::Vec2;
+
+namespace {
+
+/// Planner and controller names accepted besides "" (Nav2's defaults, so its trees load).
+constexpr const char* kPlannerId = "GridBased";
+constexpr const char* kControllerId = "FollowPath";
+/// Heading gain of the straight drives, 1/s.
+constexpr double kHeadingGain = 1.5;
+/// A straight drive is complete within this distance of its end.
+constexpr double kDriveTolerance_m = 0.02;
+
+PlanError toPlanError(planning::PlanFailureKind kind) {
+  switch (kind) {
+    case planning::PlanFailureKind::start_in_collision:
+      return PlanError::start_in_collision;
+    case planning::PlanFailureKind::goal_in_collision:
+      return PlanError::goal_in_collision;
+    case planning::PlanFailureKind::goal_off_drivable_area:
+      return PlanError::goal_off_drivable_area;
+    case planning::PlanFailureKind::no_path_within_budget:
+      return PlanError::no_path_within_budget;
+  }
+  return PlanError::no_path_within_budget;
+}
+
+world::LaneDirection ownDirectionOf(const world::Scenario& scenario) {
+  const auto lane = scenario.road.laneAt(geometry::position(scenario.ego));
+  return lane ? lane->direction : world::LaneDirection::forward;
+}
+
+}  // namespace
+
+std::unique_ptr<PathFollower> makePathFollower(const InProcessSettings& settings);
+
+struct Motion {
+  enum class Kind { follow, drive, wait };
+
+  MotionId id = kNoMotion;
+  Kind kind = Kind::wait;
+  MotionState state{MotionStatus::running, ""};
+  double start_time_s = 0.0;
+  Pose2D start_pose;
+  Path path;
+  DriveRequest drive;
+  double wait_s = 0.0;
+};
+
+struct InProcessServices::Impl {
+  Impl(world::Scenario scenario, const InProcessSettings& s)
+      : settings(s),
+        own_direction(ownDirectionOf(scenario)),
+        sim(std::move(scenario), s.vehicle, s.simulation),
+        costmap(planning::makeRoadCostmap(sim.scenario().road, sim.scenario().grid_resolution_m,
+                                          planning::footprintOf(s.vehicle), {}, own_direction)),
+        planner(s.planner, &sim.scenario().road),
+        follower(makePathFollower(s)) {}
+
+  const world::Road& road() const { return sim.scenario().road; }
+  Pose2D pose() const { return sim.vehicle().pose; }
+  double travelSign() const { return own_direction == world::LaneDirection::forward ? 1.0 : -1.0; }
+
+  MotionId start(Motion motion) {
+    if (current && current->state.status == MotionStatus::running) {
+      finish(MotionStatus::preempted, "replaced by motion " + std::to_string(next_id));
+    }
+    motion.id = next_id++;
+    motion.start_time_s = sim.time();
+    motion.start_pose = pose();
+    current = std::move(motion);
+    return current->id;
+  }
+
+  void finish(MotionStatus status, const std::string& message) {
+    current->state = {status, message};
+    history[current->id] = current->state;
+  }
+
+  /// Marks the costmap with each new scan and keeps its obstacle returns for perception.
+  void applyNewScan() {
+    if (sim.scanCount() == scans_applied || !sim.latestScan()) return;
+    scans_applied = sim.scanCount();
+    const sim::LidarScan& scan = *sim.latestScan();
+    std::vector<Vec2> beam_ends;
+    beam_ends.reserve(scan.ranges.size());
+    obstacle_points.clear();
+    const Vec2 origin = geometry::position(scan.sensor_pose);
+    for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
+      const double angle = scan.sensor_pose.yaw + scan.angle_min_rad +
+                           static_cast<double>(i) * scan.angle_increment_rad;
+      const bool hit = std::isfinite(scan.ranges[i]);
+      const double range = hit ? static_cast<double>(scan.ranges[i]) : scan.range_max_m;
+      const Vec2 end = origin + range * geometry::headingVector(angle);
+      beam_ends.push_back(end);
+      if (hit && isOnCarriageway(end)) obstacle_points.push_back(end);
+    }
+    costmap.updateObstacles(origin, beam_ends, scan.range_max_m);
+  }
+
+  /// True for a point on the road surface away from the curb (a return there is an object).
+  bool isOnCarriageway(const Vec2& point) const {
+    const auto where = road().locate(point);
+    if (where.station_m <= 0.0 || where.station_m >= road().length()) return false;
+    return where.lateral_m > road().edgeRight() + settings.curb_margin_m &&
+           where.lateral_m < road().edgeLeft() - settings.curb_margin_m;
+  }
+
+  /// True when an obstacle return lies in the corridor of the footprint from its front (or,
+  /// backing up, its rear) to `distance_m` beyond it.
+  bool isCorridorBlocked(double distance_m, bool backwards) const {
+    const geometry::BoxFootprint footprint = settings.vehicle.footprint();
+    const double half_width = 0.5 * settings.vehicle.width_m + settings.corridor_margin_m;
+    for (const Vec2& point : obstacle_points) {
+      const Vec2 local = geometry::toLocal(pose(), point);
+      const double beyond =
+          backwards ? -local.x() - footprint.rearOffset() : local.x() - footprint.frontOffset();
+      if (beyond >= 0.0 && beyond <= distance_m && std::abs(local.y()) <= half_width) return true;
+    }
+    return false;
+  }
+
+  double speedCap() const {
+    const double vehicle_max = settings.vehicle.max_speed_m_s;
+    return speed_limit ? std::min(*speed_limit, vehicle_max) : vehicle_max;
+  }
+
+  sim::VelocityCommand controlDrive(Motion& motion) {
+    const DriveRequest& request = motion.drive;
+    const bool backwards = request.speed_m_s < 0.0;
+    const Vec2 moved = geometry::position(pose()) - geometry::position(motion.start_pose);
+    const double travelled =
+        moved.dot(geometry::headingVector(motion.start_pose.yaw)) * (backwards ? -1.0 : 1.0);
+    const double remaining = request.distance_m - travelled;
+    if (remaining <= kDriveTolerance_m) {
+      finish(MotionStatus::succeeded, "drove " + std::to_string(travelled) + " m");
+      return {};
+    }
+    if (sim.time() - motion.start_time_s > request.time_allowance_s) {
+      finish(MotionStatus::failed, "time allowance of " + std::to_string(request.time_allowance_s) +
+                                       " s exceeded with " + std::to_string(remaining) +
+                                       " m to go");
+      return {};
+    }
+    if (isCorridorBlocked(remaining + settings.drive_clearance_m, backwards)) {
+      finish(MotionStatus::blocked, std::string("obstacle ") + (backwards ? "behind" : "ahead") +
+                                        " within " + std::to_string(remaining) + " m");
+      return {};
+    }
+    // Slow enough to stop at the end with the comfortable deceleration.
+    const double stopping_speed = std::sqrt(2.0 * settings.vehicle.max_decel_m_s2 * remaining);
+    const double speed = std::min({std::abs(request.speed_m_s), speedCap(), stopping_speed});
+    const double heading_error = geometry::angleDifference(motion.start_pose.yaw, pose().yaw);
+    return {backwards ? -speed : speed, kHeadingGain * heading_error};
+  }
+
+  sim::VelocityCommand controlWait(Motion& motion) {
+    if (sim.time() - motion.start_time_s >= motion.wait_s) {
+      finish(MotionStatus::succeeded, "waited " + std::to_string(motion.wait_s) + " s");
+    }
+    return {};
+  }
+
+  sim::VelocityCommand controlFollow() {
+    const FollowStep step =
+        follower->computeCommand(sim.vehicle(), costmap, speedCap(), sim.time());
+    if (step.status != MotionStatus::running) {
+      finish(step.status, step.message);
+      return {};
+    }
+    return step.command;
+  }
+
+  void control() {
+    applyNewScan();
+    sim::VelocityCommand command;
+    if (current && current->state.status == MotionStatus::running) {
+      switch (current->kind) {
+        case Motion::Kind::follow:
+          command = controlFollow();
+          break;
+        case Motion::Kind::drive:
+          command = controlDrive(*current);
+          break;
+        case Motion::Kind::wait:
+          command = controlWait(*current);
+          break;
+      }
+    }
+    sim.setCommand(command);
+  }
+
+  /// The lane a lane query starts from: the one the car is in, else the nearest by offset.
+  const world::Lane* referenceLane() const {
+    const Vec2 position = geometry::position(pose());
+    if (const auto match = road().laneAt(position)) return match->lane;
+    const double lateral = road().locate(position).lateral_m;
+    const world::Lane* nearest = nullptr;
+    for (const world::Lane& lane : road().lanes()) {
+      if (!nearest || std::abs(lane.offset - lateral) < std::abs(nearest->offset - lateral)) {
+        nearest = &lane;
+      }
+    }
+    return nearest;
+  }
+
+  const world::Lane* laneNamed(const std::string& name) const {
+    if (const world::Lane* lane = road().findLane(name)) return lane;
+    if (name != "left" && name != "right") return nullptr;
+    const world::Lane* from = referenceLane();
+    if (!from) return nullptr;
+    // Left of our direction of travel is towards larger offsets when we drive forward.
+    const double side = (name == "left" ? 1.0 : -1.0) * travelSign();
+    const world::Lane* beside = nullptr;
+    for (const world::Lane& lane : road().lanes()) {
+      const double step = (lane.offset - from->offset) * side;
+      if (step > 0.0 && (!beside || step < (beside->offset - from->offset) * side)) beside = &lane;
+    }
+    return beside;
+  }
+
+  InProcessSettings settings;
+  world::LaneDirection own_direction;
+  sim::Simulation sim;
+  planning::Costmap costmap;
+  planning::Planner planner;
+  std::unique_ptr<PathFollower> follower;
+
+  std::optional<Motion> current;
+  std::map<MotionId, MotionState> history;
+  MotionId next_id = 1;
+  std::uint64_t scans_applied = 0;
+  double next_control_time_s = 0.0;
+  std::vector<Vec2> obstacle_points;
+  std::optional<Pose2D> goal;
+  std::optional<double> speed_limit;
+  std::optional<OperatorRequest> operator_request;
+};
+
+InProcessServices::InProcessServices(world::Scenario scenario, const InProcessSettings& settings)
+    : impl_(std::make_unique<Impl>(std::move(scenario), settings)) {}
+
+InProcessServices::~InProcessServices() = default;
+
+void InProcessServices::setGoal(const Pose2D& goal) {
+  impl_->goal = goal;
+}
+
+void InProcessServices::step(double duration_s) {
+  const double end = impl_->sim.time() + duration_s - 1e-9;
+  const double control_period = 1.0 / impl_->settings.control_rate_hz;
+  while (impl_->sim.time() < end) {
+    if (impl_->sim.time() >= impl_->next_control_time_s - 1e-9) {
+      impl_->control();
+      impl_->next_control_time_s += control_period;
+    }
+    impl_->sim.step();
+  }
+}
+
+const sim::Simulation& InProcessServices::simulation() const {
+  return impl_->sim;
+}
+sim::Simulation& InProcessServices::simulation() {
+  return impl_->sim;
+}
+const planning::Costmap& InProcessServices::costmap() const {
+  return impl_->costmap;
+}
+const InProcessSettings& InProcessServices::settings() const {
+  return impl_->settings;
+}
+
+std::optional<Path> InProcessServices::activePath() const {
+  const auto& current = impl_->current;
+  if (!current || current->kind != Motion::Kind::follow ||
+      current->state.status != MotionStatus::running) {
+    return std::nullopt;
+  }
+  return current->path;
+}
+
+PlanResult InProcessServices::plan(const Pose2D& goal, const std::string& planner_id) {
+  if (!planner_id.empty() && planner_id != kPlannerId) {
+    return {{},
+            PlanError::unknown_planner,
+            "planner_id '" + planner_id + "' is unknown; use '' or '" + kPlannerId + "'"};
+  }
+  impl_->applyNewScan();
+  const planning::PlanResult result = impl_->planner.plan(impl_->pose(), goal, impl_->costmap);
+  if (!result.ok()) return {{}, toPlanError(result.failure().kind), result.failure().message};
+  return {result.path(), PlanError::none, ""};
+}
+
+bool InProcessServices::isPathValid(const Path& path) {
+  impl_->applyNewScan();
+  return std::all_of(path.poses.begin(), path.poses.end(),
+                     [&](const Pose2D& pose) { return impl_->costmap.isFootprintFree(pose); });
+}
+
+MotionId InProcessServices::follow(const Path& path, const std::string& controller_id) {
+  Motion motion;
+  motion.kind = Motion::Kind::follow;
+  motion.path = path;
+  const MotionId id = impl_->start(std::move(motion));
+  if (!controller_id.empty() && controller_id != kControllerId) {
+    impl_->finish(MotionStatus::failed, "controller_id '" + controller_id +
+                                            "' is unknown; use '' or '" + kControllerId + "'");
+  } else if (path.empty()) {
+    impl_->finish(MotionStatus::failed, "the path is empty");
+  } else {
+    impl_->follower->setPath(path, impl_->sim.time());
+  }
+  return id;
+}
+
+MotionId InProcessServices::drive(const DriveRequest& request) {
+  Motion motion;
+  motion.kind = Motion::Kind::drive;
+  motion.drive = request;
+  const MotionId id = impl_->start(std::move(motion));
+  if (request.distance_m <= 0.0 || request.speed_m_s == 0.0) {
+    impl_->finish(MotionStatus::failed, "a drive needs a positive distance and a non-zero speed");
+  }
+  return id;
+}
+
+MotionId InProcessServices::wait(double duration_s) {
+  Motion motion;
+  motion.kind = Motion::Kind::wait;
+  motion.wait_s = duration_s;
+  return impl_->start(std::move(motion));
+}
+
+MotionState InProcessServices::motionState(MotionId id) const {
+  if (impl_->current && impl_->current->id == id) return impl_->current->state;
+  const auto it = impl_->history.find(id);
+  if (it != impl_->history.end()) return it->second;
+  return {MotionStatus::unknown, "motion " + std::to_string(id) + " was never started"};
+}
+
+void InProcessServices::cancelMotion(MotionId id) {
+  auto& current = impl_->current;
+  if (!current || current->id != id || current->state.status != MotionStatus::running) return;
+  impl_->finish(MotionStatus::cancelled, "cancelled");
+  impl_->sim.setCommand({});
+}
+
+void InProcessServices::stop() {
+  auto& current = impl_->current;
+  if (current && current->state.status == MotionStatus::running) {
+    impl_->finish(MotionStatus::cancelled, "stopped");
+  }
+  impl_->sim.setCommand({});
+}
+
+void InProcessServices::clearCostmap() {
+  impl_->costmap.clearObstacles();
+}
+
+void InProcessServices::setLanePolicy(LanePolicy policy) {
+  impl_->costmap.setLanePolicy(policy);
+}
+LanePolicy InProcessServices::lanePolicy() const {
+  return impl_->costmap.lanePolicy();
+}
+
+void InProcessServices::setSpeedLimit(double speed_m_s) {
+  impl_->speed_limit = speed_m_s > 0.0 ? std::optional<double>(speed_m_s) : std::nullopt;
+}
+std::optional<double> InProcessServices::speedLimit() const {
+  return impl_->speed_limit;
+}
+
+std::optional<LaneInfo> InProcessServices::currentLane() const {
+  const Pose2D pose = impl_->pose();
+  const auto match = impl_->road().laneAt(geometry::position(pose));
+  if (!match) return std::nullopt;
+  return LaneInfo{match->lane->id, match->direction != impl_->own_direction,
+                  match->offset_from_center_m, match->travel_heading_rad};
+}
+
+std::optional<std::string> InProcessServices::resolveLane(const std::string& lane) const {
+  const world::Lane* found = impl_->laneNamed(lane);
+  if (!found) return std::nullopt;
+  return found->id;
+}
+
+std::optional<bool> InProcessServices::isLaneClear(const std::string& lane, double ahead_m,
+                                                   double behind_m) const {
+  const world::Lane* target = impl_->road().findLane(lane);
+  if (!target) return std::nullopt;
+  const double car_station = impl_->road().locate(geometry::position(impl_->pose())).station_m;
+  const double sign = impl_->travelSign();
+  for (const Vec2& point : impl_->obstacle_points) {
+    const auto match = impl_->road().laneAt(point);
+    if (!match || match->lane != target) continue;
+    const double along = (match->station_m - car_station) * sign;
+    if (along <= ahead_m && along >= -behind_m) return false;
+  }
+  return true;
+}
+
+bool InProcessServices::isObstacleAhead(double distance_m) const {
+  return impl_->isCorridorBlocked(distance_m, false);
+}
+
+std::optional<Pose2D> InProcessServices::lanePoseAhead(const std::string& lane,
+                                                       double ahead_m) const {
+  const world::Road& road = impl_->road();
+  const double sign = impl_->travelSign();
+  double lateral = 0.0;
+  if (lane == "shoulder") {
+    // As far right as the footprint cover still clears the road edge, with one cell spare.
+    const double inset =
+        impl_->costmap.footprintCover().radius_m + 2.0 * impl_->costmap.geometry().resolution;
+    lateral = sign > 0.0 ? road.edgeRight() + inset : road.edgeLeft() - inset;
+  } else if (const world::Lane* target = impl_->laneNamed(lane)) {
+    lateral = target->offset;
+  } else {
+    return std::nullopt;
+  }
+  const double station = road.locate(geometry::position(impl_->pose())).station_m + sign * ahead_m;
+  if (station < 0.0 || station > road.length()) return std::nullopt;
+  const Vec2 point = road.centerline().offsetPoint(station, lateral);
+  const double heading = road.centerline().headingAt(station) + (sign > 0.0 ? 0.0 : geometry::kPi);
+  return Pose2D{point.x(), point.y(), geometry::normalizeAngle(heading)};
+}
+
+Pose2D InProcessServices::pose() const {
+  return impl_->pose();
+}
+
+Velocity InProcessServices::velocity() const {
+  const sim::VehicleState& state = impl_->sim.vehicle();
+  return {state.speed_m_s,
+          state.speed_m_s * std::tan(state.steering_rad) / impl_->settings.vehicle.wheelbase_m};
+}
+
+std::optional<Pose2D> InProcessServices::goal() const {
+  return impl_->goal;
+}
+
+void InProcessServices::requestOperator(const std::string& message) {
+  impl_->operator_request = OperatorRequest{message, impl_->sim.time()};
+  stop();
+}
+
+std::optional<OperatorRequest> InProcessServices::operatorRequest() const {
+  return impl_->operator_request;
+}
+
+double InProcessServices::now() const {
+  return impl_->sim.time();
+}
+
+}  // namespace p2p::nav

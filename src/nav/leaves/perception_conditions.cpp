@@ -1,0 +1,78 @@
+// IsObstacleAhead, IsLaneClear: what the sensors see around the car.
+#include "leaf_support.hpp"
+
+namespace p2p::nav::leaves {
+namespace {
+
+using bt::InputPort;
+using bt::NodeStatus;
+
+class IsObstacleAhead : public bt::ConditionNode {
+ public:
+  IsObstacleAhead(const std::string& name, const bt::NodeConfig& config, ServicesPtr services)
+      : ConditionNode(name, config), services_(std::move(services)) {}
+
+  static bt::PortsList providedPorts() {
+    return {InputPort<double>("distance", 10.0, "How far ahead of the front bumper to look, m.")
+                .range(0.5, 50.0)};
+  }
+
+ protected:
+  NodeStatus tick() override {
+    auto distance = getInput<double>("distance");
+    if (!distance) return fail(*this, distance.error());
+    return services_->isObstacleAhead(*distance) ? NodeStatus::SUCCESS : NodeStatus::FAILURE;
+  }
+
+ private:
+  ServicesPtr services_;
+};
+
+class IsLaneClear : public bt::ConditionNode {
+ public:
+  IsLaneClear(const std::string& name, const bt::NodeConfig& config, ServicesPtr services)
+      : ConditionNode(name, config), services_(std::move(services)) {}
+
+  static bt::PortsList providedPorts() {
+    return {InputPort<std::string>("lane", "left",
+                                   "A lane id of the road map (e.g. oncoming), or left / right "
+                                   "of the current lane."),
+            InputPort<double>("distance_ahead", 40.0, "Stretch to check ahead of the car, m.")
+                .range(0.0, 50.0),
+            InputPort<double>("distance_behind", 10.0, "Stretch to check behind the car, m.")
+                .range(0.0, 50.0)};
+  }
+
+ protected:
+  NodeStatus tick() override {
+    auto lane = getInput<std::string>("lane");
+    auto ahead = getInput<double>("distance_ahead");
+    auto behind = getInput<double>("distance_behind");
+    if (!lane) return fail(*this, lane.error());
+    if (!ahead) return fail(*this, ahead.error());
+    if (!behind) return fail(*this, behind.error());
+    const auto lane_id = services_->resolveLane(*lane);
+    if (!lane_id) return fail(*this, "there is no lane '" + *lane + "' beside the car");
+    const auto clear = services_->isLaneClear(*lane_id, *ahead, *behind);
+    if (!clear) return fail(*this, "lane '" + *lane_id + "' is not on the road map");
+    return *clear ? NodeStatus::SUCCESS : NodeStatus::FAILURE;
+  }
+
+ private:
+  ServicesPtr services_;
+};
+
+}  // namespace
+
+void registerPerceptionConditions(bt::BehaviorTreeFactory& factory, const ServicesPtr& services) {
+  factory.registerNodeType<IsObstacleAhead>(
+      "IsObstacleAhead",
+      "Succeeds when the sensors see an obstacle within distance ahead in the car's path.",
+      services);
+  factory.registerNodeType<IsLaneClear>(
+      "IsLaneClear",
+      "Succeeds when the sensors see nothing in lane from distance_behind to distance_ahead.",
+      services);
+}
+
+}  // namespace p2p::nav::leaves

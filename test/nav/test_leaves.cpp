@@ -1,0 +1,341 @@
+// The navigation leaves against a scripted Services: port parsing, statuses, and that a
+// halted asynchronous leaf cancels its motion.
+#include <memory>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "fake_services.hpp"
+#include "prompts_to_pavement/bt/factory.hpp"
+#include "prompts_to_pavement/bt/node.hpp"
+#include "prompts_to_pavement/nav/port_types.hpp"
+#include "prompts_to_pavement/nav/register_nodes.hpp"
+
+namespace p2p::nav {
+namespace {
+
+using bt::NodeStatus;
+using testing::FakeServices;
+
+class LeafTest : public ::testing::Test {
+ protected:
+  LeafTest() : services_(std::make_shared<FakeServices>()) { registerNodes(factory_, services_); }
+
+  /// Builds a one-tree document around `body`.
+  bt::Tree build(const std::string& body) {
+    auto blackboard = bt::Blackboard::create();
+    blackboard_ = blackboard;
+    auto tree = factory_.createTreeFromText(
+        "<root BTCPP_format=\"4\"><BehaviorTree ID=\"Main\">" + body + "</BehaviorTree></root>",
+        blackboard);
+    EXPECT_TRUE(tree.ok()) << tree.errorText();
+    return std::move(tree).value();
+  }
+
+  std::string lastFailure() const {
+    return blackboard_->get<std::string>(kLastFailureKey).valueOr("");
+  }
+
+  static Path straightPath(double length_m) {
+    Path path;
+    for (double x = 0.0; x <= length_m; x += 1.0) path.poses.push_back({x, 0.0, 0.0});
+    return path;
+  }
+
+  bt::BehaviorTreeFactory factory_;
+  std::shared_ptr<FakeServices> services_;
+  bt::Blackboard::Ptr blackboard_;
+};
+
+TEST_F(LeafTest, ComputePathToPoseWritesThePathAndPassesThePlannerId) {
+  services_->plan_result.path = straightPath(5.0);
+  auto tree = build(R"(<ComputePathToPose goal="12;-1.75;0" path="{p}" planner_id="GridBased"/>)");
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::SUCCESS);
+  ASSERT_EQ(services_->planned_goals.size(), 1u);
+  EXPECT_DOUBLE_EQ(services_->planned_goals[0].x, 12.0);
+  EXPECT_DOUBLE_EQ(services_->planned_goals[0].y, -1.75);
+  EXPECT_EQ(services_->planner_ids[0], "GridBased");
+  auto path = blackboard_->get<Path>("p");
+  ASSERT_TRUE(path.ok()) << path.error();
+  EXPECT_EQ(path->poses.size(), 6u);
+}
+
+TEST_F(LeafTest, ComputePathToPoseFailsWithTheTypedError) {
+  services_->plan_result.error = PlanError::goal_off_drivable_area;
+  services_->plan_result.message = "goal (12, 1.75) lies in the oncoming lane under keep_lane";
+  auto tree = build(R"(<ComputePathToPose goal="12;1.75;0" path="{p}" error_code_id="{code}"/>)");
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::FAILURE);
+  EXPECT_EQ(blackboard_->get<int>("code").valueOr(-1), 3);
+  EXPECT_EQ(lastFailure(),
+            "Main/ComputePathToPose: goal_off_drivable_area: goal (12, 1.75) lies in the "
+            "oncoming lane under keep_lane");
+}
+
+TEST_F(LeafTest, ComputePathToPoseRejectsAMalformedGoal) {
+  auto tree = build(R"(<ComputePathToPose goal="{g}" path="{p}"/>)");
+  blackboard_->set<std::string>("g", "12;oops");
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::FAILURE);
+  EXPECT_TRUE(services_->planned_goals.empty());
+  EXPECT_NE(lastFailure().find("goal"), std::string::npos) << lastFailure();
+}
+
+TEST_F(LeafTest, FollowPathRunsUntilTheMotionSucceeds) {
+  auto tree = build(R"(<FollowPath path="{path}"/>)");
+  blackboard_->set<Path>("path", straightPath(10.0));
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
+  ASSERT_EQ(services_->followed_paths.size(), 1u);
+  EXPECT_EQ(services_->controller_ids[0], "FollowPath");
+  services_->finishMotion(MotionStatus::succeeded);
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::SUCCESS);
+}
+
+TEST_F(LeafTest, FollowPathSendsANewPathAsANewGoal) {
+  auto tree = build(R"(<FollowPath path="{path}"/>)");
+  blackboard_->set<Path>("path", straightPath(10.0));
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
+  blackboard_->set<Path>("path", straightPath(20.0));
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
+  ASSERT_EQ(services_->followed_paths.size(), 2u);
+  EXPECT_EQ(services_->followed_paths[1].poses.size(), 21u);
+  EXPECT_EQ(services_->motionState(1).status, MotionStatus::preempted);
+}
+
+TEST_F(LeafTest, FollowPathFailsWhenBlocked) {
+  auto tree = build(R"(<FollowPath path="{path}"/>)");
+  blackboard_->set<Path>("path", straightPath(10.0));
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
+  services_->finishMotion(MotionStatus::blocked, "obstacle 1.2 m ahead");
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::FAILURE);
+  EXPECT_EQ(lastFailure(), "Main/FollowPath: blocked (obstacle 1.2 m ahead)");
+}
+
+TEST_F(LeafTest, FollowPathFailsOnAnEmptyPathWithoutMoving) {
+  auto tree = build(R"(<FollowPath path="{path}"/>)");
+  blackboard_->set<Path>("path", Path{});
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::FAILURE);
+  EXPECT_TRUE(services_->followed_paths.empty());
+  EXPECT_EQ(lastFailure(), "Main/FollowPath: the path is empty");
+}
+
+TEST_F(LeafTest, HaltingARunningFollowPathCancelsItsMotion) {
+  auto tree = build(R"(<FollowPath path="{path}"/>)");
+  blackboard_->set<Path>("path", straightPath(10.0));
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
+  tree.haltTree();
+  ASSERT_EQ(services_->cancelled.size(), 1u);
+  EXPECT_EQ(services_->cancelled[0], services_->current_motion);
+  EXPECT_EQ(services_->currentStatus(), MotionStatus::cancelled);
+}
+
+TEST_F(LeafTest, BackUpDrivesBackwardsWithItsPorts) {
+  auto tree = build(R"(<BackUp backup_dist="1.5" backup_speed="0.4" time_allowance="6"/>)");
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
+  ASSERT_EQ(services_->drive_requests.size(), 1u);
+  EXPECT_DOUBLE_EQ(services_->drive_requests[0].distance_m, 1.5);
+  EXPECT_DOUBLE_EQ(services_->drive_requests[0].speed_m_s, -0.4);
+  EXPECT_DOUBLE_EQ(services_->drive_requests[0].time_allowance_s, 6.0);
+  services_->finishMotion(MotionStatus::succeeded);
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::SUCCESS);
+}
+
+TEST_F(LeafTest, DriveOnHeadingUsesDefaultsAndFailsWhenBlocked) {
+  auto tree = build(R"(<DriveOnHeading dist_to_travel="30"/>)");
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
+  ASSERT_EQ(services_->drive_requests.size(), 1u);
+  EXPECT_DOUBLE_EQ(services_->drive_requests[0].distance_m, 30.0);
+  EXPECT_DOUBLE_EQ(services_->drive_requests[0].speed_m_s, 1.0);
+  EXPECT_DOUBLE_EQ(services_->drive_requests[0].time_allowance_s, 20.0);
+  services_->finishMotion(MotionStatus::blocked, "obstacle ahead");
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::FAILURE);
+}
+
+TEST_F(LeafTest, DriveOnHeadingRejectsASpeedOutOfRangeFromTheBlackboard) {
+  auto tree = build(R"(<DriveOnHeading dist_to_travel="5" speed="{v}"/>)");
+  blackboard_->set<double>("v", 40.0);
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::FAILURE);
+  EXPECT_TRUE(services_->drive_requests.empty());
+}
+
+TEST_F(LeafTest, WaitHaltedCancelsAndADifferentMotionIsNotCancelled) {
+  auto tree = build(R"(<Wait wait_duration="3.5"/>)");
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
+  ASSERT_EQ(services_->wait_durations.size(), 1u);
+  EXPECT_DOUBLE_EQ(services_->wait_durations[0], 3.5);
+  const MotionId wait_id = services_->current_motion;
+  tree.haltTree();
+  EXPECT_EQ(services_->cancelled, std::vector<MotionId>{wait_id});
+  EXPECT_EQ(services_->motionState(wait_id).status, MotionStatus::cancelled);
+}
+
+TEST_F(LeafTest, StopSucceedsOnceTheCarStandsStill) {
+  services_->current_velocity.speed_m_s = 3.0;
+  auto tree = build(R"(<Stop/>)");
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
+  EXPECT_EQ(services_->stop_count, 1);
+  services_->current_velocity.speed_m_s = 0.0;
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::SUCCESS);
+  EXPECT_EQ(services_->stop_count, 1);
+}
+
+TEST_F(LeafTest, ClearEntireCostmapAcceptsNav2ServiceName) {
+  auto tree =
+      build(R"(<ClearEntireCostmap service_name="local_costmap/clear_entirely_local_costmap"/>)");
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::SUCCESS);
+  EXPECT_EQ(services_->clear_count, 1);
+}
+
+TEST_F(LeafTest, GoalReachedComparesTheDistanceWithTheTolerance) {
+  services_->current_pose = {119.5, -1.75, 0.0};
+  auto near = build(R"(<GoalReached goal="120;-1.75;0" goal_tolerance="1.0"/>)");
+  EXPECT_EQ(near.tickOnce(), NodeStatus::SUCCESS);
+  auto tight = build(R"(<GoalReached goal="120;-1.75;0" goal_tolerance="0.2"/>)");
+  EXPECT_EQ(tight.tickOnce(), NodeStatus::FAILURE);
+}
+
+TEST_F(LeafTest, GoalUpdatedSucceedsOnlyAfterTheGoalChanged) {
+  auto tree = build(R"(<GoalUpdated goal="{goal}"/>)");
+  blackboard_->set<Pose2D>("goal", Pose2D{120.0, -1.75, 0.0});
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::FAILURE);
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::FAILURE);
+  blackboard_->set<Pose2D>("goal", Pose2D{150.0, -1.75, 0.0});
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::SUCCESS);
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::FAILURE);
+}
+
+TEST_F(LeafTest, IsStuckAfterTheCarStoodStillForTheDuration) {
+  auto tree = build(R"(<IsStuck min_speed="0.1" duration="2.0"/>)");
+  services_->current_velocity.speed_m_s = 0.0;
+  for (double t = 0.0; t < 1.95; t += 0.1) {
+    services_->time_s = t;
+    EXPECT_EQ(tree.tickOnce(), NodeStatus::FAILURE) << "t = " << t;
+  }
+  services_->time_s = 2.0;
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::SUCCESS);
+  services_->current_velocity.speed_m_s = 1.0;
+  services_->time_s = 2.1;
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::FAILURE);
+}
+
+TEST_F(LeafTest, IsPathValidAsksTheCostmap) {
+  auto tree = build(R"(<IsPathValid path="{path}"/>)");
+  blackboard_->set<Path>("path", straightPath(3.0));
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::SUCCESS);
+  services_->path_valid = false;
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::FAILURE);
+  EXPECT_EQ(services_->validated_paths.size(), 2u);
+}
+
+TEST_F(LeafTest, IsObstacleAheadPassesTheDistance) {
+  services_->obstacle_distance_m = 12.0;
+  auto near = build(R"(<IsObstacleAhead distance="10"/>)");
+  EXPECT_EQ(near.tickOnce(), NodeStatus::FAILURE);
+  auto far = build(R"(<IsObstacleAhead distance="15"/>)");
+  EXPECT_EQ(far.tickOnce(), NodeStatus::SUCCESS);
+  EXPECT_EQ(services_->obstacle_queries, (std::vector<double>{10.0, 15.0}));
+}
+
+TEST_F(LeafTest, IsLaneClearResolvesTheLaneAndPassesTheStretch) {
+  services_->lane_names = {{"left", "oncoming"}, {"oncoming", "oncoming"}};
+  services_->lane_clear = {{"oncoming", true}};
+  auto tree = build(R"(<IsLaneClear lane="left" distance_ahead="45" distance_behind="5"/>)");
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::SUCCESS);
+  ASSERT_EQ(services_->lane_clear_queries.size(), 1u);
+  EXPECT_EQ(services_->lane_clear_queries[0].lane, "oncoming");
+  EXPECT_DOUBLE_EQ(services_->lane_clear_queries[0].a, 45.0);
+  EXPECT_DOUBLE_EQ(services_->lane_clear_queries[0].b, 5.0);
+  services_->lane_clear["oncoming"] = false;
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::FAILURE);
+}
+
+TEST_F(LeafTest, IsLaneClearFailsWithAReasonForAnUnknownLane) {
+  auto tree = build(R"(<IsLaneClear lane="bus_lane"/>)");
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::FAILURE);
+  EXPECT_EQ(lastFailure(), "Main/IsLaneClear: there is no lane 'bus_lane' beside the car");
+}
+
+TEST_F(LeafTest, SetLanePolicyParsesTheEnum) {
+  auto tree = build(R"(<SetLanePolicy policy="allow_oncoming"/>)");
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::SUCCESS);
+  EXPECT_EQ(services_->lane_policy, LanePolicy::allow_oncoming);
+}
+
+TEST_F(LeafTest, SetLanePolicyRejectsAnUnknownPolicyAtLoadTime) {
+  auto tree = factory_.createTreeFromText(
+      R"(<root BTCPP_format="4"><BehaviorTree ID="Main"><SetLanePolicy policy="drive_anywhere"/></BehaviorTree></root>)");
+  ASSERT_FALSE(tree.ok());
+  EXPECT_NE(tree.errorText().find("keep_lane"), std::string::npos) << tree.errorText();
+}
+
+TEST_F(LeafTest, ChangeLanePlansToThePoseInTheTargetLaneAndFollowsIt) {
+  services_->lane_names = {{"oncoming", "oncoming"}};
+  services_->lane_y = {{"oncoming", 1.75}};
+  services_->current_pose = {40.0, -1.75, 0.0};
+  services_->plan_result.path = straightPath(20.0);
+  auto tree = build(R"(<ChangeLane lane="oncoming" distance="20"/>)");
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
+  ASSERT_EQ(services_->planned_goals.size(), 1u);
+  EXPECT_DOUBLE_EQ(services_->planned_goals[0].x, 60.0);
+  EXPECT_DOUBLE_EQ(services_->planned_goals[0].y, 1.75);
+  EXPECT_EQ(services_->followed_paths.size(), 1u);
+  services_->finishMotion(MotionStatus::succeeded);
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::SUCCESS);
+}
+
+TEST_F(LeafTest, ChangeLaneFailsWhenThePolicyForbidsTheLane) {
+  services_->lane_names = {{"oncoming", "oncoming"}};
+  services_->plan_result.error = PlanError::goal_off_drivable_area;
+  services_->plan_result.message = "goal off the drivable area";
+  auto tree = build(R"(<ChangeLane lane="oncoming"/>)");
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::FAILURE);
+  EXPECT_TRUE(services_->followed_paths.empty());
+  EXPECT_NE(lastFailure().find("under keep_lane"), std::string::npos) << lastFailure();
+}
+
+TEST_F(LeafTest, PullOverAllowsTheShoulderAndStopsThere) {
+  services_->lane_y = {{"shoulder", -2.95}};
+  services_->plan_result.path = straightPath(20.0);
+  auto tree = build(R"(<PullOver distance="20"/>)");
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
+  EXPECT_EQ(services_->lane_policy, LanePolicy::allow_shoulder);
+  ASSERT_EQ(services_->planned_goals.size(), 1u);
+  EXPECT_DOUBLE_EQ(services_->planned_goals[0].y, -2.95);
+  tree.haltTree();
+  EXPECT_EQ(services_->currentStatus(), MotionStatus::cancelled);
+}
+
+TEST_F(LeafTest, SetSpeedLimitSetsAndZeroRemovesTheCap) {
+  auto cap = build(R"(<SetSpeedLimit speed="4.5"/>)");
+  EXPECT_EQ(cap.tickOnce(), NodeStatus::SUCCESS);
+  EXPECT_EQ(services_->speed_limit, std::optional<double>(4.5));
+  auto uncap = build(R"(<SetSpeedLimit speed="0"/>)");
+  EXPECT_EQ(uncap.tickOnce(), NodeStatus::SUCCESS);
+  EXPECT_FALSE(services_->speed_limit.has_value());
+}
+
+TEST_F(LeafTest, RequestOperatorRaisesTheFlagAndHolds) {
+  auto tree = build(R"(<RequestOperator message="fire truck blocks the lane"/>)");
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
+  ASSERT_TRUE(services_->operator_request.has_value());
+  EXPECT_EQ(services_->operator_request->message, "fire truck blocks the lane");
+  EXPECT_EQ(services_->stop_count, 1);
+}
+
+TEST_F(LeafTest, EveryLeafIsRegisteredWithADescription) {
+  for (const char* id : {"ComputePathToPose", "FollowPath", "Wait", "BackUp", "DriveOnHeading",
+                         "ClearEntireCostmap", "Stop", "GoalReached", "GoalUpdated", "IsStuck",
+                         "IsPathValid", "IsObstacleAhead", "IsLaneClear", "SetLanePolicy",
+                         "ChangeLane", "SetSpeedLimit", "PullOver", "RequestOperator"}) {
+    const bt::NodeManifest* manifest = factory_.manifest(id);
+    ASSERT_NE(manifest, nullptr) << id;
+    EXPECT_FALSE(manifest->description.empty()) << id;
+    for (const bt::PortInfo& port : manifest->ports) {
+      EXPECT_FALSE(port.description().empty()) << id << "." << port.name();
+    }
+  }
+}
+
+}  // namespace
+}  // namespace p2p::nav
