@@ -1,0 +1,93 @@
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "prompts_to_pavement/geometry/oriented_box.hpp"
+#include "prompts_to_pavement/geometry/pose2d.hpp"
+#include "prompts_to_pavement/planning/footprint.hpp"
+#include "prompts_to_pavement/planning/grid_geometry.hpp"
+#include "prompts_to_pavement/planning/lane_policy.hpp"
+
+namespace p2p::planning {
+
+/// What the road map says a cell is; the lane policy decides which classes are drivable.
+enum class CellClass : std::uint8_t { off_road, shoulder, own_lane, oncoming_lane };
+
+struct CostmapSettings {
+  int footprint_circles = 4;       ///< circles of the footprint cover (see CircleCover)
+  double inflation_decay_m = 1.0;  ///< scale of the exponential cost fall-off past the cover
+};
+
+/// Nav2-style cost values for display and for the path-validity checks of the tree.
+inline constexpr std::uint8_t kLethalCost = 254;
+inline constexpr std::uint8_t kInscribedCost = 253;
+
+/// Layered costmap: a static layer from the road map (cell classes filtered by the lane
+/// policy), an obstacle layer marked by LiDAR hits and cleared by the beams that pass through,
+/// and a clearance field (metres to the nearest lethal cell) that inflates both by the car's
+/// footprint through its circle cover. Every mutation refreshes the clearance field, so the
+/// const queries are always consistent.
+class Costmap {
+ public:
+  Costmap(GridGeometry geometry, std::vector<CellClass> cell_classes, Footprint footprint,
+          CostmapSettings settings = {});
+
+  const GridGeometry& geometry() const { return geometry_; }
+  const Footprint& footprint() const { return footprint_; }
+  const CircleCover& footprintCover() const { return cover_; }
+  LanePolicy lanePolicy() const { return policy_; }
+
+  void setLanePolicy(LanePolicy policy);
+
+  /// Clears every cell a beam crosses from `sensor_origin` to each point and marks the point's
+  /// cell, unless the point lies at `max_range_m` (a beam that hit nothing).
+  void updateObstacles(const Eigen::Vector2d& sensor_origin,
+                       const std::vector<Eigen::Vector2d>& points, double max_range_m);
+  /// Marks world points as obstacles without clearing (e.g. known static obstacles).
+  void markObstacles(const std::vector<Eigen::Vector2d>& points);
+  /// Marks every cell that any of the boxes overlaps (known obstacles, ground truth in tests).
+  void markBoxes(const std::vector<geometry::OrientedBox>& boxes);
+  /// Empties the obstacle layer; the static layer stays (ClearEntireCostmap).
+  void clearObstacles();
+
+  CellClass cellClass(double x, double y) const;
+  /// Drivable under the current lane policy, ignoring obstacles. Outside the grid: false.
+  bool isDrivable(double x, double y) const;
+  bool isObstacle(double x, double y) const;
+  bool isLethal(double x, double y) const;
+  /// Metres from the point to the nearest lethal cell; 0 inside a lethal cell or off the grid.
+  float clearance(double x, double y) const;
+  /// 0…254 cost (254 lethal, 253 inside the footprint's inflation, exponential decay beyond).
+  std::uint8_t cost(double x, double y) const;
+
+  /// Smallest clearance of the footprint cover minus its radius: negative means the footprint
+  /// (lengthened at the front by `extra_front_m`) may touch a lethal cell.
+  double footprintMargin(const geometry::Pose2D& pose, double extra_front_m = 0.0) const;
+  bool isFootprintFree(const geometry::Pose2D& pose, double extra_front_m = 0.0) const {
+    return footprintMargin(pose, extra_front_m) > 0.0;
+  }
+
+  /// Row-major clearance values in metres for vectorised lookups (MPPI critics). Each value is
+  /// a lower bound for any point of its cell: the centre-to-centre distance to the nearest
+  /// lethal cell minus the worst-case discretisation error (sqrt(2) cells).
+  const std::vector<float>& clearanceField() const { return clearance_; }
+
+ private:
+  void refreshClearance();
+  int cellIndex(double x, double y) const;  // -1 off the grid
+  bool isClassDrivable(CellClass cell_class) const;
+
+  GridGeometry geometry_;
+  std::vector<CellClass> classes_;
+  std::vector<std::uint8_t> obstacles_;
+  std::vector<float> clearance_;
+  Footprint footprint_;
+  CostmapSettings settings_;
+  CircleCover cover_;
+  LanePolicy policy_ = LanePolicy::keep_lane;
+};
+
+}  // namespace p2p::planning

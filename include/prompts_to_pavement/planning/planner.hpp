@@ -1,0 +1,95 @@
+#pragma once
+
+#include <string>
+#include <variant>
+
+#include "prompts_to_pavement/geometry/pose2d.hpp"
+#include "prompts_to_pavement/planning/costmap.hpp"
+#include "prompts_to_pavement/planning/path.hpp"
+#include "prompts_to_pavement/world/road.hpp"
+
+namespace p2p::planning {
+
+enum class PlanFailureKind {
+  start_in_collision,
+  goal_in_collision,
+  goal_off_drivable_area,
+  no_path_within_budget,
+};
+
+const char* toString(PlanFailureKind kind);
+
+struct PlanFailure {
+  PlanFailureKind kind = PlanFailureKind::no_path_within_budget;
+  std::string message;  ///< what failed, at which pose, under which lane policy
+};
+
+/// Which stage of the planner produced a path.
+enum class PlanStage { lane_lattice, ompl };
+
+struct PlannedPath {
+  Path path;
+  PlanStage stage = PlanStage::lane_lattice;
+};
+
+/// A path or a typed failure.
+class PlanResult {
+ public:
+  PlanResult(PlannedPath planned) : data_(std::move(planned)) {}
+  PlanResult(PlanFailure failure) : data_(std::move(failure)) {}
+
+  bool ok() const { return std::holds_alternative<PlannedPath>(data_); }
+  const Path& path() const { return std::get<PlannedPath>(data_).path; }
+  PlanStage stage() const { return std::get<PlannedPath>(data_).stage; }
+  const PlanFailure& failure() const { return std::get<PlanFailure>(data_); }
+
+ private:
+  std::variant<PlannedPath, PlanFailure> data_;
+};
+
+struct PlannerSettings {
+  double time_budget_ms = 200.0;
+  double path_spacing_m = 0.25;
+  /// Smallest turning radius a path may use; above the car's 4.2 m minimum for comfort.
+  double turning_radius_m = 6.0;
+
+  // Lane lattice: stations along the road, lateral levels at and beside lane centres, smooth
+  // (quintic) lateral transitions between them.
+  bool use_lane_lattice = true;
+  double lattice_station_step_m = 2.0;
+  double lattice_level_shift_m = 0.6;  ///< extra levels this far either side of lane centres
+  double lane_change_length_m = 20.0;  ///< for a 3.5 m lateral shift; scales with the shift
+  double min_transition_length_m = 8.0;
+  double max_lattice_heading_error_rad = 0.6;  ///< start/goal heading against the road
+  double lane_change_cost = 10.0;              ///< per 3.5 m of lateral shift
+  double off_own_lane_cost = 1.0;              ///< extra per metre outside our own lanes
+
+  // OMPL fallback: RRTConnect in the Reeds-Shepp space.
+  bool use_ompl = true;
+  double ompl_range_m = 8.0;
+  double ompl_check_resolution_m = 0.1;
+  unsigned int seed = 1;
+};
+
+/// Plans collision-free SE2 paths for the car over a Costmap (its footprint check and lane
+/// policy). A deterministic lane lattice along the road answers the road-shaped queries in
+/// about a millisecond; what it cannot solve (a start across the road, a goal behind the
+/// car, no road given) goes to OMPL's RRTConnect on Reeds-Shepp curves, simplified and
+/// smoothed, within what remains of the time budget. Every returned pose passes the
+/// costmap's footprint check.
+class Planner {
+ public:
+  /// `road` (may be null) enables the lane lattice; it must outlive the planner.
+  explicit Planner(PlannerSettings settings = {}, const world::Road* road = nullptr);
+
+  const PlannerSettings& settings() const { return settings_; }
+
+  PlanResult plan(const geometry::Pose2D& start, const geometry::Pose2D& goal,
+                  const Costmap& costmap) const;
+
+ private:
+  PlannerSettings settings_;
+  const world::Road* road_;
+};
+
+}  // namespace p2p::planning

@@ -1,0 +1,179 @@
+#include "prompts_to_pavement/planning/costmap.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include "distance_transform.hpp"
+
+namespace p2p::planning {
+namespace {
+
+// Clearance reported where no lethal cell exists at all.
+constexpr float kUnboundedClearance_m = 1.0e3f;
+
+}  // namespace
+
+Costmap::Costmap(GridGeometry geometry, std::vector<CellClass> cell_classes, Footprint footprint,
+                 CostmapSettings settings)
+    : geometry_(geometry),
+      classes_(std::move(cell_classes)),
+      obstacles_(classes_.size(), 0),
+      footprint_(footprint),
+      settings_(settings),
+      cover_(coverWithCircles(footprint, settings.footprint_circles)) {
+  if (geometry_.width <= 0 || geometry_.height <= 0 || geometry_.resolution <= 0.0) {
+    throw std::invalid_argument("Costmap: grid must have positive width, height and resolution");
+  }
+  if (static_cast<int>(classes_.size()) != geometry_.cellCount()) {
+    throw std::invalid_argument(
+        "Costmap: " + std::to_string(classes_.size()) +
+        " cell classes given, expected width*height = " + std::to_string(geometry_.cellCount()));
+  }
+  refreshClearance();
+}
+
+void Costmap::setLanePolicy(LanePolicy policy) {
+  if (policy == policy_) return;
+  policy_ = policy;
+  refreshClearance();
+}
+
+void Costmap::updateObstacles(const Eigen::Vector2d& sensor_origin,
+                              const std::vector<Eigen::Vector2d>& points, double max_range_m) {
+  const double res = geometry_.resolution;
+  for (const Eigen::Vector2d& point : points) {
+    const Eigen::Vector2d ray = point - sensor_origin;
+    const double range = ray.norm();
+    const bool is_hit = range < max_range_m - 0.5 * res;
+    // Walk the ray in half-cell steps, stopping one cell short of the hit so that grazing
+    // beams do not erase the surface they hit.
+    const double clear_until = is_hit ? range - res : range;
+    const int steps = static_cast<int>(clear_until / (0.5 * res));
+    for (int i = 0; i <= steps; ++i) {
+      const double t = steps > 0 ? clear_until * i / (steps * range) : 0.0;
+      const int index = cellIndex(sensor_origin.x() + t * ray.x(), sensor_origin.y() + t * ray.y());
+      if (index >= 0) obstacles_[index] = 0;
+    }
+    if (is_hit) {
+      const int index = cellIndex(point.x(), point.y());
+      if (index >= 0) obstacles_[index] = 1;
+    }
+  }
+  refreshClearance();
+}
+
+void Costmap::markObstacles(const std::vector<Eigen::Vector2d>& points) {
+  for (const Eigen::Vector2d& point : points) {
+    const int index = cellIndex(point.x(), point.y());
+    if (index >= 0) obstacles_[index] = 1;
+  }
+  refreshClearance();
+}
+
+void Costmap::markBoxes(const std::vector<geometry::OrientedBox>& boxes) {
+  const double res = geometry_.resolution;
+  for (const geometry::OrientedBox& box : boxes) {
+    const double reach = box.boundingRadius();
+    const int x_min = std::max(0, geometry_.cellX(box.center.x() - reach));
+    const int x_max = std::min(geometry_.width - 1, geometry_.cellX(box.center.x() + reach));
+    const int y_min = std::max(0, geometry_.cellY(box.center.y() - reach));
+    const int y_max = std::min(geometry_.height - 1, geometry_.cellY(box.center.y() + reach));
+    for (int iy = y_min; iy <= y_max; ++iy) {
+      for (int ix = x_min; ix <= x_max; ++ix) {
+        const geometry::OrientedBox cell{
+            {geometry_.centerX(ix), geometry_.centerY(iy)}, 0.0, res, res};
+        if (geometry::overlaps(box, cell)) obstacles_[geometry_.index(ix, iy)] = 1;
+      }
+    }
+  }
+  refreshClearance();
+}
+
+void Costmap::clearObstacles() {
+  std::fill(obstacles_.begin(), obstacles_.end(), 0);
+  refreshClearance();
+}
+
+CellClass Costmap::cellClass(double x, double y) const {
+  const int index = cellIndex(x, y);
+  return index < 0 ? CellClass::off_road : classes_[index];
+}
+
+bool Costmap::isDrivable(double x, double y) const {
+  return isClassDrivable(cellClass(x, y));
+}
+
+bool Costmap::isObstacle(double x, double y) const {
+  const int index = cellIndex(x, y);
+  return index >= 0 && obstacles_[index] != 0;
+}
+
+bool Costmap::isLethal(double x, double y) const {
+  return !isDrivable(x, y) || isObstacle(x, y);
+}
+
+float Costmap::clearance(double x, double y) const {
+  const int index = cellIndex(x, y);
+  return index < 0 ? 0.0f : clearance_[index];
+}
+
+std::uint8_t Costmap::cost(double x, double y) const {
+  if (isLethal(x, y)) return kLethalCost;
+  const double beyond_cover = clearance(x, y) - cover_.radius_m;
+  if (beyond_cover <= 0.0) return kInscribedCost;
+  return static_cast<std::uint8_t>(
+      std::lround((kInscribedCost - 1) * std::exp(-beyond_cover / settings_.inflation_decay_m)));
+}
+
+double Costmap::footprintMargin(const geometry::Pose2D& pose, double extra_front_m) const {
+  const int circles = static_cast<int>(cover_.offsets_m.size());
+  const double segment = (footprint_.length_m + extra_front_m) / circles;
+  const double radius = std::hypot(0.5 * segment, 0.5 * footprint_.width_m);
+  const double c = std::cos(pose.yaw);
+  const double s = std::sin(pose.yaw);
+  double margin = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < circles; ++i) {
+    const double offset = -footprint_.rear_overhang_m + (i + 0.5) * segment;
+    margin = std::min(margin, clearance(pose.x + offset * c, pose.y + offset * s) - radius);
+  }
+  return margin;
+}
+
+void Costmap::refreshClearance() {
+  std::vector<bool> lethal(classes_.size());
+  for (size_t i = 0; i < classes_.size(); ++i) {
+    lethal[i] = obstacles_[i] != 0 || !isClassDrivable(classes_[i]);
+  }
+  clearance_ = distanceTransform(lethal, geometry_.width, geometry_.height, kUnboundedClearance_m);
+  const float cell = static_cast<float>(geometry_.resolution);
+  const float discretisation = static_cast<float>(std::sqrt(2.0)) * cell;
+  for (float& value : clearance_) {
+    value = value >= kUnboundedClearance_m ? kUnboundedClearance_m
+                                           : std::max(0.0f, value * cell - discretisation);
+  }
+}
+
+int Costmap::cellIndex(double x, double y) const {
+  const int ix = geometry_.cellX(x);
+  const int iy = geometry_.cellY(y);
+  return geometry_.contains(ix, iy) ? geometry_.index(ix, iy) : -1;
+}
+
+bool Costmap::isClassDrivable(CellClass cell_class) const {
+  switch (cell_class) {
+    case CellClass::own_lane:
+      return true;
+    case CellClass::oncoming_lane:
+      return policy_ == LanePolicy::allow_oncoming;
+    case CellClass::shoulder:
+      return policy_ == LanePolicy::allow_shoulder;
+    case CellClass::off_road:
+      return false;
+  }
+  return false;
+}
+
+}  // namespace p2p::planning

@@ -1,0 +1,81 @@
+#include "ompl_search.hpp"
+
+#include <cmath>
+#include <mutex>
+
+#include <ompl/base/spaces/ReedsSheppStateSpace.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/SimpleSetup.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
+namespace p2p::planning {
+namespace {
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+// OMPL seeds every RNG it creates from one process-wide seed, which can be set only before
+// the first RNG exists; the first planner call fixes it.
+void initialiseOmpl(unsigned int seed) {
+  static std::once_flag once;
+  std::call_once(once, [seed] {
+    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+    ompl::RNG::setSeed(seed);
+  });
+}
+
+geometry::Pose2D toPose(const ob::State* state) {
+  const auto* se2 = state->as<ob::SE2StateSpace::StateType>();
+  return {se2->getX(), se2->getY(), se2->getYaw()};
+}
+
+}  // namespace
+
+std::optional<Path> planWithOmpl(const geometry::Pose2D& start, const geometry::Pose2D& goal,
+                                 const Costmap& costmap, const PlannerSettings& settings,
+                                 double budget_s) {
+  if (budget_s <= 0.0) return std::nullopt;
+  initialiseOmpl(settings.seed);
+  auto space = std::make_shared<ob::ReedsSheppStateSpace>(settings.turning_radius_m);
+  const GridGeometry& grid = costmap.geometry();
+  ob::RealVectorBounds bounds(2);
+  bounds.setLow(0, grid.origin_x);
+  bounds.setHigh(0, grid.origin_x + grid.width * grid.resolution);
+  bounds.setLow(1, grid.origin_y);
+  bounds.setHigh(1, grid.origin_y + grid.height * grid.resolution);
+  space->setBounds(bounds);
+
+  og::SimpleSetup setup(space);
+  setup.setStateValidityChecker(
+      [&costmap](const ob::State* state) { return costmap.isFootprintFree(toPose(state)); });
+  setup.getSpaceInformation()->setStateValidityCheckingResolution(settings.ompl_check_resolution_m /
+                                                                  space->getMaximumExtent());
+  auto planner = std::make_shared<og::RRTConnect>(setup.getSpaceInformation());
+  planner->setRange(settings.ompl_range_m);
+  setup.setPlanner(planner);
+
+  ob::ScopedState<ob::SE2StateSpace> from(space), to(space);
+  from->setXY(start.x, start.y);
+  from->setYaw(start.yaw);
+  to->setXY(goal.x, goal.y);
+  to->setYaw(goal.yaw);
+  setup.setStartAndGoalStates(from, to);
+
+  const auto begin = std::chrono::steady_clock::now();
+  const ob::PlannerStatus status = setup.solve(budget_s);
+  if (status != ob::PlannerStatus::EXACT_SOLUTION) return std::nullopt;
+  const double used_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+  if (budget_s - used_s > 0.0) setup.simplifySolution(budget_s - used_s);
+
+  og::PathGeometric& solution = setup.getSolutionPath();
+  const double length = solution.length();
+  solution.interpolate(std::max(2, static_cast<int>(std::ceil(length / settings.path_spacing_m))));
+  Path path;
+  for (const ob::State* state : solution.getStates()) path.poses.push_back(toPose(state));
+  return path;
+}
+
+}  // namespace p2p::planning

@@ -1,0 +1,111 @@
+#include "prompts_to_pavement/planning/planner.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "lane_lattice.hpp"
+#include "ompl_search.hpp"
+
+namespace p2p::planning {
+namespace {
+
+std::string describe(const geometry::Pose2D& pose) {
+  char text[96];
+  std::snprintf(text, sizeof(text), "(%.2f, %.2f, yaw %.2f)", pose.x, pose.y, pose.yaw);
+  return text;
+}
+
+// True when some point of the footprint rectangle lies on a surface the lane policy forbids.
+bool leavesDrivableArea(const geometry::Pose2D& pose, const Costmap& costmap) {
+  const Footprint& footprint = costmap.footprint();
+  const double step = 0.5 * costmap.geometry().resolution;
+  const int along = static_cast<int>(std::ceil(footprint.length_m / step));
+  const int across = static_cast<int>(std::ceil(footprint.width_m / step));
+  const double c = std::cos(pose.yaw), s = std::sin(pose.yaw);
+  for (int i = 0; i <= along; ++i) {
+    const double forward = -footprint.rear_overhang_m + footprint.length_m * i / along;
+    for (int j = 0; j <= across; ++j) {
+      const double left = -0.5 * footprint.width_m + footprint.width_m * j / across;
+      if (!costmap.isDrivable(pose.x + forward * c - left * s, pose.y + forward * s + left * c)) {
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
+bool isPathFree(const Path& path, const Costmap& costmap) {
+  for (const geometry::Pose2D& pose : path.poses) {
+    if (!costmap.isFootprintFree(pose)) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+const char* toString(PlanFailureKind kind) {
+  switch (kind) {
+    case PlanFailureKind::start_in_collision:
+      return "start_in_collision";
+    case PlanFailureKind::goal_in_collision:
+      return "goal_in_collision";
+    case PlanFailureKind::goal_off_drivable_area:
+      return "goal_off_drivable_area";
+    case PlanFailureKind::no_path_within_budget:
+      return "no_path_within_budget";
+  }
+  return "no_path_within_budget";
+}
+
+Planner::Planner(PlannerSettings settings, const world::Road* road)
+    : settings_(settings), road_(road) {}
+
+PlanResult Planner::plan(const geometry::Pose2D& start, const geometry::Pose2D& goal,
+                         const Costmap& costmap) const {
+  const auto begin = std::chrono::steady_clock::now();
+  const std::string policy(toString(costmap.lanePolicy()));
+  if (!costmap.isFootprintFree(start)) {
+    return PlanFailure{PlanFailureKind::start_in_collision,
+                       "start " + describe(start) +
+                           ": the car's footprint overlaps an obstacle "
+                           "or a surface not drivable under " +
+                           policy + "; back up or clear the costmap before planning"};
+  }
+  if (leavesDrivableArea(goal, costmap)) {
+    return PlanFailure{PlanFailureKind::goal_off_drivable_area,
+                       "goal " + describe(goal) +
+                           ": the car's footprint there leaves the area "
+                           "drivable under " +
+                           policy +
+                           "; choose a goal inside a permitted lane or change the lane policy"};
+  }
+  if (!costmap.isFootprintFree(goal)) {
+    return PlanFailure{PlanFailureKind::goal_in_collision,
+                       "goal " + describe(goal) +
+                           ": the car's footprint there overlaps an "
+                           "obstacle (with " +
+                           std::to_string(costmap.footprintMargin(goal)) +
+                           " m margin); choose a goal clear of obstacles"};
+  }
+
+  if (settings_.use_lane_lattice && road_ != nullptr) {
+    std::optional<Path> path = planOnLaneLattice(start, goal, *road_, costmap, settings_);
+    if (path) return PlannedPath{std::move(*path), PlanStage::lane_lattice};
+  }
+  if (settings_.use_ompl) {
+    const double used_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+    std::optional<Path> path =
+        planWithOmpl(start, goal, costmap, settings_, 1e-3 * settings_.time_budget_ms - used_s);
+    if (path && isPathFree(*path, costmap)) return PlannedPath{std::move(*path), PlanStage::ompl};
+  }
+  return PlanFailure{PlanFailureKind::no_path_within_budget,
+                     "no collision-free path from " + describe(start) + " to " + describe(goal) +
+                         " under " + policy + " within " +
+                         std::to_string(static_cast<int>(settings_.time_budget_ms)) +
+                         " ms (lane lattice and RRTConnect found none)"};
+}
+
+}  // namespace p2p::planning

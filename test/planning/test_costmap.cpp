@@ -1,0 +1,142 @@
+#include <cmath>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "prompts_to_pavement/planning/costmap.hpp"
+#include "two_lane_road.hpp"
+
+namespace p2p::planning {
+namespace {
+
+using geometry::Pose2D;
+
+TEST(LanePolicy, ParsesEveryNameItPrints) {
+  for (LanePolicy policy :
+       {LanePolicy::keep_lane, LanePolicy::allow_oncoming, LanePolicy::allow_shoulder}) {
+    EXPECT_EQ(parseLanePolicy(toString(policy)), policy);
+  }
+  EXPECT_EQ(parseLanePolicy("allow_everything"), std::nullopt);
+}
+
+TEST(FootprintCover, CirclesContainTheWholeRectangle) {
+  const Footprint footprint;
+  const CircleCover cover = coverWithCircles(footprint, 4, 1.0);
+  ASSERT_EQ(cover.offsets_m.size(), 4u);
+  for (double forward = -0.9; forward <= 3.8 + 1.0 + 1e-9; forward += 0.05) {
+    for (double left = -0.95; left <= 0.95 + 1e-9; left += 0.05) {
+      bool covered = false;
+      for (double offset : cover.offsets_m) {
+        covered |= std::hypot(forward - offset, left) <= cover.radius_m + 1e-9;
+      }
+      EXPECT_TRUE(covered) << "(" << forward << ", " << left << ")";
+    }
+  }
+}
+
+TEST(Costmap, OncomingLaneIsLethalUnderKeepLaneAndDrivableUnderAllowOncoming) {
+  const world::Road road = test::makeTwoLaneRoad(100.0);
+  Costmap costmap = test::makeTwoLaneCostmap(road);
+  const Pose2D in_oncoming_lane{50.0, 1.75, 0.0};
+  const Pose2D in_ego_lane{50.0, -1.75, 0.0};
+
+  EXPECT_EQ(costmap.lanePolicy(), LanePolicy::keep_lane);
+  EXPECT_EQ(costmap.cellClass(50.0, 1.75), CellClass::oncoming_lane);
+  EXPECT_TRUE(costmap.isLethal(50.0, 1.75));
+  EXPECT_EQ(costmap.cost(50.0, 1.75), kLethalCost);
+  EXPECT_FALSE(costmap.isFootprintFree(in_oncoming_lane));
+  EXPECT_TRUE(costmap.isFootprintFree(in_ego_lane));
+
+  costmap.setLanePolicy(LanePolicy::allow_oncoming);
+  EXPECT_FALSE(costmap.isLethal(50.0, 1.75));
+  EXPECT_TRUE(costmap.isFootprintFree(in_oncoming_lane));
+  EXPECT_TRUE(costmap.isFootprintFree(in_ego_lane));
+  EXPECT_TRUE(costmap.isLethal(50.0, -4.0)) << "the shoulder stays lethal";
+}
+
+TEST(Costmap, ShoulderIsDrivableOnlyUnderAllowShoulderAndOffRoadNever) {
+  const world::Road road = test::makeTwoLaneRoad(100.0);
+  Costmap costmap = test::makeTwoLaneCostmap(road);
+  EXPECT_EQ(costmap.cellClass(50.0, -4.0), CellClass::shoulder);
+  EXPECT_TRUE(costmap.isLethal(50.0, -4.0));
+  costmap.setLanePolicy(LanePolicy::allow_shoulder);
+  EXPECT_FALSE(costmap.isLethal(50.0, -4.0));
+  EXPECT_TRUE(costmap.isLethal(50.0, 1.75)) << "allow_shoulder does not open the oncoming lane";
+  EXPECT_TRUE(costmap.isLethal(50.0, -5.0)) << "beyond the shoulder is off road";
+  EXPECT_TRUE(costmap.isLethal(-1.0, -1.75)) << "before the road's start is off road";
+}
+
+TEST(Costmap, BeamsMarkTheirHitAndClearWhatTheyPassThrough) {
+  const world::Road road = test::makeTwoLaneRoad(100.0);
+  Costmap costmap = test::makeTwoLaneCostmap(road);
+  const Eigen::Vector2d sensor(20.0, -1.75);
+  costmap.updateObstacles(sensor, {{30.0, -1.75}}, 50.0);
+  EXPECT_TRUE(costmap.isObstacle(30.0, -1.75));
+  EXPECT_FLOAT_EQ(costmap.clearance(30.0, -1.75), 0.0f);
+  EXPECT_FALSE(costmap.isFootprintFree({27.0, -1.75, 0.0}));
+
+  // The obstacle moved 10 m on: the new beam crosses its old cell and clears it.
+  costmap.updateObstacles(sensor, {{40.0, -1.75}}, 50.0);
+  EXPECT_FALSE(costmap.isObstacle(30.0, -1.75));
+  EXPECT_TRUE(costmap.isObstacle(40.0, -1.75));
+  EXPECT_TRUE(costmap.isFootprintFree({27.0, -1.75, 0.0}));
+
+  // A beam at maximum range hit nothing: it clears but marks no cell.
+  costmap.updateObstacles(sensor, {{70.0, -1.75}}, 50.0);
+  EXPECT_FALSE(costmap.isObstacle(40.0, -1.75));
+  EXPECT_FALSE(costmap.isObstacle(70.0, -1.75));
+}
+
+TEST(Costmap, ClearObstaclesKeepsTheStaticLayer) {
+  const world::Road road = test::makeTwoLaneRoad(100.0);
+  Costmap costmap = test::makeTwoLaneCostmap(road);
+  costmap.markBoxes({{{60.0, -1.75}, 0.0, 10.0, 2.5}});
+  EXPECT_TRUE(costmap.isObstacle(56.0, -1.0));
+  EXPECT_FALSE(costmap.isFootprintFree({52.0, -1.75, 0.0}));
+  costmap.clearObstacles();
+  EXPECT_FALSE(costmap.isObstacle(56.0, -1.0));
+  EXPECT_TRUE(costmap.isFootprintFree({52.0, -1.75, 0.0}));
+  EXPECT_TRUE(costmap.isLethal(50.0, 1.75));
+}
+
+TEST(Costmap, InflationCostFallsFromInscribedToFreeWithDistance) {
+  const world::Road road = test::makeTwoLaneRoad(100.0);
+  Costmap costmap = test::makeTwoLaneCostmap(road);
+  costmap.setLanePolicy(LanePolicy::allow_oncoming);
+  costmap.markBoxes({{{60.0, 0.0}, 0.0, 1.0, 1.0}});
+  EXPECT_EQ(costmap.cost(60.0, 0.0), kLethalCost);
+  EXPECT_EQ(costmap.cost(61.2, 0.0), kInscribedCost);
+  const std::uint8_t near = costmap.cost(63.0, 0.0);
+  const std::uint8_t far = costmap.cost(64.0, 0.0);
+  EXPECT_LT(near, kInscribedCost);
+  EXPECT_LT(far, near);
+}
+
+TEST(Costmap, ClearanceNeverExceedsTheTrueDistanceToAnObstacleBox) {
+  const world::Road road = test::makeTwoLaneRoad(100.0);
+  Costmap costmap = test::makeTwoLaneCostmap(road);
+  costmap.setLanePolicy(LanePolicy::allow_oncoming);
+  const geometry::OrientedBox box{{50.0, 0.3}, 0.4, 3.0, 1.5};
+  costmap.markBoxes({box});
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> x(44.0, 56.0), y(-3.0, 3.0);
+  for (int i = 0; i < 2000; ++i) {
+    const geometry::Vec2 point(x(rng), y(rng));
+    if (box.contains(point)) continue;
+    // Distance from the point to the box, by dense sampling of the box outline.
+    double distance = 1e9;
+    const auto corners = box.corners();
+    for (int side = 0; side < 4; ++side) {
+      for (int k = 0; k <= 200; ++k) {
+        const geometry::Vec2 on_box =
+            corners[side] + (corners[(side + 1) % 4] - corners[side]) * (k / 200.0);
+        distance = std::min(distance, (point - on_box).norm());
+      }
+    }
+    EXPECT_LE(costmap.clearance(point.x(), point.y()), distance + 1e-6)
+        << "at (" << point.x() << ", " << point.y() << ")";
+  }
+}
+
+}  // namespace
+}  // namespace p2p::planning

@@ -1,0 +1,205 @@
+#include <cmath>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "prompts_to_pavement/planning/planner.hpp"
+#include "prompts_to_pavement/world/collision.hpp"
+#include "two_lane_road.hpp"
+
+namespace p2p::planning {
+namespace {
+
+using geometry::Pose2D;
+
+world::Obstacle makeObstacle(world::ObstacleType type, double x, double y, double yaw,
+                             double length, double width) {
+  world::Obstacle obstacle;
+  obstacle.type = type;
+  obstacle.pose = {x, y, yaw};
+  obstacle.length = length;
+  obstacle.width = width;
+  obstacle.height = 1.5;
+  return obstacle;
+}
+
+std::vector<geometry::OrientedBox> footprints(const std::vector<world::Obstacle>& obstacles) {
+  std::vector<geometry::OrientedBox> boxes;
+  for (const world::Obstacle& obstacle : obstacles) boxes.push_back(obstacle.footprintAt(0.0));
+  return boxes;
+}
+
+// Ground truth: the car's real rectangle against the obstacle boxes and the road edges.
+bool collidesInWorld(const Pose2D& pose, const world::Road& road,
+                     const std::vector<world::Obstacle>& obstacles) {
+  const geometry::OrientedBox car = world::VehicleParams{}.footprint().at(pose);
+  return !world::findCollisions(car, obstacles, road, 0.0).empty();
+}
+
+struct RandomQuery {
+  Pose2D start;
+  Pose2D goal;
+  std::vector<world::Obstacle> obstacles;
+};
+
+// One to three obstacles, each in one lane, at least 20 m apart so that the other lane is
+// open around each; start before and goal after them, anywhere across both lanes where the
+// car is clear of the obstacles both in the world and in the (conservative) costmap.
+RandomQuery makeRandomQuery(std::mt19937& rng, const world::Road& road, Costmap& costmap) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  auto between = [&](double low, double high) { return low + (high - low) * unit(rng); };
+  struct Shape {
+    world::ObstacleType type;
+    double length, width;
+  };
+  const Shape shapes[] = {{world::ObstacleType::car, 4.5, 1.8},
+                          {world::ObstacleType::truck, 8.0, 2.5},
+                          {world::ObstacleType::cone, 0.4, 0.4},
+                          {world::ObstacleType::barrier, 2.0, 0.5}};
+  RandomQuery query;
+  const int count = 1 + static_cast<int>(unit(rng) * 3.0) % 3;
+  for (int i = 0; i < count; ++i) {
+    const Shape& shape = shapes[static_cast<int>(unit(rng) * 4.0) % 4];
+    const double lane_center = unit(rng) < 0.5 ? -1.75 : 1.75;
+    query.obstacles.push_back(makeObstacle(shape.type, 32.0 + 20.0 * i + between(-3.0, 3.0),
+                                           lane_center + between(-0.4, 0.4), between(-0.1, 0.1),
+                                           shape.length, shape.width));
+  }
+  costmap.markBoxes(footprints(query.obstacles));
+  auto random_pose = [&](double x_low, double x_high) {
+    for (;;) {
+      const Pose2D pose{between(x_low, x_high), between(-2.3, 2.3), between(-0.3, 0.3)};
+      if (!collidesInWorld(pose, road, query.obstacles) && costmap.isFootprintFree(pose)) {
+        return pose;
+      }
+    }
+  };
+  query.start = random_pose(3.0, 18.0);
+  query.goal = random_pose(82.0, 94.0);
+  return query;
+}
+
+TEST(Planner, SolvesAtLeast99Of100RandomQueriesWithPathsFreeInTheRealWorld) {
+  const world::Road road = test::makeTwoLaneRoad(100.0);
+  const Planner planner(PlannerSettings{}, &road);
+  std::mt19937 rng(2024);
+  int solved = 0;
+  int by_lattice = 0;
+  for (int query_index = 0; query_index < 100; ++query_index) {
+    Costmap costmap = test::makeTwoLaneCostmap(road);
+    costmap.setLanePolicy(LanePolicy::allow_oncoming);
+    const RandomQuery query = makeRandomQuery(rng, road, costmap);
+    const PlanResult result = planner.plan(query.start, query.goal, costmap);
+    if (!result.ok()) {
+      ADD_FAILURE() << "query " << query_index << ": " << result.failure().message;
+      continue;
+    }
+    ++solved;
+    by_lattice += result.stage() == PlanStage::lane_lattice ? 1 : 0;
+    const std::vector<Pose2D>& poses = result.path().poses;
+    ASSERT_GE(poses.size(), 2u);
+    EXPECT_NEAR(poses.front().x, query.start.x, 1e-9);
+    EXPECT_NEAR(poses.back().x, query.goal.x, 1e-9);
+    EXPECT_NEAR(poses.back().yaw, query.goal.yaw, 1e-9);
+    for (size_t i = 0; i < poses.size(); ++i) {
+      ASSERT_FALSE(collidesInWorld(poses[i], road, query.obstacles))
+          << "query " << query_index << ", pose " << i << " (" << poses[i].x << ", " << poses[i].y
+          << ")";
+      if (i > 0) {
+        ASSERT_LE(std::hypot(poses[i].x - poses[i - 1].x, poses[i].y - poses[i - 1].y), 0.5)
+            << "poses too far apart to check the footprint between them";
+      }
+    }
+  }
+  EXPECT_GE(solved, 99);
+  EXPECT_GE(by_lattice, 90) << "road-shaped queries should not need the OMPL fallback";
+}
+
+class PlannerFailures : public ::testing::Test {
+ protected:
+  world::Road road_ = test::makeTwoLaneRoad(100.0);
+  Costmap costmap_ = test::makeTwoLaneCostmap(road_);
+  PlannerSettings settings_ = [] {
+    PlannerSettings settings;
+    settings.time_budget_ms = 50.0;
+    return settings;
+  }();
+  Planner planner_{settings_, &road_};
+  const Pose2D start_{10.0, -1.75, 0.0};
+};
+
+TEST_F(PlannerFailures, StartInsideAnObstacleIsStartInCollision) {
+  costmap_.markBoxes({{{11.0, -1.75}, 0.0, 1.0, 1.0}});
+  const PlanResult result = planner_.plan(start_, {80.0, -1.75, 0.0}, costmap_);
+  ASSERT_FALSE(result.ok());
+  EXPECT_EQ(result.failure().kind, PlanFailureKind::start_in_collision);
+  EXPECT_NE(result.failure().message.find("start (10.00, -1.75, yaw 0.00)"), std::string::npos)
+      << result.failure().message;
+}
+
+TEST_F(PlannerFailures, GoalOnAnObstacleIsGoalInCollision) {
+  costmap_.markBoxes({{{80.0, -1.75}, 0.0, 4.5, 1.8}});
+  const PlanResult result = planner_.plan(start_, {79.0, -1.75, 0.0}, costmap_);
+  ASSERT_FALSE(result.ok());
+  EXPECT_EQ(result.failure().kind, PlanFailureKind::goal_in_collision);
+  EXPECT_NE(result.failure().message.find("goal (79.00, -1.75"), std::string::npos);
+}
+
+TEST_F(PlannerFailures, GoalInTheOncomingLaneUnderKeepLaneIsOffTheDrivableArea) {
+  const PlanResult result = planner_.plan(start_, {80.0, 1.75, 0.0}, costmap_);
+  ASSERT_FALSE(result.ok());
+  EXPECT_EQ(result.failure().kind, PlanFailureKind::goal_off_drivable_area);
+  EXPECT_NE(result.failure().message.find("keep_lane"), std::string::npos);
+
+  costmap_.setLanePolicy(LanePolicy::allow_oncoming);
+  EXPECT_TRUE(planner_.plan(start_, {80.0, 1.75, 0.0}, costmap_).ok());
+  const PlanResult off_road = planner_.plan(start_, {80.0, 6.0, 0.0}, costmap_);
+  ASSERT_FALSE(off_road.ok());
+  EXPECT_EQ(off_road.failure().kind, PlanFailureKind::goal_off_drivable_area);
+}
+
+TEST_F(PlannerFailures, BlockedEgoLaneUnderKeepLaneHasNoPathWithinBudget) {
+  costmap_.markBoxes({{{60.0, -1.75}, 0.0, 10.0, 2.5}});
+  const PlanResult result = planner_.plan(start_, {90.0, -1.75, 0.0}, costmap_);
+  ASSERT_FALSE(result.ok());
+  EXPECT_EQ(result.failure().kind, PlanFailureKind::no_path_within_budget);
+  EXPECT_NE(result.failure().message.find("under keep_lane within 50 ms"), std::string::npos)
+      << result.failure().message;
+
+  costmap_.setLanePolicy(LanePolicy::allow_oncoming);
+  const PlanResult passing = planner_.plan(start_, {90.0, -1.75, 0.0}, costmap_);
+  ASSERT_TRUE(passing.ok()) << passing.failure().message;
+  double max_left = -10.0;
+  for (const Pose2D& pose : passing.path().poses) max_left = std::max(max_left, pose.y);
+  EXPECT_GT(max_left, 1.0) << "the path passes the truck in the oncoming lane";
+}
+
+TEST(Planner, OpenRoadUnderKeepLaneStaysOnTheLaneCentre) {
+  const world::Road road = test::makeTwoLaneRoad(100.0);
+  const Costmap costmap = test::makeTwoLaneCostmap(road);
+  const Planner planner(PlannerSettings{}, &road);
+  const PlanResult result = planner.plan({10.0, -1.75, 0.0}, {90.0, -1.75, 0.0}, costmap);
+  ASSERT_TRUE(result.ok()) << result.failure().message;
+  EXPECT_EQ(result.stage(), PlanStage::lane_lattice);
+  EXPECT_NEAR(result.path().length(), 80.0, 0.01);
+  for (const Pose2D& pose : result.path().poses) {
+    EXPECT_NEAR(pose.y, -1.75, 1e-6);
+    EXPECT_NEAR(pose.yaw, 0.0, 1e-6);
+  }
+}
+
+TEST(Planner, GoalBehindTheCarIsSolvedByTheOmplFallback) {
+  const world::Road road = test::makeTwoLaneRoad(100.0);
+  const Costmap costmap = test::makeTwoLaneCostmap(road);
+  const Planner planner(PlannerSettings{}, &road);
+  const PlanResult result = planner.plan({40.0, -1.75, 0.0}, {25.0, -1.75, 0.0}, costmap);
+  ASSERT_TRUE(result.ok()) << result.failure().message;
+  EXPECT_EQ(result.stage(), PlanStage::ompl);
+  for (const Pose2D& pose : result.path().poses) {
+    EXPECT_FALSE(collidesInWorld(pose, road, {}));
+    EXPECT_TRUE(costmap.isFootprintFree(pose));
+  }
+}
+
+}  // namespace
+}  // namespace p2p::planning
