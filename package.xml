@@ -23,6 +23,9 @@
   <depend>actionlib_msgs</depend>
   <depend>tf2</depend>
   <depend>tf2_ros</depend>
+  <depend>std_srvs</depend>
+  <depend>rosgraph_msgs</depend>
+  <exec_depend>rosbag</exec_depend>
   <build_depend>message_generation</build_depend>
   <exec_depend>message_runtime</exec_depend>
 

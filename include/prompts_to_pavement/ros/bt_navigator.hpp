@@ -1,0 +1,86 @@
+#pragma once
+
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+
+#include <geometry_msgs/PoseStamped.h>
+#include <ros/ros.h>
+#include <std_msgs/String.h>
+
+#include "prompts_to_pavement/LoadSubtree.h"
+#include "prompts_to_pavement/bt/factory.hpp"
+#include "prompts_to_pavement/bt/tree.hpp"
+#include "prompts_to_pavement/ros/ros_services.hpp"
+#include "prompts_to_pavement/world/scenario.hpp"
+
+namespace p2p::ros {
+
+struct BtNavigatorSettings {
+  std::string tree_path;          ///< ~tree (required)
+  bool auto_goal = false;         ///< ~auto_goal: drive to the scenario goal at start
+  double tick_rate_hz = 10.0;     ///< ~tick_rate (sim time)
+  double patch_timeout_s = 60.0;  ///< ~patch_timeout: sim seconds to wait for a subtree
+  double goal_tolerance_m = 1.0;  ///< ~goal_tolerance
+
+  static BtNavigatorSettings fromParams(const ::ros::NodeHandle& private_nh);
+};
+
+/// What the navigator is doing; published on /bt/status.
+enum class NavigatorState { idle, navigating, awaiting_patch, goal_reached, operator_requested };
+
+const char* toString(NavigatorState state);
+
+/// The behavior-tree executor: loads the baseline tree with the navigation leaves over
+/// RosServices and ticks it at `tick_rate_hz` of sim time in the thread that calls spin()
+/// (callbacks run on an AsyncSpinner, so leaves may block on actions). Goals come from
+/// /move_base_simple/goal or, with ~auto_goal, the scenario. When the root returns FAILURE
+/// it stops the car, publishes /bt/failure and waits up to `patch_timeout_s` for
+/// ~load_subtree, which validates and swaps a subtree into its slot and resumes toward the
+/// same goal; after the timeout it raises RequestOperator. /bt/request_operator
+/// (std_msgs/String) raises it on demand. Publishes /bt/status, /bt/status_marker and the
+/// latched XML now running on /bt/tree.
+class BtNavigator {
+ public:
+  BtNavigator(::ros::NodeHandle nh, ::ros::NodeHandle private_nh);
+  ~BtNavigator();
+
+  /// Ticks until shutdown.
+  void spin();
+
+ private:
+  void onGoal(const geometry_msgs::PoseStamped& goal);
+  void onRequestOperator(const std_msgs::String& message);
+  bool onLoadSubtree(prompts_to_pavement::LoadSubtree::Request& request,
+                     prompts_to_pavement::LoadSubtree::Response& response);
+
+  void startGoal(const geometry::Pose2D& goal);
+  void tick();
+  void handleRootFailure();
+  void publishFailure(const std::string& failed_node_path, const std::string& reason);
+  void publishStatus();
+  void publishTree();
+  void setState(NavigatorState state, const std::string& note);
+
+  ::ros::NodeHandle nh_;
+  BtNavigatorSettings settings_;
+  world::Scenario scenario_;
+  std::shared_ptr<RosServices> services_;
+  bt::BehaviorTreeFactory factory_;  ///< must outlive tree_
+
+  std::mutex tree_mutex_;  ///< ticks, swaps and goal changes happen one at a time
+  bt::Tree tree_;
+  NavigatorState state_ = NavigatorState::idle;
+  std::string state_note_;
+  std::optional<geometry::Pose2D> goal_;
+  double patch_deadline_s_ = 0.0;
+  int swap_count_ = 0;
+
+  ::ros::Subscriber goal_sub_, operator_sub_;
+  ::ros::Publisher failure_pub_, status_pub_, marker_pub_, tree_pub_;
+  ::ros::ServiceServer load_srv_;
+  std::unique_ptr<::ros::AsyncSpinner> spinner_;
+};
+
+}  // namespace p2p::ros

@@ -1,0 +1,104 @@
+#pragma once
+
+/// The one place where ROS messages and the core types meet. Frames: the world of a
+/// scenario is the `map` frame; `odom` coincides with it (the simulator has no drift).
+
+#include <string>
+#include <vector>
+
+#include <geometry_msgs/PolygonStamped.h>
+#include <geometry_msgs/Pose.h>
+#include <geometry_msgs/Pose2D.h>
+#include <geometry_msgs/PoseStamped.h>
+#include <geometry_msgs/TransformStamped.h>
+#include <geometry_msgs/Twist.h>
+#include <nav_msgs/OccupancyGrid.h>
+#include <nav_msgs/Path.h>
+#include <ros/time.h>
+#include <sensor_msgs/LaserScan.h>
+#include <visualization_msgs/MarkerArray.h>
+
+#include "prompts_to_pavement/geometry/oriented_box.hpp"
+#include "prompts_to_pavement/geometry/pose2d.hpp"
+#include "prompts_to_pavement/geometry/vec2.hpp"
+#include "prompts_to_pavement/planning/costmap.hpp"
+#include "prompts_to_pavement/planning/path.hpp"
+#include "prompts_to_pavement/sim/bicycle_model.hpp"
+#include "prompts_to_pavement/sim/lidar.hpp"
+#include "prompts_to_pavement/world/obstacle.hpp"
+#include "prompts_to_pavement/world/occupancy_grid.hpp"
+
+namespace p2p::ros {
+
+using geometry::Pose2D;
+
+inline constexpr char kMapFrame[] = "map";
+inline constexpr char kOdomFrame[] = "odom";
+inline constexpr char kBaseFrame[] = "base_link";
+inline constexpr char kLaserFrame[] = "laser";
+inline constexpr char kCameraFrame[] = "camera";
+
+/// Yaw of a quaternion about z (roll and pitch are ignored: the world is planar).
+double yawOf(const geometry_msgs::Quaternion& q);
+geometry_msgs::Quaternion quaternionFromYaw(double yaw_rad);
+
+geometry_msgs::Pose toPoseMsg(const Pose2D& pose);
+Pose2D fromPoseMsg(const geometry_msgs::Pose& pose);
+geometry_msgs::PoseStamped toPoseStamped(const Pose2D& pose, const ::ros::Time& stamp,
+                                         const std::string& frame = kMapFrame);
+geometry_msgs::Pose2D toPose2DMsg(const Pose2D& pose);
+Pose2D fromPose2DMsg(const geometry_msgs::Pose2D& pose);
+
+/// `child` placed at `pose` in `parent`.
+geometry_msgs::TransformStamped toTransform(const Pose2D& pose, const ::ros::Time& stamp,
+                                            const std::string& parent, const std::string& child);
+/// The 2D part of a transform (x, y, yaw).
+Pose2D fromTransform(const geometry_msgs::Transform& transform);
+
+nav_msgs::Path toPathMsg(const planning::Path& path, const ::ros::Time& stamp,
+                         const std::string& frame = kMapFrame);
+planning::Path fromPathMsg(const nav_msgs::Path& path);
+
+geometry_msgs::Twist toTwist(const sim::VelocityCommand& command);
+sim::VelocityCommand fromTwist(const geometry_msgs::Twist& twist);
+
+/// The scan in the convention of sensor_msgs/LaserScan; beams without a return keep +inf.
+sensor_msgs::LaserScan toLaserScanMsg(const sim::LidarScan& scan, const ::ros::Time& stamp,
+                                      const std::string& frame = kLaserFrame);
+/// World positions of the beams that returned (finite range within [range_min, range_max)),
+/// for a sensor at `sensor_pose` in the world.
+std::vector<geometry::Vec2> scanHitPoints(const sensor_msgs::LaserScan& scan,
+                                          const Pose2D& sensor_pose);
+/// One world point per beam: the return, or the point at range_max for a beam without one
+/// (what Costmap::updateObstacles clears along).
+std::vector<geometry::Vec2> scanBeamEndpoints(const sensor_msgs::LaserScan& scan,
+                                              const Pose2D& sensor_pose);
+
+/// Cell values map as costmap_2d's: 0 free, 1..252 scaled to 1..98, 253 -> 99, 254 -> 100,
+/// 255 -> -1 (unknown).
+std::int8_t toOccupancyValue(std::uint8_t cost);
+nav_msgs::OccupancyGrid toOccupancyGridMsg(const world::OccupancyGrid& grid,
+                                           const ::ros::Time& stamp,
+                                           const std::string& frame = kMapFrame);
+/// The costmap's 0..254 cost of every cell (obstacles and inflation included).
+nav_msgs::OccupancyGrid toOccupancyGridMsg(const planning::Costmap& costmap,
+                                           const ::ros::Time& stamp,
+                                           const std::string& frame = kMapFrame);
+
+/// One box marker per obstacle (footprint at `t_s`, extruded to its height), in namespace
+/// "obstacles"; a DELETEALL marker first so removed obstacles disappear.
+visualization_msgs::MarkerArray toObstacleMarkers(const std::vector<world::Obstacle>& obstacles,
+                                                  double t_s, const ::ros::Time& stamp,
+                                                  const std::string& frame = kMapFrame);
+geometry_msgs::PolygonStamped toPolygonMsg(const geometry::OrientedBox& box,
+                                           const ::ros::Time& stamp,
+                                           const std::string& frame = kMapFrame);
+
+/// A LINE_STRIP marker through the poses (MPPI candidates, trajectories).
+visualization_msgs::Marker toLineStripMarker(const std::vector<Pose2D>& poses, int id,
+                                             const std::string& ns, const ::ros::Time& stamp,
+                                             float r, float g, float b, float a,
+                                             double width_m = 0.05,
+                                             const std::string& frame = kMapFrame);
+
+}  // namespace p2p::ros

@@ -1,0 +1,134 @@
+#pragma once
+
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <actionlib/client/simple_action_client.h>
+#include <nav_msgs/Odometry.h>
+#include <ros/ros.h>
+#include <sensor_msgs/LaserScan.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_listener.h>
+
+#include "prompts_to_pavement/ComputePathToPoseAction.h"
+#include "prompts_to_pavement/FollowPathAction.h"
+#include "prompts_to_pavement/nav/services.hpp"
+#include "prompts_to_pavement/planning/costmap.hpp"
+#include "prompts_to_pavement/world/road.hpp"
+#include "prompts_to_pavement/world/vehicle.hpp"
+
+namespace p2p::ros {
+
+struct RosServicesSettings {
+  double plan_timeout_s = 5.0;     ///< sim seconds to wait for compute_path_to_pose
+  double server_wait_s = 30.0;     ///< wall seconds to wait for the action servers at start
+  double curb_margin_m = 0.3;      ///< LiDAR returns this close to the road edge are the curb
+  double corridor_margin_m = 0.3;  ///< half-width margin of the IsObstacleAhead corridor
+};
+
+/// nav::Services over the ROS graph: planning and path following through the
+/// `compute_path_to_pose` and `follow_path` actions, the lane policy on latched /lane_policy
+/// (std_msgs/String) and the speed cap on latched /speed_limit (std_msgs/Float64), both
+/// consumed by the planner and controller servers; /costmap/clear (std_msgs/Empty) empties
+/// their obstacle layers. Perception queries use /scan and the road of the HD map; the pose
+/// comes from tf (map -> base_link) and the velocity from /odom. Straight drives are
+/// follow_path goals along a straight path. RequestOperator is published latched on
+/// /operator_request (std_msgs/String).
+///
+/// Thread safety: callbacks run on an AsyncSpinner; the tree calls from its own thread;
+/// plan() blocks that thread until the planner answers.
+class RosServices : public nav::Services {
+ public:
+  RosServices(::ros::NodeHandle nh, world::Road road, const world::VehicleParams& vehicle,
+              double grid_resolution_m, const RosServicesSettings& settings = {});
+  ~RosServices() override;
+
+  /// Blocks until both action servers are up; false after `server_wait_s`.
+  bool waitForServers();
+  void setGoal(const nav::Pose2D& goal);
+  /// Forgets the operator request (a new goal was given).
+  void clearOperatorRequest();
+
+  nav::PlanResult plan(const nav::Pose2D& goal, const std::string& planner_id) override;
+  bool isPathValid(const nav::Path& path) override;
+  nav::MotionId follow(const nav::Path& path, const std::string& controller_id) override;
+  nav::MotionId drive(const nav::DriveRequest& request) override;
+  nav::MotionId wait(double duration_s) override;
+  nav::MotionState motionState(nav::MotionId id) const override;
+  void cancelMotion(nav::MotionId id) override;
+  void stop() override;
+  void clearCostmap() override;
+  void setLanePolicy(nav::LanePolicy policy) override;
+  nav::LanePolicy lanePolicy() const override;
+  void setSpeedLimit(double speed_m_s) override;
+  std::optional<double> speedLimit() const override;
+  std::optional<nav::LaneInfo> currentLane() const override;
+  std::optional<std::string> resolveLane(const std::string& lane) const override;
+  std::optional<bool> isLaneClear(const std::string& lane, double ahead_m,
+                                  double behind_m) const override;
+  bool isObstacleAhead(double distance_m) const override;
+  std::optional<nav::Pose2D> lanePoseAhead(const std::string& lane, double ahead_m) const override;
+  nav::Pose2D pose() const override;
+  nav::Velocity velocity() const override;
+  std::optional<nav::Pose2D> goal() const override;
+  void requestOperator(const std::string& message) override;
+  std::optional<nav::OperatorRequest> operatorRequest() const override;
+  double now() const override;
+
+ private:
+  using FollowClient = actionlib::SimpleActionClient<prompts_to_pavement::FollowPathAction>;
+  using PlanClient = actionlib::SimpleActionClient<prompts_to_pavement::ComputePathToPoseAction>;
+
+  /// A motion this service started: a follow_path goal (paths and straight drives) or a
+  /// wait. `deadline_s` ends a wait (succeeded) or a drive (failed: time allowance).
+  struct Motion {
+    enum class Kind { follow, drive, wait };
+    Kind kind = Kind::wait;
+    nav::MotionState state{nav::MotionStatus::running, ""};
+    double deadline_s = 0.0;
+  };
+
+  void onScan(const sensor_msgs::LaserScan::ConstPtr& scan);
+  void onOdom(const nav_msgs::Odometry& odom);
+  /// Starts a new motion, preempting the current one (caller holds mutex_).
+  nav::MotionId startMotion(Motion motion);
+  /// Ends the current motion with `status` (caller holds mutex_); cancels its goal.
+  void finishCurrent(nav::MotionStatus status, const std::string& message);
+  /// Updates the current motion from the action state and the clock (caller holds mutex_).
+  void refreshCurrent() const;
+  void publishZeroCommand();
+  const world::Lane* referenceLane() const;
+  const world::Lane* laneNamed(const std::string& name) const;
+  bool isOnCarriageway(const geometry::Vec2& point) const;
+  double travelSign() const;
+
+  ::ros::NodeHandle nh_;
+  world::Road road_;
+  world::VehicleParams vehicle_;
+  RosServicesSettings settings_;
+  world::LaneDirection own_direction_ = world::LaneDirection::forward;
+  tf2_ros::Buffer tf_buffer_;
+  tf2_ros::TransformListener tf_listener_;
+  PlanClient plan_client_;
+  FollowClient follow_client_;
+  ::ros::Subscriber scan_sub_, odom_sub_;
+  ::ros::Publisher policy_pub_, speed_pub_, clear_pub_, cmd_pub_, operator_pub_;
+
+  mutable std::mutex mutex_;
+  planning::Costmap costmap_;
+  std::vector<geometry::Vec2> obstacle_points_;
+  nav::Velocity velocity_;
+  /// Mutable: motionState() records a follow_path goal's end when it first sees it.
+  mutable std::map<nav::MotionId, Motion> motions_;
+  nav::MotionId current_ = nav::kNoMotion;
+  nav::MotionId next_id_ = 1;
+  std::optional<nav::Pose2D> goal_;
+  std::optional<double> speed_limit_;
+  std::optional<nav::OperatorRequest> operator_request_;
+};
+
+}  // namespace p2p::ros

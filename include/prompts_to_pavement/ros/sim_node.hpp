@@ -1,0 +1,78 @@
+#pragma once
+
+#include <cstdint>
+#include <memory>
+
+#include <geometry_msgs/Twist.h>
+#include <ros/ros.h>
+#include <std_srvs/Empty.h>
+#include <tf2_ros/static_transform_broadcaster.h>
+#include <tf2_ros/transform_broadcaster.h>
+
+#include "prompts_to_pavement/SpawnObstacle.h"
+#include "prompts_to_pavement/sim/simulation.hpp"
+
+namespace p2p::ros {
+
+/// Parameters of the `sim` node (private namespace) besides the required ~scenario and
+/// ~vehicle file paths.
+struct SimNodeSettings {
+  double real_time_factor = 1.0;   ///< ~real_time_factor: sim seconds per wall second
+  double command_timeout_s = 0.5;  ///< ~command_timeout: sim seconds; then the car brakes
+  double camera_rate_hz = 5.0;     ///< ~camera_rate (sim time)
+  double marker_rate_hz = 10.0;    ///< ~marker_rate: /obstacles and /footprint (sim time)
+
+  /// Reads the private parameters; throws std::runtime_error naming an invalid one.
+  static SimNodeSettings fromParams(const ::ros::NodeHandle& private_nh);
+};
+
+/// The scenario world as a ROS node: steps sim::Simulation at `real_time_factor` times wall
+/// speed and publishes its time on /clock, so every other node runs on sim time. In:
+/// /cmd_vel (held until `command_timeout_s` of sim time passes without a new one). Out:
+/// /odom, tf map->odom->base_link (+ static base_link->laser, base_link->camera), /scan,
+/// /camera/image_raw + /camera/camera_info, latched /map, /obstacles, /footprint, latched
+/// /sim/collisions. Services ~spawn_obstacle and ~reset.
+class SimNode {
+ public:
+  SimNode(::ros::NodeHandle nh, ::ros::NodeHandle private_nh);
+
+  /// Steps and publishes until shutdown; callbacks run between steps (one thread).
+  void spin();
+
+ private:
+  void onCommand(const geometry_msgs::Twist& twist);
+  bool onSpawnObstacle(prompts_to_pavement::SpawnObstacle::Request& request,
+                       prompts_to_pavement::SpawnObstacle::Response& response);
+  bool onReset(std_srvs::Empty::Request& request, std_srvs::Empty::Response& response);
+
+  void stepOnce();
+  void publishClock();
+  void publishState();
+  void publishScan();
+  void publishCamera();
+  void publishMarkers();
+  void publishCollisions();
+  void publishStaticFrames();
+  void publishMap();
+  ::ros::Time stamp() const;
+
+  ::ros::NodeHandle nh_;
+  ::ros::NodeHandle private_nh_;
+  SimNodeSettings settings_;
+  std::unique_ptr<sim::Simulation> sim_;
+
+  ::ros::Subscriber command_sub_;
+  ::ros::Publisher clock_pub_, odom_pub_, scan_pub_, image_pub_, info_pub_, map_pub_,
+      obstacles_pub_, footprint_pub_, collisions_pub_;
+  ::ros::ServiceServer spawn_srv_, reset_srv_;
+  tf2_ros::TransformBroadcaster tf_;
+  tf2_ros::StaticTransformBroadcaster static_tf_;
+
+  double last_command_s_ = -1.0e9;
+  std::uint64_t published_scans_ = 0;
+  double next_camera_s_ = 0.0;
+  double next_marker_s_ = 0.0;
+  int published_collisions_ = -1;
+};
+
+}  // namespace p2p::ros

@@ -1,0 +1,57 @@
+<launch>
+  <!-- The whole stack: world, planner, controller, behavior-tree navigator, the agents'
+       trigger and (by default) the offline rule-based agents backend. -->
+  <arg name="scenario" default="fire_truck_blockage" doc="name of a file in config/scenarios/"/>
+  <arg name="scenario_file" default="$(find prompts_to_pavement)/config/scenarios/$(arg scenario).yaml"/>
+  <arg name="use_sim_time" default="true"/>
+  <arg name="real_time_factor" default="1.0" doc="sim seconds per wall second"/>
+  <arg name="rviz" default="false"/>
+  <arg name="auto_goal" default="true" doc="drive to the scenario's goal without waiting for one"/>
+  <arg name="base_url" default="" doc="chat-completions endpoint; empty: config/agents.yaml"/>
+  <arg name="model" default="" doc="model name; empty: config/agents.yaml"/>
+  <arg name="offline_agents" default="true" doc="start the rule-based offline backend"/>
+  <arg name="record" default="false" doc="rosbag the key topics to ~/.ros/p2p_*.bag"/>
+
+  <include file="$(find prompts_to_pavement)/launch/sim.launch">
+    <arg name="scenario_file" value="$(arg scenario_file)"/>
+    <arg name="use_sim_time" value="$(arg use_sim_time)"/>
+    <arg name="real_time_factor" value="$(arg real_time_factor)"/>
+    <arg name="rviz" value="$(arg rviz)"/>
+  </include>
+
+  <node pkg="prompts_to_pavement" type="planner_server" name="planner_server" output="screen"
+        required="true">
+    <param name="scenario" value="$(arg scenario_file)"/>
+    <param name="vehicle" value="$(find prompts_to_pavement)/config/vehicle.yaml"/>
+  </node>
+
+  <node pkg="prompts_to_pavement" type="controller_server" name="controller_server"
+        output="screen" required="true">
+    <param name="scenario" value="$(arg scenario_file)"/>
+    <param name="vehicle" value="$(find prompts_to_pavement)/config/vehicle.yaml"/>
+    <param name="mppi" value="$(find prompts_to_pavement)/config/mppi.yaml"/>
+  </node>
+
+  <node pkg="prompts_to_pavement" type="bt_navigator" name="bt_navigator" output="screen"
+        required="true">
+    <param name="scenario" value="$(arg scenario_file)"/>
+    <param name="vehicle" value="$(find prompts_to_pavement)/config/vehicle.yaml"/>
+    <param name="tree" value="$(find prompts_to_pavement)/trees/navigate_to_pose_w_replanning_and_recovery.xml"/>
+    <param name="auto_goal" value="$(arg auto_goal)"/>
+  </node>
+
+  <node pkg="prompts_to_pavement" type="trigger" name="trigger" output="screen">
+    <param name="package_root" value="$(find prompts_to_pavement)"/>
+    <param name="agents_config" value="$(find prompts_to_pavement)/config/agents.yaml"/>
+    <param name="base_url" value="$(arg base_url)"/>
+    <param name="model" value="$(arg model)"/>
+  </node>
+
+  <node if="$(arg offline_agents)" pkg="prompts_to_pavement" type="offline_agents"
+        name="offline_agents" output="screen">
+    <param name="agents_config" value="$(find prompts_to_pavement)/config/agents.yaml"/>
+  </node>
+
+  <node if="$(arg record)" pkg="rosbag" type="record" name="record"
+        args="-o p2p --lz4 /clock /tf /tf_static /odom /scan /cmd_vel /plan /local_plan /footprint /obstacles /map /bt/status /bt/tree /bt/failure /agents/report /sim/collisions /camera/image_raw"/>
+</launch>

@@ -1,0 +1,19 @@
+<launch>
+  <!-- The scenario world alone: sim node (+ rviz on request). Drive it with /cmd_vel. -->
+  <arg name="scenario" default="fire_truck_blockage" doc="name of a file in config/scenarios/"/>
+  <arg name="scenario_file" default="$(find prompts_to_pavement)/config/scenarios/$(arg scenario).yaml"/>
+  <arg name="use_sim_time" default="true"/>
+  <arg name="real_time_factor" default="1.0"/>
+  <arg name="rviz" default="false"/>
+
+  <param name="/use_sim_time" value="$(arg use_sim_time)"/>
+
+  <node pkg="prompts_to_pavement" type="sim" name="sim" output="screen" required="true">
+    <param name="scenario" value="$(arg scenario_file)"/>
+    <param name="vehicle" value="$(find prompts_to_pavement)/config/vehicle.yaml"/>
+    <param name="real_time_factor" value="$(arg real_time_factor)"/>
+  </node>
+
+  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz"
+        args="-d $(find prompts_to_pavement)/config/p2p.rviz"/>
+</launch>

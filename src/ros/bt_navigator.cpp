@@ -1,0 +1,274 @@
+#include "prompts_to_pavement/ros/bt_navigator.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include <visualization_msgs/MarkerArray.h>
+#include <nlohmann/json.hpp>
+
+#include "prompts_to_pavement/BtFailure.h"
+#include "prompts_to_pavement/nav/port_types.hpp"
+#include "prompts_to_pavement/nav/register_nodes.hpp"
+#include "prompts_to_pavement/ros/convert.hpp"
+#include "prompts_to_pavement/ros/node_support.hpp"
+
+namespace p2p::ros {
+
+namespace {
+
+/// The slot of the baseline tree that generated subtrees replace.
+constexpr char kDefaultSlot[] = "AgentPatch";
+
+/// The tree's clock reads the services' clock (ROS time, so sim time under /use_sim_time).
+class ServicesClock : public bt::Clock {
+ public:
+  explicit ServicesClock(const nav::Services& services) : services_(services) {}
+  bt::Duration now() const override {
+    return std::chrono::duration_cast<bt::Duration>(std::chrono::duration<double>(services_.now()));
+  }
+
+ private:
+  const nav::Services& services_;
+};
+
+double distanceBetween(const geometry::Pose2D& a, const geometry::Pose2D& b) {
+  return std::hypot(a.x - b.x, a.y - b.y);
+}
+
+}  // namespace
+
+const char* toString(NavigatorState state) {
+  switch (state) {
+    case NavigatorState::idle:
+      return "IDLE";
+    case NavigatorState::navigating:
+      return "NAVIGATING";
+    case NavigatorState::awaiting_patch:
+      return "FAILED: awaiting patch";
+    case NavigatorState::goal_reached:
+      return "GOAL REACHED";
+    case NavigatorState::operator_requested:
+      return "OPERATOR REQUESTED";
+  }
+  return "UNKNOWN";
+}
+
+BtNavigatorSettings BtNavigatorSettings::fromParams(const ::ros::NodeHandle& private_nh) {
+  BtNavigatorSettings settings;
+  settings.tree_path = requiredParam(private_nh, "tree");
+  private_nh.param("auto_goal", settings.auto_goal, settings.auto_goal);
+  private_nh.param("tick_rate", settings.tick_rate_hz, settings.tick_rate_hz);
+  private_nh.param("patch_timeout", settings.patch_timeout_s, settings.patch_timeout_s);
+  private_nh.param("goal_tolerance", settings.goal_tolerance_m, settings.goal_tolerance_m);
+  return settings;
+}
+
+BtNavigator::BtNavigator(::ros::NodeHandle nh, ::ros::NodeHandle private_nh)
+    : nh_(nh),
+      settings_(BtNavigatorSettings::fromParams(private_nh)),
+      scenario_(loadScenarioParam(private_nh)) {
+  services_ = std::make_shared<RosServices>(nh_, scenario_.road, loadVehicleParam(private_nh),
+                                            scenario_.grid_resolution_m);
+  factory_.setClock(std::make_shared<ServicesClock>(*services_));
+  nav::registerNodes(factory_, services_);
+  auto tree = factory_.createTreeFromFile(settings_.tree_path, bt::Blackboard::create());
+  if (!tree) {
+    throw std::runtime_error(settings_.tree_path + ": the tree does not load:\n" +
+                             tree.errorText());
+  }
+  tree_ = std::move(tree).value();
+
+  failure_pub_ = nh_.advertise<prompts_to_pavement::BtFailure>("bt/failure", 5);
+  status_pub_ = nh_.advertise<std_msgs::String>("bt/status", 5);
+  marker_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("bt/status_marker", 2);
+  tree_pub_ = nh_.advertise<std_msgs::String>("bt/tree", 1, /*latch=*/true);
+  goal_sub_ = nh_.subscribe("move_base_simple/goal", 1, &BtNavigator::onGoal, this);
+  operator_sub_ = nh_.subscribe("bt/request_operator", 1, &BtNavigator::onRequestOperator, this);
+  load_srv_ = private_nh.advertiseService("load_subtree", &BtNavigator::onLoadSubtree, this);
+  publishTree();
+
+  spinner_ = std::make_unique<::ros::AsyncSpinner>(2);
+  spinner_->start();
+  ROS_INFO("bt_navigator: tree %s loaded (%zu nodes)", settings_.tree_path.c_str(),
+           tree_.nodeCount());
+}
+
+BtNavigator::~BtNavigator() {
+  spinner_->stop();
+  std::lock_guard<std::mutex> lock(tree_mutex_);
+  tree_.haltTree();
+}
+
+void BtNavigator::spin() {
+  if (!services_->waitForServers()) {
+    ROS_ERROR(
+        "bt_navigator: compute_path_to_pose / follow_path servers are not up; "
+        "start planner_server and controller_server");
+  }
+  while (::ros::ok() && ::ros::Time::now().isZero()) ::ros::WallDuration(0.05).sleep();
+  if (settings_.auto_goal) startGoal(scenario_.goal);
+  ::ros::Rate rate(settings_.tick_rate_hz);
+  while (::ros::ok()) {
+    tick();
+    publishStatus();
+    rate.sleep();
+  }
+}
+
+void BtNavigator::onGoal(const geometry_msgs::PoseStamped& goal) {
+  startGoal(fromPoseMsg(goal.pose));
+}
+
+void BtNavigator::startGoal(const geometry::Pose2D& goal) {
+  std::lock_guard<std::mutex> lock(tree_mutex_);
+  tree_.haltTree();
+  goal_ = goal;
+  tree_.rootBlackboard()->set<geometry::Pose2D>("goal", goal);
+  services_->setGoal(goal);
+  services_->clearOperatorRequest();
+  setState(NavigatorState::navigating, "");
+  ROS_INFO("bt_navigator: new goal (%.2f, %.2f, %.2f)", goal.x, goal.y, goal.yaw);
+}
+
+void BtNavigator::onRequestOperator(const std_msgs::String& message) {
+  std::lock_guard<std::mutex> lock(tree_mutex_);
+  tree_.haltTree();
+  services_->requestOperator(message.data);
+  setState(NavigatorState::operator_requested, message.data);
+}
+
+void BtNavigator::tick() {
+  std::lock_guard<std::mutex> lock(tree_mutex_);
+  if (state_ == NavigatorState::awaiting_patch && services_->now() > patch_deadline_s_) {
+    services_->requestOperator("no patch arrived within " +
+                               std::to_string(settings_.patch_timeout_s) + " s of the failure");
+    setState(NavigatorState::operator_requested, "patch timeout");
+    return;
+  }
+  if (state_ != NavigatorState::navigating) return;
+  const bt::NodeStatus status = tree_.tickOnce();
+  if (const auto request = services_->operatorRequest()) {
+    tree_.haltTree();
+    setState(NavigatorState::operator_requested, request->message);
+    return;
+  }
+  if (status == bt::NodeStatus::SUCCESS) {
+    services_->stop();
+    const double distance = distanceBetween(services_->pose(), *goal_);
+    if (distance <= settings_.goal_tolerance_m) {
+      setState(NavigatorState::goal_reached, "");
+    } else {
+      setState(NavigatorState::idle,
+               "the tree succeeded " + std::to_string(distance) + " m from the goal");
+    }
+    return;
+  }
+  if (status == bt::NodeStatus::FAILURE) handleRootFailure();
+}
+
+void BtNavigator::handleRootFailure() {
+  services_->stop();
+  std::string path;
+  std::string reason = "the root returned FAILURE";
+  if (auto last = tree_.rootBlackboard()->get<std::string>(nav::kLastFailureKey)) {
+    const std::string text = *last;
+    const auto colon = text.find(": ");
+    if (colon != std::string::npos) {
+      path = text.substr(0, colon);
+      reason = text.substr(colon + 2);
+    } else if (!text.empty()) {
+      reason = text;
+    }
+  }
+  publishFailure(path, reason);
+  tree_.rootBlackboard()->set<std::string>(nav::kLastFailureKey, "");
+  patch_deadline_s_ = services_->now() + settings_.patch_timeout_s;
+  setState(NavigatorState::awaiting_patch, path + ": " + reason);
+}
+
+void BtNavigator::publishFailure(const std::string& failed_node_path, const std::string& reason) {
+  prompts_to_pavement::BtFailure failure;
+  failure.header.stamp = ::ros::Time::now();
+  failure.header.frame_id = kMapFrame;
+  failure.tree_id = tree_.mainTreeId();
+  failure.failed_node_path = failed_node_path;
+  failure.reason = reason;
+  failure.goal = toPose2DMsg(goal_.value_or(geometry::Pose2D{}));
+  failure.pose = toPose2DMsg(services_->pose());
+  nlohmann::json blackboard = nlohmann::json::object();
+  for (const auto& [key, value] : tree_.rootBlackboard()->snapshot()) blackboard[key] = value;
+  failure.blackboard_json = blackboard.dump();
+  failure_pub_.publish(failure);
+  ROS_WARN("bt_navigator: root FAILURE at %s: %s; waiting up to %.0f s for a patch",
+           failed_node_path.c_str(), reason.c_str(), settings_.patch_timeout_s);
+}
+
+bool BtNavigator::onLoadSubtree(prompts_to_pavement::LoadSubtree::Request& request,
+                                prompts_to_pavement::LoadSubtree::Response& response) {
+  const std::string slot = request.slot.empty() ? kDefaultSlot : request.slot;
+  std::lock_guard<std::mutex> lock(tree_mutex_);
+  const bt::Result<void> swapped = tree_.replaceSubtree(slot, request.xml);
+  if (!swapped) {
+    response.ok = false;
+    for (const bt::Problem& problem : swapped.problems()) {
+      response.errors.push_back(problem.toString());
+    }
+    ROS_ERROR("bt_navigator: subtree for slot %s rejected:\n%s", slot.c_str(),
+              swapped.errorText().c_str());
+    return true;
+  }
+  response.ok = true;
+  ++swap_count_;
+  publishTree();
+  if (goal_ && state_ != NavigatorState::goal_reached) {
+    services_->clearOperatorRequest();
+    setState(NavigatorState::navigating, "subtree " + std::to_string(swap_count_) + " swapped");
+  }
+  ROS_INFO("bt_navigator: subtree swapped into %s (swap %d); resuming toward the goal",
+           slot.c_str(), swap_count_);
+  return true;
+}
+
+void BtNavigator::setState(NavigatorState state, const std::string& note) {
+  if (state != state_) ROS_INFO("bt_navigator: %s %s", toString(state), note.c_str());
+  state_ = state;
+  state_note_ = note;
+}
+
+void BtNavigator::publishStatus() {
+  std::string text;
+  {
+    std::lock_guard<std::mutex> lock(tree_mutex_);
+    text = std::string(toString(state_));
+    if (!state_note_.empty()) text += " (" + state_note_ + ")";
+    text += "\n" + tree_.toText(true);
+  }
+  std_msgs::String status;
+  status.data = text;
+  status_pub_.publish(status);
+
+  const geometry::Pose2D car = services_->pose();
+  visualization_msgs::Marker marker;
+  marker.header.stamp = ::ros::Time::now();
+  marker.header.frame_id = kMapFrame;
+  marker.ns = "bt_status";
+  marker.type = visualization_msgs::Marker::TEXT_VIEW_FACING;
+  marker.action = visualization_msgs::Marker::ADD;
+  marker.pose = toPoseMsg({car.x, car.y + 6.0, 0.0});
+  marker.pose.position.z = 3.0;
+  marker.scale.z = 0.8;
+  marker.color.r = marker.color.g = marker.color.b = marker.color.a = 1.0F;
+  marker.text = text.substr(0, text.find('\n'));
+  visualization_msgs::MarkerArray markers;
+  markers.markers.push_back(marker);
+  marker_pub_.publish(markers);
+}
+
+void BtNavigator::publishTree() {
+  std_msgs::String xml;
+  xml.data = tree_.toXml();
+  tree_pub_.publish(xml);
+}
+
+}  // namespace p2p::ros

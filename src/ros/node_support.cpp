@@ -1,0 +1,40 @@
+#include "prompts_to_pavement/ros/node_support.hpp"
+
+#include <stdexcept>
+
+#include "prompts_to_pavement/ros/convert.hpp"
+
+namespace p2p::ros {
+
+std::string requiredParam(const ::ros::NodeHandle& nh, const std::string& name) {
+  std::string value;
+  if (!nh.getParam(name, value) || value.empty()) {
+    throw std::runtime_error("parameter " + nh.resolveName(name) + " is required");
+  }
+  return value;
+}
+
+world::Scenario loadScenarioParam(const ::ros::NodeHandle& private_nh) {
+  auto scenario = world::loadScenario(requiredParam(private_nh, "scenario"));
+  if (!scenario) throw std::runtime_error(scenario.error());
+  return std::move(scenario).value();
+}
+
+world::VehicleParams loadVehicleParam(const ::ros::NodeHandle& private_nh) {
+  auto vehicle = world::loadVehicleParams(requiredParam(private_nh, "vehicle"));
+  if (!vehicle) throw std::runtime_error(vehicle.error());
+  return vehicle.value();
+}
+
+std::optional<geometry::Pose2D> lookupPose(const tf2_ros::Buffer& buffer, const std::string& frame,
+                                           const ::ros::Time& stamp,
+                                           const ::ros::Duration& timeout) {
+  try {
+    return fromTransform(buffer.lookupTransform(kMapFrame, frame, stamp, timeout).transform);
+  } catch (const tf2::TransformException& error) {
+    ROS_WARN_THROTTLE(2.0, "no transform map -> %s: %s", frame.c_str(), error.what());
+    return std::nullopt;
+  }
+}
+
+}  // namespace p2p::ros

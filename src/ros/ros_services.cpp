@@ -1,0 +1,466 @@
+#include "prompts_to_pavement/ros/ros_services.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <std_msgs/Empty.h>
+#include <std_msgs/Float64.h>
+#include <std_msgs/String.h>
+
+#include "prompts_to_pavement/geometry/angles.hpp"
+#include "prompts_to_pavement/planning/road_costmap.hpp"
+#include "prompts_to_pavement/ros/convert.hpp"
+#include "prompts_to_pavement/ros/node_support.hpp"
+
+namespace p2p::ros {
+
+using geometry::Vec2;
+using nav::MotionStatus;
+
+namespace {
+
+/// Spacing of the straight paths that carry DriveOnHeading and BackUp.
+constexpr double kDrivePathSpacing_m = 0.25;
+
+world::LaneDirection ownDirectionAt(const world::Road& road, const Vec2& point) {
+  const auto lane = road.laneAt(point);
+  return lane ? lane->direction : world::LaneDirection::forward;
+}
+
+nav::PlanError planErrorOf(std::uint8_t code) {
+  switch (code) {
+    case 1:
+      return nav::PlanError::start_in_collision;
+    case 2:
+      return nav::PlanError::goal_in_collision;
+    case 3:
+      return nav::PlanError::goal_off_drivable_area;
+    default:
+      return nav::PlanError::no_path_within_budget;
+  }
+}
+
+/// The end of a follow_path goal as a motion status (FollowPath.action's result codes).
+nav::MotionState motionStateOf(const actionlib::SimpleClientGoalState& state,
+                               const prompts_to_pavement::FollowPathResultConstPtr& result) {
+  using Goal = actionlib::SimpleClientGoalState;
+  const std::string message = result ? result->message : state.getText();
+  switch (state.state_) {
+    case Goal::PENDING:
+    case Goal::ACTIVE:
+      return {MotionStatus::running, ""};
+    case Goal::PREEMPTED:
+    case Goal::RECALLED:
+      return {MotionStatus::cancelled, "cancelled"};
+    case Goal::SUCCEEDED:
+      return {MotionStatus::succeeded, message};
+    default:
+      break;
+  }
+  if (!result) return {MotionStatus::failed, "follow_path: " + state.getText()};
+  switch (result->result_code) {
+    case 1:
+      return {MotionStatus::blocked, message};
+    case 2:
+      return {MotionStatus::no_progress, message};
+    default:
+      return {MotionStatus::failed, message};
+  }
+}
+
+}  // namespace
+
+RosServices::RosServices(::ros::NodeHandle nh, world::Road road,
+                         const world::VehicleParams& vehicle, double grid_resolution_m,
+                         const RosServicesSettings& settings)
+    : nh_(nh),
+      road_(std::move(road)),
+      vehicle_(vehicle),
+      settings_(settings),
+      tf_listener_(tf_buffer_),
+      plan_client_(nh, "compute_path_to_pose", /*spin_thread=*/false),
+      follow_client_(nh, "follow_path", /*spin_thread=*/false),
+      costmap_(
+          planning::makeRoadCostmap(road_, grid_resolution_m, planning::footprintOf(vehicle))) {
+  policy_pub_ = nh_.advertise<std_msgs::String>("lane_policy", 1, /*latch=*/true);
+  speed_pub_ = nh_.advertise<std_msgs::Float64>("speed_limit", 1, /*latch=*/true);
+  clear_pub_ = nh_.advertise<std_msgs::Empty>("costmap/clear", 1);
+  cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel", 1);
+  operator_pub_ = nh_.advertise<std_msgs::String>("operator_request", 1, /*latch=*/true);
+  scan_sub_ = nh_.subscribe("scan", 5, &RosServices::onScan, this);
+  odom_sub_ = nh_.subscribe("odom", 5, &RosServices::onOdom, this);
+  setLanePolicy(nav::LanePolicy::keep_lane);
+  setSpeedLimit(0.0);
+}
+
+RosServices::~RosServices() = default;
+
+bool RosServices::waitForServers() {
+  const ::ros::WallTime deadline =
+      ::ros::WallTime::now() + ::ros::WallDuration(settings_.server_wait_s);
+  while (::ros::ok() && ::ros::WallTime::now() < deadline) {
+    if (plan_client_.isServerConnected() && follow_client_.isServerConnected()) return true;
+    ::ros::WallDuration(0.1).sleep();
+  }
+  return false;
+}
+
+void RosServices::setGoal(const nav::Pose2D& goal) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  goal_ = goal;
+  own_direction_ = ownDirectionAt(road_, geometry::position(pose()));
+}
+
+void RosServices::clearOperatorRequest() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  operator_request_.reset();
+}
+
+void RosServices::onScan(const sensor_msgs::LaserScan::ConstPtr& scan) {
+  const auto sensor = lookupPose(tf_buffer_, scan->header.frame_id, scan->header.stamp);
+  if (!sensor) return;
+  const auto ends = scanBeamEndpoints(*scan, *sensor);
+  std::vector<Vec2> obstacles;
+  for (const Vec2& point : scanHitPoints(*scan, *sensor)) {
+    if (isOnCarriageway(point)) obstacles.push_back(point);
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  costmap_.updateObstacles({sensor->x, sensor->y}, ends, scan->range_max);
+  obstacle_points_ = std::move(obstacles);
+}
+
+void RosServices::onOdom(const nav_msgs::Odometry& odom) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  velocity_ = {odom.twist.twist.linear.x, odom.twist.twist.angular.z};
+}
+
+nav::PlanResult RosServices::plan(const nav::Pose2D& goal, const std::string& planner_id) {
+  if (!planner_id.empty() && planner_id != "GridBased") {
+    return {{},
+            nav::PlanError::unknown_planner,
+            "planner_id '" + planner_id + "' is unknown; use '' or 'GridBased'"};
+  }
+  prompts_to_pavement::ComputePathToPoseGoal request;
+  request.goal = toPoseStamped(goal, ::ros::Time::now());
+  request.use_start = false;
+  plan_client_.sendGoal(request);
+  if (!plan_client_.waitForResult(::ros::Duration(settings_.plan_timeout_s))) {
+    plan_client_.cancelGoal();
+    return {{},
+            nav::PlanError::no_path_within_budget,
+            "compute_path_to_pose did not answer within " +
+                std::to_string(settings_.plan_timeout_s) + " s"};
+  }
+  const auto result = plan_client_.getResult();
+  if (!result) {
+    return {{}, nav::PlanError::no_path_within_budget, "compute_path_to_pose sent no result"};
+  }
+  if (result->error_code != 0) {
+    return {{}, planErrorOf(result->error_code), result->error_msg};
+  }
+  return {fromPathMsg(result->path), nav::PlanError::none, ""};
+}
+
+bool RosServices::isPathValid(const nav::Path& path) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return std::all_of(path.poses.begin(), path.poses.end(),
+                     [&](const nav::Pose2D& pose) { return costmap_.isFootprintFree(pose); });
+}
+
+nav::MotionId RosServices::startMotion(Motion motion) {
+  if (current_ != nav::kNoMotion) {
+    refreshCurrent();
+    Motion& previous = motions_[current_];
+    if (previous.state.status == MotionStatus::running) {
+      previous.state = {MotionStatus::preempted, "replaced by motion " + std::to_string(next_id_)};
+    }
+  }
+  current_ = next_id_++;
+  motions_[current_] = motion;
+  return current_;
+}
+
+void RosServices::finishCurrent(MotionStatus status, const std::string& message) {
+  Motion& motion = motions_[current_];
+  if (motion.state.status != MotionStatus::running) return;
+  motion.state = {status, message};
+  if (motion.kind != Motion::Kind::wait) follow_client_.cancelGoal();
+}
+
+void RosServices::refreshCurrent() const {
+  auto it = motions_.find(current_);
+  if (it == motions_.end() || it->second.state.status != MotionStatus::running) return;
+  Motion& motion = it->second;
+  const double t = now();
+  if (motion.kind == Motion::Kind::wait) {
+    if (t >= motion.deadline_s) motion.state = {MotionStatus::succeeded, "waited"};
+    return;
+  }
+  motion.state = motionStateOf(follow_client_.getState(), follow_client_.getResult());
+  if (motion.kind == Motion::Kind::drive && motion.state.status == MotionStatus::running &&
+      t > motion.deadline_s) {
+    motion.state = {MotionStatus::failed, "time allowance exceeded"};
+    const_cast<FollowClient&>(follow_client_).cancelGoal();
+  }
+}
+
+nav::MotionId RosServices::follow(const nav::Path& path, const std::string& controller_id) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  Motion motion;
+  motion.kind = Motion::Kind::follow;
+  const nav::MotionId id = startMotion(motion);
+  if (!controller_id.empty() && controller_id != "FollowPath") {
+    motions_[id].state = {MotionStatus::failed, "controller_id '" + controller_id +
+                                                    "' is unknown; use '' or 'FollowPath'"};
+  } else if (path.empty()) {
+    motions_[id].state = {MotionStatus::failed, "the path is empty"};
+  } else {
+    prompts_to_pavement::FollowPathGoal goal;
+    goal.path = toPathMsg(path, ::ros::Time::now());
+    follow_client_.sendGoal(goal);
+  }
+  return id;
+}
+
+nav::MotionId RosServices::drive(const nav::DriveRequest& request) {
+  const nav::Pose2D start = pose();
+  std::lock_guard<std::mutex> lock(mutex_);
+  Motion motion;
+  motion.kind = Motion::Kind::drive;
+  motion.deadline_s = now() + request.time_allowance_s;
+  const nav::MotionId id = startMotion(motion);
+  if (request.distance_m <= 0.0 || request.speed_m_s == 0.0) {
+    motions_[id].state = {MotionStatus::failed,
+                          "a drive needs a positive distance and a non-zero speed"};
+    return id;
+  }
+  // The controller follows a straight path along the current heading, backwards for a
+  // negative speed, capped at the requested speed.
+  const double direction = request.speed_m_s > 0.0 ? 1.0 : -1.0;
+  nav::Path path;
+  const int steps = static_cast<int>(std::ceil(request.distance_m / kDrivePathSpacing_m));
+  for (int i = 0; i <= steps; ++i) {
+    const double along = std::min(request.distance_m, i * kDrivePathSpacing_m);
+    path.poses.push_back(geometry::offsetPose(start, direction * along));
+  }
+  prompts_to_pavement::FollowPathGoal goal;
+  goal.path = toPathMsg(path, ::ros::Time::now());
+  goal.max_speed = static_cast<float>(std::abs(request.speed_m_s));
+  follow_client_.sendGoal(goal);
+  return id;
+}
+
+nav::MotionId RosServices::wait(double duration_s) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (current_ != nav::kNoMotion) finishCurrent(MotionStatus::preempted, "replaced by a wait");
+  Motion motion;
+  motion.kind = Motion::Kind::wait;
+  motion.deadline_s = now() + duration_s;
+  const nav::MotionId id = startMotion(motion);
+  publishZeroCommand();
+  return id;
+}
+
+nav::MotionState RosServices::motionState(nav::MotionId id) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (id == current_) refreshCurrent();
+  const auto it = motions_.find(id);
+  if (it == motions_.end()) {
+    return {MotionStatus::unknown, "motion " + std::to_string(id) + " was never started"};
+  }
+  return it->second.state;
+}
+
+void RosServices::cancelMotion(nav::MotionId id) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (id != current_) return;
+  refreshCurrent();
+  finishCurrent(MotionStatus::cancelled, "cancelled");
+  publishZeroCommand();
+}
+
+void RosServices::stop() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (current_ != nav::kNoMotion) {
+    refreshCurrent();
+    finishCurrent(MotionStatus::cancelled, "stopped");
+  }
+  publishZeroCommand();
+}
+
+void RosServices::publishZeroCommand() {
+  cmd_pub_.publish(geometry_msgs::Twist());
+}
+
+void RosServices::clearCostmap() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    costmap_.clearObstacles();
+  }
+  clear_pub_.publish(std_msgs::Empty());
+}
+
+void RosServices::setLanePolicy(nav::LanePolicy policy) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    costmap_.setLanePolicy(policy);
+  }
+  std_msgs::String msg;
+  msg.data = std::string(planning::toString(policy));
+  policy_pub_.publish(msg);
+}
+
+nav::LanePolicy RosServices::lanePolicy() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return costmap_.lanePolicy();
+}
+
+void RosServices::setSpeedLimit(double speed_m_s) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  speed_limit_ = speed_m_s > 0.0 ? std::optional<double>(speed_m_s) : std::nullopt;
+  std_msgs::Float64 msg;
+  msg.data = speed_limit_.value_or(0.0);
+  speed_pub_.publish(msg);
+}
+
+std::optional<double> RosServices::speedLimit() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return speed_limit_;
+}
+
+double RosServices::travelSign() const {
+  return own_direction_ == world::LaneDirection::forward ? 1.0 : -1.0;
+}
+
+bool RosServices::isOnCarriageway(const Vec2& point) const {
+  const auto where = road_.locate(point);
+  if (where.station_m <= 0.0 || where.station_m >= road_.length()) return false;
+  return where.lateral_m > road_.edgeRight() + settings_.curb_margin_m &&
+         where.lateral_m < road_.edgeLeft() - settings_.curb_margin_m;
+}
+
+const world::Lane* RosServices::referenceLane() const {
+  const Vec2 position = geometry::position(pose());
+  if (const auto match = road_.laneAt(position)) return match->lane;
+  const double lateral = road_.locate(position).lateral_m;
+  const world::Lane* nearest = nullptr;
+  for (const world::Lane& lane : road_.lanes()) {
+    if (!nearest || std::abs(lane.offset - lateral) < std::abs(nearest->offset - lateral)) {
+      nearest = &lane;
+    }
+  }
+  return nearest;
+}
+
+const world::Lane* RosServices::laneNamed(const std::string& name) const {
+  if (const world::Lane* lane = road_.findLane(name)) return lane;
+  if (name != "left" && name != "right") return nullptr;
+  const world::Lane* from = referenceLane();
+  if (!from) return nullptr;
+  const double side = (name == "left" ? 1.0 : -1.0) * travelSign();
+  const world::Lane* beside = nullptr;
+  for (const world::Lane& lane : road_.lanes()) {
+    const double step = (lane.offset - from->offset) * side;
+    if (step > 0.0 && (!beside || step < (beside->offset - from->offset) * side)) beside = &lane;
+  }
+  return beside;
+}
+
+std::optional<nav::LaneInfo> RosServices::currentLane() const {
+  const auto match = road_.laneAt(geometry::position(pose()));
+  if (!match) return std::nullopt;
+  return nav::LaneInfo{match->lane->id, match->direction != own_direction_,
+                       match->offset_from_center_m, match->travel_heading_rad};
+}
+
+std::optional<std::string> RosServices::resolveLane(const std::string& lane) const {
+  const world::Lane* found = laneNamed(lane);
+  if (!found) return std::nullopt;
+  return found->id;
+}
+
+std::optional<bool> RosServices::isLaneClear(const std::string& lane, double ahead_m,
+                                             double behind_m) const {
+  const world::Lane* target = road_.findLane(lane);
+  if (!target) return std::nullopt;
+  const double car_station = road_.locate(geometry::position(pose())).station_m;
+  std::lock_guard<std::mutex> lock(mutex_);
+  for (const Vec2& point : obstacle_points_) {
+    const auto match = road_.laneAt(point);
+    if (!match || match->lane != target) continue;
+    const double along = (match->station_m - car_station) * travelSign();
+    if (along <= ahead_m && along >= -behind_m) return false;
+  }
+  return true;
+}
+
+bool RosServices::isObstacleAhead(double distance_m) const {
+  const nav::Pose2D car = pose();
+  const geometry::BoxFootprint footprint = vehicle_.footprint();
+  const double half_width = 0.5 * vehicle_.width_m + settings_.corridor_margin_m;
+  std::lock_guard<std::mutex> lock(mutex_);
+  for (const Vec2& point : obstacle_points_) {
+    const Vec2 local = geometry::toLocal(car, point);
+    const double beyond = local.x() - footprint.frontOffset();
+    if (beyond >= 0.0 && beyond <= distance_m && std::abs(local.y()) <= half_width) return true;
+  }
+  return false;
+}
+
+std::optional<nav::Pose2D> RosServices::lanePoseAhead(const std::string& lane,
+                                                      double ahead_m) const {
+  const double sign = travelSign();
+  double lateral = 0.0;
+  if (lane == "shoulder") {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const double inset = costmap_.footprintCover().radius_m + 2.0 * costmap_.geometry().resolution;
+    lateral = sign > 0.0 ? road_.edgeRight() + inset : road_.edgeLeft() - inset;
+  } else if (const world::Lane* target = laneNamed(lane)) {
+    lateral = target->offset;
+  } else {
+    return std::nullopt;
+  }
+  const double station = road_.locate(geometry::position(pose())).station_m + sign * ahead_m;
+  if (station < 0.0 || station > road_.length()) return std::nullopt;
+  const Vec2 point = road_.centerline().offsetPoint(station, lateral);
+  const double heading = road_.centerline().headingAt(station) + (sign > 0.0 ? 0.0 : geometry::kPi);
+  return nav::Pose2D{point.x(), point.y(), geometry::normalizeAngle(heading)};
+}
+
+nav::Pose2D RosServices::pose() const {
+  const auto pose = lookupPose(tf_buffer_, kBaseFrame, ::ros::Time(0));
+  return pose.value_or(nav::Pose2D{});
+}
+
+nav::Velocity RosServices::velocity() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return velocity_;
+}
+
+std::optional<nav::Pose2D> RosServices::goal() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return goal_;
+}
+
+void RosServices::requestOperator(const std::string& message) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    operator_request_ = nav::OperatorRequest{message, now()};
+  }
+  stop();
+  std_msgs::String msg;
+  msg.data = message;
+  operator_pub_.publish(msg);
+  ROS_WARN("operator requested: %s", message.c_str());
+}
+
+std::optional<nav::OperatorRequest> RosServices::operatorRequest() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return operator_request_;
+}
+
+double RosServices::now() const {
+  return ::ros::Time::now().toSec();
+}
+
+}  // namespace p2p::ros
