@@ -37,7 +37,8 @@ class Simulation {
   const world::VehicleParams& vehicleParams() const { return model_.params(); }
   const SimulationConfig& config() const { return config_; }
 
-  /// Back to t = 0: ego at the scenario start, no scans, no collisions; same seed.
+  /// Back to t = 0: ego at the scenario start, spawned obstacles removed, no collisions, the
+  /// LiDAR noise re-seeded; then the t = 0 scan is taken.
   void reset();
 
   /// Held until the next call; the model applies its limits.
@@ -58,10 +59,12 @@ class Simulation {
   /// Adds an obstacle at the current time: its pose is where it is now and its path times
   /// count from now. Returns its index.
   std::size_t spawnObstacle(world::Obstacle obstacle);
+  /// The scenario's obstacles followed by the spawned ones.
+  const std::vector<world::Obstacle>& obstacles() const { return obstacles_; }
   std::vector<geometry::OrientedBox> obstacleFootprints() const;
 
-  /// The newest LiDAR scan, nullopt before the first. scanCount() tells consumers whether
-  /// a new one has arrived.
+  /// The newest LiDAR scan (scans are taken at t = k / rate_hz, the first at t = 0).
+  /// scanCount() tells consumers whether a new one has arrived.
   const std::optional<LidarScan>& latestScan() const { return latest_scan_; }
   std::uint64_t scanCount() const { return scan_count_; }
   /// Takes a scan right now, independent of the rate (does not replace latestScan()).
@@ -79,6 +82,7 @@ class Simulation {
   void takeScheduledScans();
 
   world::Scenario scenario_;
+  std::vector<world::Obstacle> obstacles_;
   SimulationConfig config_;
   BicycleModel model_;
   Lidar lidar_;
@@ -87,7 +91,7 @@ class Simulation {
   VelocityCommand command_;
   double time_s_ = 0.0;
   std::int64_t step_count_ = 0;
-  std::int64_t scans_due_ = 0;
+  std::int64_t next_scan_index_ = 0;
   std::optional<LidarScan> latest_scan_;
   std::uint64_t scan_count_ = 0;
   std::vector<world::Collision> contacts_;

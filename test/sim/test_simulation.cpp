@@ -1,0 +1,115 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "prompts_to_pavement/sim/simulation.hpp"
+
+namespace p2p::sim {
+namespace {
+
+world::Scenario fireTruck() {
+  auto result = world::loadScenario(std::string(P2P_SOURCE_DIR) +
+                                    "/config/scenarios/fire_truck_blockage.yaml");
+  if (!result.ok()) throw std::runtime_error(result.error());
+  return std::move(result).value();
+}
+
+TEST(Simulation, StartsAtTheScenarioEgoWithAScanAtTimeZero) {
+  const Simulation sim(fireTruck(), world::VehicleParams{});
+  EXPECT_DOUBLE_EQ(sim.vehicle().pose.x, 10.0);
+  EXPECT_DOUBLE_EQ(sim.vehicle().pose.y, -1.75);
+  EXPECT_EQ(sim.scanCount(), 1u);
+  ASSERT_TRUE(sim.latestScan().has_value());
+  EXPECT_DOUBLE_EQ(sim.latestScan()->stamp_s, 0.0);
+  EXPECT_FALSE(sim.isColliding());
+}
+
+TEST(Simulation, TakesLidarScansAtItsRate) {
+  Simulation sim(fireTruck(), world::VehicleParams{});
+  sim.advance(1.0);
+  EXPECT_NEAR(sim.time(), 1.0, 1e-9);
+  EXPECT_EQ(sim.scanCount(), 11u);  // t = 0, 0.1, ..., 1.0
+  EXPECT_NEAR(sim.latestScan()->stamp_s, 1.0, 1e-9);
+}
+
+TEST(Simulation, ObstaclesMoveWithSimTime) {
+  Simulation sim(fireTruck(), world::VehicleParams{});
+  sim.advance(2.5);
+  const auto footprints = sim.obstacleFootprints();
+  ASSERT_EQ(footprints.size(), 2u);
+  EXPECT_NEAR(footprints[0].center.x(), 60.0, 1e-9);
+  EXPECT_NEAR(footprints[1].center.x(), 130.0, 1e-3);
+}
+
+TEST(Simulation, CountsACollisionOnceWhileTheContactLasts) {
+  Simulation sim(fireTruck(), world::VehicleParams{});
+  sim.setVehicleState({{45.0, -1.75, 0.0}, 3.0, 0.0});
+  sim.setCommand({3.0, 0.0});
+  sim.advance(1.5);  // front from 48.8 m to 53.3 m: still clear of the truck at 55 m
+  EXPECT_EQ(sim.collisionCount(), 0);
+  sim.advance(2.0);  // into the truck and on through it
+  EXPECT_TRUE(sim.isColliding());
+  EXPECT_EQ(sim.collisionCount(), 1);
+  ASSERT_EQ(sim.contacts().size(), 1u);
+  EXPECT_EQ(sim.contacts()[0].kind, world::Collision::Kind::obstacle);
+  EXPECT_EQ(sim.contacts()[0].obstacle_index, 0u);
+}
+
+TEST(Simulation, DrivesOffTheRoadEdgeAsACollision) {
+  Simulation sim(fireTruck(), world::VehicleParams{});
+  sim.setVehicleState({{20.0, -1.75, -0.5}, 5.0, 0.0});
+  sim.setCommand({5.0, 0.0});
+  sim.advance(2.0);
+  EXPECT_EQ(sim.collisionCount(), 1);
+  EXPECT_EQ(sim.contacts().back().kind, world::Collision::Kind::road_edge);
+}
+
+TEST(Simulation, SpawnedObstacleStartsWhereItIsPutNow) {
+  Simulation sim(fireTruck(), world::VehicleParams{});
+  sim.advance(5.0);
+  world::Obstacle cyclist;
+  cyclist.type = world::ObstacleType::cyclist;
+  cyclist.pose = {30.0, -3.0, 0.0};
+  cyclist.length = 1.8;
+  cyclist.width = 0.6;
+  cyclist.height = 1.7;
+  cyclist.speed = 4.0;
+  const std::size_t index = sim.spawnObstacle(cyclist);
+  EXPECT_EQ(index, 2u);
+  EXPECT_NEAR(sim.obstacleFootprints()[index].center.x(), 30.0, 1e-9);
+  sim.advance(1.0);
+  EXPECT_NEAR(sim.obstacleFootprints()[index].center.x(), 34.0, 1e-9);
+  sim.reset();
+  EXPECT_EQ(sim.obstacles().size(), 2u);
+  EXPECT_DOUBLE_EQ(sim.time(), 0.0);
+}
+
+TEST(Simulation, IsDeterministicForASeed) {
+  SimulationConfig config;
+  config.lidar.noise_std_m = 0.05;
+  config.seed = 42;
+  Simulation first(fireTruck(), world::VehicleParams{}, config);
+  Simulation second(fireTruck(), world::VehicleParams{}, config);
+  for (Simulation* sim : {&first, &second}) {
+    sim->setCommand({6.0, 0.1});
+    sim->advance(3.0);
+  }
+  EXPECT_EQ(first.vehicle().pose.x, second.vehicle().pose.x);
+  EXPECT_EQ(first.vehicle().pose.yaw, second.vehicle().pose.yaw);
+  EXPECT_EQ(first.latestScan()->ranges, second.latestScan()->ranges);
+  first.reset();
+  second.reset();
+  EXPECT_EQ(first.latestScan()->ranges, second.latestScan()->ranges);
+}
+
+TEST(Simulation, CameraFrameHasTheConfiguredSize) {
+  SimulationConfig config;
+  config.camera = CameraModel::withResolution(1280, 720);
+  const Simulation sim(fireTruck(), world::VehicleParams{}, config);
+  const cv::Mat frame = sim.renderCamera();
+  EXPECT_EQ(frame.cols, 1280);
+  EXPECT_EQ(frame.rows, 720);
+}
+
+}  // namespace
+}  // namespace p2p::sim
