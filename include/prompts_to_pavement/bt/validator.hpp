@@ -11,8 +11,8 @@ namespace p2p::bt {
 class BehaviorTreeFactory;
 
 struct ValidatorOptions {
-  /// Node IDs a document may use; empty allows every node registered in the factory.
-  /// (Built-in controls and decorators stay allowed unless listed explicitly elsewhere.)
+  /// Application node IDs a document may use (the catalog); empty allows every registered
+  /// node. The engine's built-in nodes are always allowed.
   std::vector<std::string> allowed_node_ids;
   /// Accept a document whose root element is a single <BehaviorTree> (a generated subtree).
   bool allow_bare_behavior_tree = true;

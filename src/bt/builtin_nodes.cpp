@@ -1,0 +1,157 @@
+#include <optional>
+#include <string>
+
+#include "factory_impl.hpp"
+#include "prompts_to_pavement/bt/controls/fallback.hpp"
+#include "prompts_to_pavement/bt/controls/if_then_else.hpp"
+#include "prompts_to_pavement/bt/controls/parallel.hpp"
+#include "prompts_to_pavement/bt/controls/pipeline_sequence.hpp"
+#include "prompts_to_pavement/bt/controls/reactive_fallback.hpp"
+#include "prompts_to_pavement/bt/controls/reactive_sequence.hpp"
+#include "prompts_to_pavement/bt/controls/recovery_node.hpp"
+#include "prompts_to_pavement/bt/controls/round_robin.hpp"
+#include "prompts_to_pavement/bt/controls/sequence.hpp"
+#include "prompts_to_pavement/bt/controls/sequence_with_memory.hpp"
+#include "prompts_to_pavement/bt/controls/switch_node.hpp"
+#include "prompts_to_pavement/bt/controls/while_do_else.hpp"
+#include "prompts_to_pavement/bt/decorators/delay.hpp"
+#include "prompts_to_pavement/bt/decorators/force_failure.hpp"
+#include "prompts_to_pavement/bt/decorators/force_success.hpp"
+#include "prompts_to_pavement/bt/decorators/inverter.hpp"
+#include "prompts_to_pavement/bt/decorators/keep_running_until_failure.hpp"
+#include "prompts_to_pavement/bt/decorators/rate_controller.hpp"
+#include "prompts_to_pavement/bt/decorators/repeat.hpp"
+#include "prompts_to_pavement/bt/decorators/retry.hpp"
+#include "prompts_to_pavement/bt/decorators/run_once.hpp"
+#include "prompts_to_pavement/bt/decorators/timeout.hpp"
+#include "prompts_to_pavement/bt/leaves/always.hpp"
+#include "prompts_to_pavement/bt/leaves/script_node.hpp"
+#include "prompts_to_pavement/bt/leaves/set_blackboard.hpp"
+#include "prompts_to_pavement/bt/leaves/sleep.hpp"
+
+namespace p2p::bt::detail {
+namespace {
+
+struct Arity {
+  std::size_t min = 0;
+  std::size_t max = 0;
+};
+
+// `arity` overrides the default range of the node's role when given.
+template <typename T>
+void addBuiltin(BehaviorTreeFactory& factory, const std::string& id, NodeType type,
+                const std::string& description, PortsList ports = {},
+                std::optional<Arity> arity = std::nullopt) {
+  NodeManifest manifest;
+  manifest.id = id;
+  manifest.type = type;
+  manifest.description = description;
+  manifest.ports = std::move(ports);
+  manifest.builtin = true;
+  setDefaultChildrenRange(manifest);
+  if (arity) {
+    manifest.min_children = arity->min;
+    manifest.max_children = arity->max;
+  }
+  factory.registerBuilder(std::move(manifest),
+                          [](const std::string& name, const NodeConfig& config) {
+                            return std::make_unique<T>(name, config);
+                          });
+}
+
+}  // namespace
+
+void registerBuiltinNodes(BehaviorTreeFactory& factory) {
+  const NodeType control = NodeType::Control;
+  const NodeType decorator = NodeType::Decorator;
+  addBuiltin<Sequence>(factory, "Sequence", control,
+                       "Ticks children in order; fails at the first failure, succeeds when all "
+                       "succeed; a running child is resumed without re-ticking earlier ones.");
+  addBuiltin<SequenceWithMemory>(
+      factory, "SequenceWithMemory", control,
+      "Sequence that resumes at the failed child instead of restarting.");
+  addBuiltin<SequenceWithMemory>(factory, "SequenceStar", control, "Alias of SequenceWithMemory.");
+  addBuiltin<ReactiveSequence>(factory, "ReactiveSequence", control,
+                               "Sequence that re-ticks all earlier children on every tick and "
+                               "halts a running child when one of them fails.");
+  addBuiltin<Fallback>(factory, "Fallback", control,
+                       "Ticks children in order until one succeeds; fails when all fail.");
+  addBuiltin<ReactiveFallback>(factory, "ReactiveFallback", control,
+                               "Fallback that re-ticks all earlier children on every tick and "
+                               "halts a running child when an earlier one succeeds.");
+  addBuiltin<Parallel>(factory, "Parallel", control,
+                       "Ticks all children concurrently; succeeds or fails by thresholds.",
+                       Parallel::providedPorts());
+  addBuiltin<IfThenElse>(factory, "IfThenElse", control,
+                         "If the first child succeeds runs the second, otherwise the third.", {},
+                         Arity{2, 3});
+  addBuiltin<WhileDoElse>(factory, "WhileDoElse", control,
+                          "Re-checks the first child every tick; runs the second while it "
+                          "succeeds, otherwise the third.",
+                          {}, Arity{2, 3});
+  for (std::size_t cases = 2; cases <= 6; ++cases) {
+    NodeManifest manifest;
+    manifest.id = "Switch" + std::to_string(cases);
+    manifest.type = control;
+    manifest.description =
+        "Ticks the child whose case_N equals `variable`; the last child is "
+        "the default.";
+    manifest.ports = SwitchNode::providedPorts(cases);
+    manifest.min_children = cases + 1;
+    manifest.max_children = cases + 1;
+    manifest.builtin = true;
+    factory.registerBuilder(std::move(manifest),
+                            [cases](const std::string& name, const NodeConfig& config) {
+                              return std::make_unique<SwitchNode>(name, config, cases);
+                            });
+  }
+  addBuiltin<PipelineSequence>(factory, "PipelineSequence", control,
+                               "Nav2 pipeline: re-ticks earlier running children while later "
+                               "ones run; succeeds when the last child succeeds.");
+  addBuiltin<RecoveryNode>(factory, "RecoveryNode", control,
+                           "Nav2 recovery: runs the second child when the first fails, then "
+                           "retries the first, up to number_of_retries times.",
+                           RecoveryNode::providedPorts(), Arity{2, 2});
+  addBuiltin<RoundRobin>(factory, "RoundRobin", control,
+                         "Nav2 round robin: tries one child per attempt, continuing after the "
+                         "last one tried; succeeds at the first success.");
+
+  addBuiltin<Inverter>(factory, "Inverter", decorator, "Swaps the child's SUCCESS and FAILURE.");
+  addBuiltin<ForceSuccess>(factory, "ForceSuccess", decorator,
+                           "Succeeds whenever the child completes.");
+  addBuiltin<ForceFailure>(factory, "ForceFailure", decorator,
+                           "Fails whenever the child completes.");
+  addBuiltin<RetryUntilSuccessful>(factory, "RetryUntilSuccessful", decorator,
+                                   "Retries a failing child up to num_attempts times.",
+                                   RetryUntilSuccessful::providedPorts());
+  addBuiltin<Repeat>(factory, "Repeat", decorator, "Repeats a succeeding child num_cycles times.",
+                     Repeat::providedPorts());
+  addBuiltin<Timeout>(factory, "Timeout", decorator,
+                      "Halts the child and fails if it runs longer than msec.",
+                      Timeout::providedPorts());
+  addBuiltin<Delay>(factory, "Delay", decorator, "Waits delay_msec before ticking the child.",
+                    Delay::providedPorts());
+  addBuiltin<KeepRunningUntilFailure>(factory, "KeepRunningUntilFailure", decorator,
+                                      "Keeps restarting a succeeding child; fails when it fails.");
+  addBuiltin<RunOnce>(factory, "RunOnce", decorator, "Runs the child to completion only once.",
+                      RunOnce::providedPorts());
+  addBuiltin<RateController>(factory, "RateController", decorator,
+                             "Nav2 rate limiter: ticks the child at most hz times per second.",
+                             RateController::providedPorts());
+
+  addBuiltin<AlwaysSuccess>(factory, "AlwaysSuccess", NodeType::Action, "Returns SUCCESS.");
+  addBuiltin<AlwaysFailure>(factory, "AlwaysFailure", NodeType::Action, "Returns FAILURE.");
+  addBuiltin<SetBlackboard>(factory, "SetBlackboard", NodeType::Action,
+                            "Writes a value into a blackboard entry.",
+                            SetBlackboard::providedPorts());
+  addBuiltin<Sleep>(factory, "Sleep", NodeType::Action, "Waits msec milliseconds, then succeeds.",
+                    Sleep::providedPorts());
+  addBuiltin<ScriptNode>(factory, "Script", NodeType::Action,
+                         "Runs a script that reads and writes blackboard entries.",
+                         ScriptNode::providedPorts());
+  addBuiltin<ScriptCondition>(factory, "ScriptCondition", NodeType::Condition,
+                              "Succeeds when a script expression is true.",
+                              ScriptCondition::providedPorts());
+}
+
+}  // namespace p2p::bt::detail

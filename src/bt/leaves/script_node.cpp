@@ -1,0 +1,41 @@
+#include "prompts_to_pavement/bt/leaves/script_node.hpp"
+
+namespace p2p::bt {
+namespace {
+
+std::optional<Script> compileCodePort(const TreeNode& node) {
+  const PortBinding* code = node.findPort("code");
+  if (code == nullptr) return std::nullopt;
+  auto compiled = Script::compile(code->text, node.config().enums);
+  if (!compiled) return std::nullopt;
+  return std::move(compiled).value();
+}
+
+}  // namespace
+
+ScriptNode::ScriptNode(const std::string& name, const NodeConfig& config)
+    : SyncActionNode(name, config), script_(compileCodePort(*this)) {}
+
+PortsList ScriptNode::providedPorts() {
+  return {InputPort<std::string>("code", "Statements to run, e.g. \"speed := 2.0; retries += 1\"")};
+}
+
+NodeStatus ScriptNode::tick() {
+  if (!script_) return NodeStatus::FAILURE;
+  return script_->evaluate(*blackboard()) ? NodeStatus::SUCCESS : NodeStatus::FAILURE;
+}
+
+ScriptCondition::ScriptCondition(const std::string& name, const NodeConfig& config)
+    : ConditionNode(name, config), script_(compileCodePort(*this)) {}
+
+PortsList ScriptCondition::providedPorts() {
+  return {InputPort<std::string>("code", "Expression that must be true, e.g. \"speed < 3\"")};
+}
+
+NodeStatus ScriptCondition::tick() {
+  if (!script_) return NodeStatus::FAILURE;
+  auto holds = script_->evaluateCondition(*blackboard());
+  return holds && *holds ? NodeStatus::SUCCESS : NodeStatus::FAILURE;
+}
+
+}  // namespace p2p::bt

@@ -1,0 +1,25 @@
+#include "prompts_to_pavement/bt/validator.hpp"
+
+#include "document_checks.hpp"
+#include "factory_impl.hpp"
+
+namespace p2p::bt {
+
+std::vector<Problem> validate(const BehaviorTreeFactory& factory, std::string_view xml,
+                              const ValidatorOptions& options) {
+  const BehaviorTreeFactory::Impl& impl = factory.impl();
+  std::vector<Problem> problems;
+  const detail::TreeDocument document =
+      detail::parseDocument(xml, impl.limits, options.allow_bare_behavior_tree, problems);
+  const detail::DefinitionMap known = detail::mergeDefinitions(impl.trees, document);
+  detail::DefinitionChecker checker(impl, known, &options);
+  std::vector<std::string> ids;
+  for (const detail::DefinitionPtr& tree : document.trees) {
+    checker.check(*tree, problems);
+    ids.push_back(tree->id);
+  }
+  detail::checkRecursion(known, ids, problems);
+  return problems;
+}
+
+}  // namespace p2p::bt
