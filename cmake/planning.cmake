@@ -23,3 +23,7 @@ p2p_add_gtest(test_planning_costmap
 p2p_add_gtest(test_planning_planner
   SOURCES test/planning/test_planner.cpp
   LIBS p2p_planning gtest_main)
+
+p2p_add_benchmark(bench_planner
+  SOURCES bench/planning/bench_planner.cpp
+  LIBS p2p_planning)

@@ -32,12 +32,14 @@ Costmap::Costmap(GridGeometry geometry, std::vector<CellClass> cell_classes, Foo
         "Costmap: " + std::to_string(classes_.size()) +
         " cell classes given, expected width*height = " + std::to_string(geometry_.cellCount()));
   }
+  refreshStaticClearance();
   refreshClearance();
 }
 
 void Costmap::setLanePolicy(LanePolicy policy) {
   if (policy == policy_) return;
   policy_ = policy;
+  refreshStaticClearance();
   refreshClearance();
 }
 
@@ -129,6 +131,15 @@ std::uint8_t Costmap::cost(double x, double y) const {
 }
 
 double Costmap::footprintMargin(const geometry::Pose2D& pose, double extra_front_m) const {
+  return marginOver(clearance_, pose, extra_front_m);
+}
+
+double Costmap::staticFootprintMargin(const geometry::Pose2D& pose) const {
+  return marginOver(static_clearance_, pose, 0.0);
+}
+
+double Costmap::marginOver(const std::vector<float>& field, const geometry::Pose2D& pose,
+                           double extra_front_m) const {
   const int circles = static_cast<int>(cover_.offsets_m.size());
   const double segment = (footprint_.length_m + extra_front_m) / circles;
   const double radius = std::hypot(0.5 * segment, 0.5 * footprint_.width_m);
@@ -137,7 +148,9 @@ double Costmap::footprintMargin(const geometry::Pose2D& pose, double extra_front
   double margin = std::numeric_limits<double>::infinity();
   for (int i = 0; i < circles; ++i) {
     const double offset = -footprint_.rear_overhang_m + (i + 0.5) * segment;
-    margin = std::min(margin, clearance(pose.x + offset * c, pose.y + offset * s) - radius);
+    const int index = cellIndex(pose.x + offset * c, pose.y + offset * s);
+    const double clearance = index < 0 ? 0.0 : field[index];
+    margin = std::min(margin, clearance - radius);
   }
   return margin;
 }
@@ -147,13 +160,25 @@ void Costmap::refreshClearance() {
   for (size_t i = 0; i < classes_.size(); ++i) {
     lethal[i] = obstacles_[i] != 0 || !isClassDrivable(classes_[i]);
   }
-  clearance_ = distanceTransform(lethal, geometry_.width, geometry_.height, kUnboundedClearance_m);
+  clearance_ = clearanceOf(lethal);
+}
+
+void Costmap::refreshStaticClearance() {
+  std::vector<bool> lethal(classes_.size());
+  for (size_t i = 0; i < classes_.size(); ++i) lethal[i] = !isClassDrivable(classes_[i]);
+  static_clearance_ = clearanceOf(lethal);
+}
+
+std::vector<float> Costmap::clearanceOf(const std::vector<bool>& lethal) const {
+  std::vector<float> field =
+      distanceTransform(lethal, geometry_.width, geometry_.height, kUnboundedClearance_m);
   const float cell = static_cast<float>(geometry_.resolution);
   const float discretisation = static_cast<float>(std::sqrt(2.0)) * cell;
-  for (float& value : clearance_) {
+  for (float& value : field) {
     value = value >= kUnboundedClearance_m ? kUnboundedClearance_m
                                            : std::max(0.0f, value * cell - discretisation);
   }
+  return field;
 }
 
 int Costmap::cellIndex(double x, double y) const {

@@ -75,12 +75,21 @@ class LaneLattice {
         std::abs(goal_error) > settings_.max_lattice_heading_error_rad) {
       return std::nullopt;
     }
-    buildLevels(from.lateral_m, to.lateral_m);
     station_count_ = static_cast<int>(std::ceil(span / settings_.lattice_station_step_m)) + 1;
     station_step_ = span / (station_count_ - 1);
     first_station_ = from.station_m;
-    buildEdges(std::tan(start_error), std::tan(goal_error));
+    // Lane centres answer most queries; the levels beside them cost more edges to search and
+    // are only added when the centres alone leave no way through.
+    for (bool beside_centres : {false, true}) {
+      buildLevels(from.lateral_m, to.lateral_m, beside_centres);
+      buildEdges(std::tan(start_error), std::tan(goal_error));
+      if (std::optional<Path> path = search(start, goal)) return path;
+    }
+    return std::nullopt;
+  }
 
+ private:
+  std::optional<Path> search(const geometry::Pose2D& start, const geometry::Pose2D& goal) {
     const int start_node = 0 * levelCount() + start_level_;
     const int goal_node = (station_count_ - 1) * levelCount() + goal_level_;
     // Lazy search: every round finds the cheapest sequence over the edges not known to be
@@ -103,15 +112,15 @@ class LaneLattice {
     }
   }
 
- private:
   int levelCount() const { return static_cast<int>(levels_.size()); }
 
-  void buildLevels(double start_lateral, double goal_lateral) {
+  void buildLevels(double start_lateral, double goal_lateral, bool beside_centres) {
     levels_.clear();
     for (const world::Lane& lane : road_.lanes()) {
-      for (double shift :
-           {0.0, -settings_.lattice_level_shift_m, settings_.lattice_level_shift_m}) {
-        levels_.push_back(lane.offset + shift);
+      levels_.push_back(lane.offset);
+      if (beside_centres) {
+        levels_.push_back(lane.offset - settings_.lattice_level_shift_m);
+        levels_.push_back(lane.offset + settings_.lattice_level_shift_m);
       }
     }
     start_level_ = levelCount();

@@ -17,25 +17,6 @@ std::string describe(const geometry::Pose2D& pose) {
   return text;
 }
 
-// True when some point of the footprint rectangle lies on a surface the lane policy forbids.
-bool leavesDrivableArea(const geometry::Pose2D& pose, const Costmap& costmap) {
-  const Footprint& footprint = costmap.footprint();
-  const double step = 0.5 * costmap.geometry().resolution;
-  const int along = static_cast<int>(std::ceil(footprint.length_m / step));
-  const int across = static_cast<int>(std::ceil(footprint.width_m / step));
-  const double c = std::cos(pose.yaw), s = std::sin(pose.yaw);
-  for (int i = 0; i <= along; ++i) {
-    const double forward = -footprint.rear_overhang_m + footprint.length_m * i / along;
-    for (int j = 0; j <= across; ++j) {
-      const double left = -0.5 * footprint.width_m + footprint.width_m * j / across;
-      if (!costmap.isDrivable(pose.x + forward * c - left * s, pose.y + forward * s + left * c)) {
-        return true;
-      }
-    }
-  }
-  return false;
-}
-
 bool isPathFree(const Path& path, const Costmap& costmap) {
   for (const geometry::Pose2D& pose : path.poses) {
     if (!costmap.isFootprintFree(pose)) return false;
@@ -73,13 +54,12 @@ PlanResult Planner::plan(const geometry::Pose2D& start, const geometry::Pose2D& 
                            "or a surface not drivable under " +
                            policy + "; back up or clear the costmap before planning"};
   }
-  if (leavesDrivableArea(goal, costmap)) {
+  if (costmap.staticFootprintMargin(goal) <= 0.0) {
     return PlanFailure{PlanFailureKind::goal_off_drivable_area,
                        "goal " + describe(goal) +
-                           ": the car's footprint there leaves the area "
-                           "drivable under " +
-                           policy +
-                           "; choose a goal inside a permitted lane or change the lane policy"};
+                           ": the car's footprint there leaves the area drivable under " + policy +
+                           " or comes within its safety margin of the edge; choose a goal "
+                           "inside a permitted lane or change the lane policy"};
   }
   if (!costmap.isFootprintFree(goal)) {
     return PlanFailure{PlanFailureKind::goal_in_collision,

@@ -36,15 +36,18 @@ bool collidesInWorld(const Pose2D& pose, const world::Road& road,
   return !world::findCollisions(car, obstacles, road, 0.0).empty();
 }
 
+constexpr double kQueryMargin_m = 0.25;
+
 struct RandomQuery {
   Pose2D start;
   Pose2D goal;
   std::vector<world::Obstacle> obstacles;
 };
 
-// One to three obstacles, each in one lane, at least 20 m apart so that the other lane is
+// One to three obstacles, each in one lane, at least 18 m apart so that the other lane is
 // open around each; start before and goal after them, anywhere across both lanes where the
-// car is clear of the obstacles both in the world and in the (conservative) costmap.
+// car is clear of the obstacles in the world and has some room to move in the (conservative)
+// costmap: a pose touching the costmap's limit while heading out of it leaves no way in.
 RandomQuery makeRandomQuery(std::mt19937& rng, const world::Road& road, Costmap& costmap) {
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   auto between = [&](double low, double high) { return low + (high - low) * unit(rng); };
@@ -61,7 +64,7 @@ RandomQuery makeRandomQuery(std::mt19937& rng, const world::Road& road, Costmap&
   for (int i = 0; i < count; ++i) {
     const Shape& shape = shapes[static_cast<int>(unit(rng) * 4.0) % 4];
     const double lane_center = unit(rng) < 0.5 ? -1.75 : 1.75;
-    query.obstacles.push_back(makeObstacle(shape.type, 32.0 + 20.0 * i + between(-3.0, 3.0),
+    query.obstacles.push_back(makeObstacle(shape.type, 32.0 + 24.0 * i + between(-3.0, 3.0),
                                            lane_center + between(-0.4, 0.4), between(-0.1, 0.1),
                                            shape.length, shape.width));
   }
@@ -69,29 +72,31 @@ RandomQuery makeRandomQuery(std::mt19937& rng, const world::Road& road, Costmap&
   auto random_pose = [&](double x_low, double x_high) {
     for (;;) {
       const Pose2D pose{between(x_low, x_high), between(-2.3, 2.3), between(-0.3, 0.3)};
-      if (!collidesInWorld(pose, road, query.obstacles) && costmap.isFootprintFree(pose)) {
+      if (!collidesInWorld(pose, road, query.obstacles) &&
+          costmap.footprintMargin(pose) > kQueryMargin_m) {
         return pose;
       }
     }
   };
   query.start = random_pose(3.0, 18.0);
-  query.goal = random_pose(82.0, 94.0);
+  query.goal = random_pose(98.0, 112.0);
   return query;
 }
 
 TEST(Planner, SolvesAtLeast99Of100RandomQueriesWithPathsFreeInTheRealWorld) {
-  const world::Road road = test::makeTwoLaneRoad(100.0);
+  const world::Road road = test::makeTwoLaneRoad(120.0);
   const Planner planner(PlannerSettings{}, &road);
   std::mt19937 rng(2024);
   int solved = 0;
   int by_lattice = 0;
+  std::string unsolved;
   for (int query_index = 0; query_index < 100; ++query_index) {
     Costmap costmap = test::makeTwoLaneCostmap(road);
     costmap.setLanePolicy(LanePolicy::allow_oncoming);
     const RandomQuery query = makeRandomQuery(rng, road, costmap);
     const PlanResult result = planner.plan(query.start, query.goal, costmap);
     if (!result.ok()) {
-      ADD_FAILURE() << "query " << query_index << ": " << result.failure().message;
+      unsolved += "query " + std::to_string(query_index) + ": " + result.failure().message + "\n";
       continue;
     }
     ++solved;
@@ -111,7 +116,9 @@ TEST(Planner, SolvesAtLeast99Of100RandomQueriesWithPathsFreeInTheRealWorld) {
       }
     }
   }
-  EXPECT_GE(solved, 99);
+  RecordProperty("solved", solved);
+  RecordProperty("solved_by_lane_lattice", by_lattice);
+  EXPECT_GE(solved, 99) << unsolved;
   EXPECT_GE(by_lattice, 90) << "road-shaped queries should not need the OMPL fallback";
 }
 

@@ -69,6 +69,9 @@ class Costmap {
   bool isFootprintFree(const geometry::Pose2D& pose, double extra_front_m = 0.0) const {
     return footprintMargin(pose, extra_front_m) > 0.0;
   }
+  /// The same against the static layer alone: negative means the pose is too close to a
+  /// surface the lane policy forbids, whatever the obstacles.
+  double staticFootprintMargin(const geometry::Pose2D& pose) const;
 
   /// Row-major clearance values in metres for vectorised lookups (MPPI critics). Each value is
   /// a lower bound for any point of its cell: the centre-to-centre distance to the nearest
@@ -77,6 +80,10 @@ class Costmap {
 
  private:
   void refreshClearance();
+  void refreshStaticClearance();
+  std::vector<float> clearanceOf(const std::vector<bool>& lethal) const;
+  double marginOver(const std::vector<float>& field, const geometry::Pose2D& pose,
+                    double extra_front_m) const;
   int cellIndex(double x, double y) const;  // -1 off the grid
   bool isClassDrivable(CellClass cell_class) const;
 
@@ -84,6 +91,7 @@ class Costmap {
   std::vector<CellClass> classes_;
   std::vector<std::uint8_t> obstacles_;
   std::vector<float> clearance_;
+  std::vector<float> static_clearance_;
   Footprint footprint_;
   CostmapSettings settings_;
   CircleCover cover_;
