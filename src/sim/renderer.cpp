@@ -262,86 +262,82 @@ std::vector<Part> partsOf(const world::Obstacle& obstacle) {
   return {body};
 }
 
-// Draws one part of an obstacle at `pose` (centre of the obstacle's footprint).
+// Draws one part of an obstacle standing at `pose` (centre of the obstacle's footprint):
+// only the faces turned toward the camera, so a part's faces never overlap each other.
 class PartPainter {
  public:
-  PartPainter(const FramePainter& painter, const Eigen::Vector3d& camera_position)
-      : painter_(painter), camera_(camera_position) {}
+  PartPainter(const FramePainter& painter, const Eigen::Vector3d& camera_position, const Part& part,
+              const geometry::Pose2D& pose)
+      : painter_(painter),
+        camera_(camera_position),
+        part_(part),
+        frame_(geometry::offsetPose(pose, part.forward_m, part.left_m)),
+        heading_(std::cos(frame_.yaw), std::sin(frame_.yaw), 0.0),
+        stripe_origin_(heading_.dot(
+            FramePainter::ground(geometry::toWorld(frame_, {-0.5 * part.length, 0.0})))) {}
 
-  void draw(const Part& part, const geometry::Pose2D& pose) const {
-    const geometry::Pose2D frame = geometry::offsetPose(pose, part.forward_m, part.left_m);
-    heading_ = Eigen::Vector3d(std::cos(frame.yaw), std::sin(frame.yaw), 0.0);
-    stripe_origin_ =
-        heading_.dot(FramePainter::ground(geometry::toWorld(frame, {-0.5 * part.length, 0.0})));
+  void draw() const {
+    const geometry::OrientedBox box{geometry::position(frame_), frame_.yaw, part_.length,
+                                    part_.width};
+    const auto corners = box.corners();  // FL, RL, RR, FR: counter-clockwise
     std::array<Eigen::Vector3d, 4> base;
-    const geometry::OrientedBox box{geometry::position(frame), frame.yaw, part.length, part.width};
-    const auto corners = box.corners();  // FL, RL, RR, FR
-    for (std::size_t i = 0; i < 4; ++i) base[i] = FramePainter::ground(corners[i], part.z0_m);
-    const double top = part.z0_m + part.height;
-    if (part.is_pyramid) {
-      const Eigen::Vector3d apex = FramePainter::ground(box.center, top);
-      for (std::size_t i = 0; i < 4; ++i) {
-        drawFace(part, {base[i], base[(i + 1) % 4], apex}, false);
-      }
+    for (std::size_t i = 0; i < 4; ++i) base[i] = FramePainter::ground(corners[i], part_.z0_m);
+    const Eigen::Vector3d up(0.0, 0.0, part_.height);
+    if (part_.is_pyramid) {
+      const Eigen::Vector3d apex = FramePainter::ground(box.center, part_.z0_m + part_.height);
+      for (std::size_t i = 0; i < 4; ++i) drawFace({base[i], base[(i + 1) % 4], apex}, false);
       return;
     }
+    // The face over edge i -> i+1 has its outward normal on the edge's right; edge 3
+    // (FR -> FL) is the front.
     for (std::size_t i = 0; i < 4; ++i) {
-      // Corners run counter-clockwise, so the face over edge i -> i+1 has its outward normal
-      // on the edge's right; edge 3 (FR -> FL) is the front.
       const Eigen::Vector3d& a = base[i];
       const Eigen::Vector3d& b = base[(i + 1) % 4];
-      drawFace(
-          part,
-          {a, b, b + Eigen::Vector3d(0, 0, part.height), a + Eigen::Vector3d(0, 0, part.height)},
-          i == 3);
+      drawFace({a, b, b + up, a + up}, i == 3);
     }
-    if (camera_.z() > top) {
-      Polygon3 roof;
-      for (const Eigen::Vector3d& corner : base)
-        roof.push_back(corner + Eigen::Vector3d(0, 0, part.height));
-      fillStriped(part, roof, toBgr(part.colour, 1.0), 1.0);
+    if (camera_.z() > part_.z0_m + part_.height) {
+      fillStriped({base[0] + up, base[1] + up, base[2] + up, base[3] + up}, 1.0);
     }
   }
 
  private:
-  void drawFace(const Part& part, const Polygon3& face, bool is_front) const {
+  void drawFace(const Polygon3& face, bool is_front) const {
     const Eigen::Vector3d normal = (face[1] - face[0]).cross(face[2] - face[0]).normalized();
-    if (normal.dot(camera_ - face[0]) <= 0.0) return;  // facing away
+    if (normal.dot(camera_ - face[0]) <= 0.0) return;  // turned away
     const Eigen::Vector3d horizontal(normal.x(), normal.y(), 0.0);
     const double along =
         horizontal.norm() > 1e-9 ? std::abs(horizontal.normalized().dot(heading_)) : 1.0;
     const double shade = 0.7 + 0.15 * along;
-    fillStriped(part, face, toBgr(part.colour, shade), shade);
-    const double z0 = part.z0_m;
-    for (const Band& band : part.bands) {
-      painter_.fill(clipSlab(face, Eigen::Vector3d::UnitZ(), z0 + band.from * part.height,
-                             z0 + band.to * part.height),
-                    toBgr(band.colour, shade));
-    }
-    if (!is_front) return;
-    for (const Band& band : part.front_bands) {
-      painter_.fill(clipSlab(face, Eigen::Vector3d::UnitZ(), z0 + band.from * part.height,
-                             z0 + band.to * part.height),
+    fillStriped(face, shade);
+    fillBands(face, part_.bands, shade);
+    if (is_front) fillBands(face, part_.front_bands, shade);
+  }
+
+  void fillBands(const Polygon3& face, const std::vector<Band>& bands, double shade) const {
+    for (const Band& band : bands) {
+      painter_.fill(clipSlab(face, Eigen::Vector3d::UnitZ(), part_.z0_m + band.from * part_.height,
+                             part_.z0_m + band.to * part_.height),
                     toBgr(band.colour, shade));
     }
   }
 
-  // Fills `polygon` in `colour`; for striped parts, every second stripe in white.
-  void fillStriped(const Part& part, const Polygon3& polygon, const cv::Scalar& colour,
-                   double shade) const {
-    painter_.fill(polygon, colour);
-    if (!part.is_striped) return;
-    for (double from = kBarrierStripeM; from < part.length; from += 2.0 * kBarrierStripeM) {
+  // Fills `polygon` in the part's colour; for striped parts every second stripe in white.
+  void fillStriped(const Polygon3& polygon, double shade) const {
+    painter_.fill(polygon, toBgr(part_.colour, shade));
+    if (!part_.is_striped) return;
+    for (double from = kBarrierStripeM; from < part_.length; from += 2.0 * kBarrierStripeM) {
       painter_.fill(clipSlab(polygon, heading_, stripe_origin_ + from,
-                             stripe_origin_ + std::min(from + kBarrierStripeM, part.length)),
+                             stripe_origin_ + std::min(from + kBarrierStripeM, part_.length)),
                     toBgr(SceneColors::kStripeWhite, shade));
     }
   }
 
   const FramePainter& painter_;
-  Eigen::Vector3d camera_;
-  mutable Eigen::Vector3d heading_ = Eigen::Vector3d::UnitX();
-  mutable double stripe_origin_ = 0.0;
+  const Eigen::Vector3d camera_;
+  const Part& part_;
+  const geometry::Pose2D frame_;
+  const Eigen::Vector3d heading_;
+  const double stripe_origin_;  ///< heading_ . p of the part's rear edge
 };
 
 }  // namespace
@@ -404,9 +400,11 @@ cv::Mat CameraRenderer::render(const world::Road& road,
   }
   std::sort(placed.begin(), placed.end(),
             [](const Placed& a, const Placed& b) { return a.distance_m > b.distance_m; });
-  const PartPainter part_painter(
-      painter, Eigen::Vector3d(camera_position.x(), camera_position.y(), camera_.mount().height_m));
-  for (const Placed& item : placed) part_painter.draw(*item.part, item.obstacle_pose);
+  const Eigen::Vector3d camera_point(camera_position.x(), camera_position.y(),
+                                     camera_.mount().height_m);
+  for (const Placed& item : placed) {
+    PartPainter(painter, camera_point, *item.part, item.obstacle_pose).draw();
+  }
   return image;
 }
 

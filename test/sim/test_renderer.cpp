@@ -60,12 +60,7 @@ TEST(CameraModel, PixelToGroundInvertsTheProjection) {
 }
 
 TEST(CameraRenderer, ObstaclePixelsAppearWhereTheProjectionSays) {
-  world::Obstacle car;
-  car.type = world::ObstacleType::car;
-  car.pose = {30.0, -1.0, 0.0};
-  car.length = 4.5;
-  car.width = 1.8;
-  car.height = 1.5;
+  const world::Obstacle car{world::ObstacleType::car, {30.0, -1.0, 0.0}, 4.5, 1.8, 1.5, 0.0, {}};
   const CameraRenderer renderer;
   const geometry::Pose2D vehicle{10.0, -1.75, 0.0};
   const cv::Mat image = renderer.render(fireTruck().road, {car}, 0.0, vehicle);
@@ -147,12 +142,7 @@ TEST(CameraRenderer, RendersAtFullHdAndEveryObstacleTypeShowsItsColour) {
   const CameraRenderer renderer(CameraModel::withResolution(1920, 1080));
   const geometry::Pose2D vehicle{0.0, -1.75, 0.0};
   for (world::ObstacleType type : world::allObstacleTypes()) {
-    world::Obstacle obstacle;
-    obstacle.type = type;
-    obstacle.pose = {20.0, -1.75, 0.0};
-    obstacle.length = 2.0;
-    obstacle.width = 1.0;
-    obstacle.height = 1.0;
+    const world::Obstacle obstacle{type, {20.0, -1.75, 0.0}, 2.0, 1.0, 1.0, 0.0, {}};
     const cv::Mat image = renderer.render(fireTruck().road, {obstacle}, 0.0, vehicle);
     ASSERT_EQ(image.cols, 1920);
     ASSERT_EQ(image.rows, 1080);

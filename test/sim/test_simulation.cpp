@@ -67,13 +67,8 @@ TEST(Simulation, DrivesOffTheRoadEdgeAsACollision) {
 TEST(Simulation, SpawnedObstacleStartsWhereItIsPutNow) {
   Simulation sim(fireTruck(), world::VehicleParams{});
   sim.advance(5.0);
-  world::Obstacle cyclist;
-  cyclist.type = world::ObstacleType::cyclist;
-  cyclist.pose = {30.0, -3.0, 0.0};
-  cyclist.length = 1.8;
-  cyclist.width = 0.6;
-  cyclist.height = 1.7;
-  cyclist.speed = 4.0;
+  const world::Obstacle cyclist{
+      world::ObstacleType::cyclist, {30.0, -3.0, 0.0}, 1.8, 0.6, 1.7, 4.0, {}};
   const std::size_t index = sim.spawnObstacle(cyclist);
   EXPECT_EQ(index, 2u);
   EXPECT_NEAR(sim.obstacleFootprints()[index].center.x(), 30.0, 1e-9);

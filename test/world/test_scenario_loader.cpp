@@ -119,17 +119,26 @@ TEST(ScenarioLoader, ReportsAMissingFile) {
   EXPECT_EQ(result.error(), "/nonexistent/scenario.yaml: cannot open scenario file");
 }
 
+// A one-lane scenario with the given ego map and obstacles block: the ego is on line 5, the
+// first obstacle on line 8.
+std::string oneLaneScenario(const std::string& ego, const std::string& obstacles) {
+  return "name: inline\n"
+         "road:\n"
+         "  centerline: [[0, 0], [100, 0]]\n"
+         "  lanes: [{id: ego, offset: -1.75, width: 3.5, direction: forward}]\n"
+         "ego: " +
+         ego +
+         "\n"
+         "goal: {x: 90, y: -1.75}\n"
+         "obstacles:\n" +
+         obstacles +
+         "expect: {baseline: success, agentic: success}\n"
+         "time_limit: 60\n";
+}
+
 TEST(ScenarioLoader, RejectsAnEgoOffTheRoad) {
-  const Result<Scenario> result = parseScenario(R"(name: off
-road:
-  centerline: [[0, 0], [100, 0]]
-  lanes: [{id: ego, offset: -1.75, width: 3.5, direction: forward}]
-ego: {x: 5, y: 30}
-goal: {x: 90, y: -1.75}
-expect: {baseline: success, agentic: success}
-time_limit: 60
-)",
-                                                "inline.yaml");
+  const Result<Scenario> result =
+      parseScenario(oneLaneScenario("{x: 5, y: 30}", "  []\n"), "inline.yaml");
   ASSERT_FALSE(result.ok());
   EXPECT_EQ(result.error(),
             "inline.yaml:5: ego.x: the ego position is off the road (expected a point on a "
@@ -137,22 +146,25 @@ time_limit: 60
 }
 
 TEST(ScenarioLoader, RejectsSpeedTogetherWithPath) {
-  const Result<Scenario> result = parseScenario(R"(name: both
-road:
-  centerline: [[0, 0], [100, 0]]
-  lanes: [{id: ego, offset: -1.75, width: 3.5, direction: forward}]
-ego: {x: 5, y: -1.75}
-goal: {x: 90, y: -1.75}
-obstacles:
-  - {type: cyclist, length: 1.8, width: 0.6, height: 1.7, speed: 4, path: [[20, -1, 0], [40, -1, 5]]}
-expect: {baseline: success, agentic: success}
-time_limit: 60
-)",
-                                                "inline.yaml");
+  const Result<Scenario> result = parseScenario(
+      oneLaneScenario("{x: 5, y: -1.75}",
+                      "  - {type: cyclist, length: 1.8, width: 0.6, height: 1.7, speed: 4,\n"
+                      "     path: [[20, -1, 0], [40, -1, 5]]}\n"),
+      "inline.yaml");
   ASSERT_FALSE(result.ok());
   EXPECT_EQ(result.error(),
             "inline.yaml:8: obstacles[0].speed: not allowed together with path (the path gives "
             "the motion)");
+}
+
+TEST(ScenarioLoader, AcceptsAnObstacleOnATimedPath) {
+  const Result<Scenario> result =
+      parseScenario(oneLaneScenario("{x: 5, y: -1.75}",
+                                    "  - {type: cyclist, length: 1.8, width: 0.6, height: 1.7,\n"
+                                    "     path: [[20, -1, 0], [40, -1, 5]]}\n"),
+                    "inline.yaml");
+  ASSERT_TRUE(result.ok()) << result.error();
+  EXPECT_NEAR(result->obstacles[0].poseAt(2.5).x, 30.0, 1e-12);
 }
 
 TEST(VehicleParams, LoadsTheShippedFile) {
