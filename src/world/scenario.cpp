@@ -1,6 +1,7 @@
 #include "prompts_to_pavement/world/scenario.hpp"
 
 #include <set>
+#include <stdexcept>
 
 #include "yaml_reader.hpp"
 
@@ -163,8 +164,15 @@ Scenario readScenario(const YAML::Node& document, const std::string& source) {
 
   const MapReader road(top.required("road"), "road", top.line(),
                        {"centerline", "lanes", "shoulder", "resolution"});
-  scenario.road =
-      Road(readCenterline(road), readLanes(road), road.nonNegativeNumber("shoulder", 0.0));
+  geometry::Polyline centerline = readCenterline(road);
+  std::vector<Lane> lanes = readLanes(road);
+  const double shoulder = road.nonNegativeNumber("shoulder", 0.0);
+  try {
+    scenario.road = Road(std::move(centerline), std::move(lanes), shoulder);
+  } catch (const std::invalid_argument&) {
+    // The road edges collapse where the centerline bends more tightly than they are offset.
+    road.fail("centerline", "bends too tightly for the lane offsets and shoulder");
+  }
   scenario.grid_resolution_m = road.positiveNumber("resolution", 0.2);
 
   const MapReader ego(top.required("ego"), "ego", top.line(), {"x", "y", "yaw", "speed"});

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 namespace p2p::world::yaml_reader {
@@ -37,8 +38,13 @@ MapReader::MapReader(const YAML::Node& node, std::string field, int fallback_lin
     : node_(node), field_(std::move(field)), line_(yaml_reader::lineOf(node, fallback_line)) {
   if (!node_.IsMap())
     throw FieldError{line_, field_.empty() ? "(document)" : field_, "expected a map"};
+  std::set<std::string> seen;
   for (const auto& entry : node_) {
     const std::string key = entry.first.Scalar();
+    if (!seen.insert(key).second) {
+      throw FieldError{yaml_reader::lineOf(entry.first, line_), fieldOf(key),
+                       "duplicate key (expected each key once)"};
+    }
     bool known = false;
     std::string expected;
     for (const char* allowed : allowed_keys) {

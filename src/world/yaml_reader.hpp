@@ -35,7 +35,7 @@ std::vector<YAML::Node> toSequence(const YAML::Node& node, const std::string& fi
 /// A YAML map with a fixed set of allowed keys.
 class MapReader {
  public:
-  /// Fails when `node` is not a map or holds a key outside `allowed_keys`.
+  /// Fails when `node` is not a map, repeats a key, or holds a key outside `allowed_keys`.
   MapReader(const YAML::Node& node, std::string field, int fallback_line,
             std::initializer_list<const char*> allowed_keys);
 

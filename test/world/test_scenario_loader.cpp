@@ -157,6 +157,17 @@ TEST(ScenarioLoader, RejectsSpeedTogetherWithPath) {
             "the motion)");
 }
 
+TEST(ScenarioLoader, RejectsARepeatedKey) {
+  const Result<Scenario> result = parseScenario(
+      oneLaneScenario("{x: 5, y: -1.75}",
+                      "  - {type: cone, x: 20, y: -1, length: 0.4, width: 0.4, height: 0.7,\n"
+                      "     x: 25}\n"),
+      "inline.yaml");
+  ASSERT_FALSE(result.ok());
+  EXPECT_EQ(result.error(),
+            "inline.yaml:9: obstacles[0].x: duplicate key (expected each key once)");
+}
+
 TEST(ScenarioLoader, AcceptsAnObstacleOnATimedPath) {
   const Result<Scenario> result =
       parseScenario(oneLaneScenario("{x: 5, y: -1.75}",
