@@ -5,7 +5,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 pkg_check_modules(CPP_HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 
-add_library(p2p_agents
+add_library(p2p_agents STATIC
   src/agents/agents.cpp
   src/agents/catalog_text.cpp
   src/agents/chat_client.cpp
@@ -16,13 +16,26 @@ add_library(p2p_agents
   src/agents/prompts.cpp
   src/agents/report.cpp
   src/agents/subtree.cpp
-  src/agents/tokens.cpp
-)
+  src/agents/tokens.cpp)
 target_include_directories(p2p_agents SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(p2p_agents
   PUBLIC nlohmann_json::nlohmann_json opencv_core
-  PRIVATE CURL::libcurl yaml-cpp opencv_imgproc opencv_imgcodecs PkgConfig::TINYXML2 Threads::Threads)
+  PRIVATE CURL::libcurl yaml-cpp opencv_imgproc opencv_imgcodecs PkgConfig::TINYXML2
+          Threads::Threads)
 
 p2p_add_gtest(test_agents_client
   SOURCES test/agents/test_chat_client.cpp test/agents/fake_server.cpp
   LIBS p2p_agents PkgConfig::CPP_HTTPLIB gtest_main)
+p2p_add_gtest(test_agents_units
+  SOURCES test/agents/test_agents_units.cpp
+  LIBS p2p_agents gtest_main)
+
+# The validator adapter over the behavior-tree engine, and what needs it.
+if(TARGET p2p_bt)
+  add_library(p2p_agents_bt STATIC src/agents/bt_validator.cpp)
+  target_link_libraries(p2p_agents_bt PUBLIC p2p_agents p2p_bt)
+
+  p2p_add_gtest(test_agents_pipeline
+    SOURCES test/agents/test_pipeline.cpp test/agents/fake_server.cpp
+    LIBS p2p_agents_bt PkgConfig::CPP_HTTPLIB gtest_main)
+endif()

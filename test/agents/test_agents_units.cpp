@@ -1,0 +1,182 @@
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "prompts_to_pavement/agents/catalog_text.hpp"
+#include "prompts_to_pavement/agents/config.hpp"
+#include "prompts_to_pavement/agents/image.hpp"
+#include "prompts_to_pavement/agents/prompts.hpp"
+#include "prompts_to_pavement/agents/subtree.hpp"
+#include "prompts_to_pavement/agents/tokens.hpp"
+
+namespace p2p::agents {
+namespace {
+
+const std::string kSourceDir = P2P_SOURCE_DIR;
+
+TEST(TokenEstimate, HighDetailFullHdOnGpt4oMiniFollowsOpenAisTileRule) {
+  // 1920x1080 -> shorter side to 768 -> 1366x768 -> 3 x 2 tiles.
+  EXPECT_EQ(estimateImageTokens(1920, 1080, ImageDetail::kHigh, "gpt-4o-mini"), 36835);
+  EXPECT_EQ(estimateImageTokens(1920, 1080, ImageDetail::kHigh, "gpt-4o"), 85 + 170 * 6);
+}
+
+TEST(TokenEstimate, LargeImagesAreFittedIn2048First) {
+  // OpenAI's documented example: 2048x4096 high detail costs 1105 tokens on gpt-4o.
+  EXPECT_EQ(estimateImageTokens(2048, 4096, ImageDetail::kHigh, "gpt-4o"), 1105);
+  EXPECT_EQ(estimateImageTokens(640, 360, ImageDetail::kHigh, "gpt-4o-mini"), 2833 + 2 * 5667);
+}
+
+TEST(TokenEstimate, LowDetailCostsOnlyTheBase) {
+  EXPECT_EQ(estimateImageTokens(1920, 1080, ImageDetail::kLow, "gpt-4o-mini"), 2833);
+  EXPECT_EQ(estimateImageTokens(640, 360, ImageDetail::kLow, "gpt-4o"), 85);
+}
+
+TEST(TokenEstimate, TextIsAboutFourCharactersPerToken) {
+  EXPECT_EQ(estimateTextTokens(""), 0);
+  EXPECT_EQ(estimateTextTokens("abcd"), 1);
+  EXPECT_EQ(estimateTextTokens("abcde"), 2);
+  ChatRequest request;
+  request.model = "gpt-4o-mini";
+  request.messages = {{"system", std::string(400, 'x'), {}},
+                      {"user", std::string(40, 'y'), {{"data:", 640, 360, ImageDetail::kLow}}}};
+  EXPECT_EQ(estimatePromptTokens(request), 100 + 10 + 2833);
+}
+
+const char* kCatalogXml = R"(<root BTCPP_format="4"><TreeNodesModel>
+  <Action ID="SetLanePolicy" description="Sets which lanes the planner may use.">
+    <input_port name="policy" type="LanePolicy" values="keep_lane|allow_oncoming|allow_shoulder">keep_lane or allow_oncoming</input_port>
+  </Action>
+  <Condition ID="IsLaneClear">
+    <input_port name="lane" type="std::string" default="left">A lane id</input_port>
+    <input_port name="distance_ahead" type="double" default="40" min="0" max="50">Stretch ahead, m.</input_port>
+  </Condition>
+</TreeNodesModel></root>)";
+
+TEST(CatalogText, RendersOneLinePerNodeAndPortAndParsesBack) {
+  const auto nodes = parseCatalogXml(kCatalogXml);
+  ASSERT_TRUE(nodes.ok()) << nodes.error().describe();
+  const std::string text = renderCatalogText(nodes.value());
+  EXPECT_EQ(text,
+            "SetLanePolicy (Action): Sets which lanes the planner may use.\n"
+            "  in policy: LanePolicy [values=keep_lane|allow_oncoming|allow_shoulder] - keep_lane "
+            "or allow_oncoming\n"
+            "IsLaneClear (Condition)\n"
+            "  in lane: std::string = left - A lane id\n"
+            "  in distance_ahead: double = 40 [min=0, max=50] - Stretch ahead, m.\n");
+  const auto parsed = parseCatalogText("Catalog:\n" + text + "Reply in JSON.\n");
+  ASSERT_EQ(parsed.size(), 2u);
+  EXPECT_EQ(parsed[0].id, "SetLanePolicy");
+  EXPECT_EQ(parsed[0].ports[0].constraint("values"), "keep_lane|allow_oncoming|allow_shoulder");
+  EXPECT_FALSE(parsed[0].ports[0].has_default);
+  ASSERT_NE(parsed[1].port("distance_ahead"), nullptr);
+  EXPECT_EQ(parsed[1].port("distance_ahead")->default_value, "40");
+  EXPECT_EQ(parsed[1].port("distance_ahead")->constraint("max"), "50");
+  EXPECT_EQ(parsed[1].port("distance_ahead")->description, "Stretch ahead, m.");
+  EXPECT_EQ(renderCatalogText(parsed), text);
+}
+
+TEST(CatalogText, MissingTreeNodesModelIsAnError) {
+  const auto nodes = parseCatalogXml("<root BTCPP_format=\"4\"/>");
+  ASSERT_FALSE(nodes.ok());
+  EXPECT_EQ(nodes.error().message, "catalog has no <TreeNodesModel> element");
+}
+
+TEST(Subtree, ExtractsTheSingleRootOfABehaviorTree) {
+  std::vector<ValidationProblem> problems;
+  const auto root = extractSubtreeRoot(
+      "<BehaviorTree ID=\"X\">\n  <Sequence><Stop/><Wait wait_duration=\"2\"/></Sequence>\n"
+      "</BehaviorTree>",
+      problems);
+  ASSERT_TRUE(root.ok());
+  EXPECT_EQ(root.value(), "<Sequence><Stop/><Wait wait_duration=\"2\"/></Sequence>");
+  EXPECT_TRUE(problems.empty());
+}
+
+TEST(Subtree, TwoRootChildrenAndMalformedXmlAreProblems) {
+  std::vector<ValidationProblem> problems;
+  EXPECT_FALSE(
+      extractSubtreeRoot("<BehaviorTree ID=\"X\"><Stop/><Stop/></BehaviorTree>", problems).ok());
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_EQ(problems[0].describe(),
+            "line 1, BehaviorTree[X]: a BehaviorTree must have exactly one root child, found 2");
+  EXPECT_FALSE(extractSubtreeRoot("<Sequence><Stop></Sequence>", problems).ok());
+  ASSERT_EQ(problems.size(), 2u);
+  EXPECT_NE(problems[1].message.find("not well-formed"), std::string::npos);
+}
+
+TEST(Subtree, JoinsRootsUnderOneSequenceInAgentPatch) {
+  EXPECT_EQ(joinSubtrees({"<Stop/>", "<Wait/>"}),
+            "<root BTCPP_format=\"4\" main_tree_to_execute=\"AgentPatch\">\n"
+            "<BehaviorTree ID=\"AgentPatch\">\n<Sequence name=\"agent_patch\">\n<Stop/>\n<Wait/>\n"
+            "</Sequence>\n</BehaviorTree>\n</root>\n");
+}
+
+TEST(Prompts, ShippedPromptsLoadWithTheirSchemasAndExamples) {
+  const auto library = PromptLibrary::load(kSourceDir + "/prompts");
+  ASSERT_TRUE(library.ok()) << library.error().describe();
+  EXPECT_EQ(library->descriptor.system_template.rfind("You are the Descriptor", 0), 0u);
+  EXPECT_EQ(library->planner.system_template.rfind("You are the Planner", 0), 0u);
+  EXPECT_EQ(library->generator.system_template.rfind("You are the Generator", 0), 0u);
+  EXPECT_NE(library->generator.system_template.find("{{catalog}}"), std::string::npos);
+  EXPECT_NE(library->descriptor.system_template.find("6 ft"), std::string::npos);
+  EXPECT_EQ(library->descriptor.schema["required"].size(), 7u);
+  EXPECT_FALSE(library->generator.examples.empty());
+  EXPECT_EQ(library->generator.examples.back().role, "assistant");
+}
+
+TEST(Prompts, MissingFolderNamesTheFile) {
+  const auto library = PromptLibrary::load("/nonexistent");
+  ASSERT_FALSE(library.ok());
+  EXPECT_EQ(library.error().message, "cannot read prompt file /nonexistent/descriptor.md");
+}
+
+TEST(Prompts, UnknownPlaceholderIsAnError) {
+  EXPECT_EQ(fillTemplate("a {{x}} b", {{"x", "1"}}).value(), "a 1 b");
+  const auto filled = fillTemplate("a {{y}}", {{"x", "1"}});
+  ASSERT_FALSE(filled.ok());
+  EXPECT_EQ(filled.error().message, "prompt placeholder {{y}} has no value");
+}
+
+TEST(Config, ShippedConfigPointsAtTheOfflineBackend) {
+  const auto config = loadAgentsConfig(kSourceDir + "/config/agents.yaml");
+  ASSERT_TRUE(config.ok()) << config.error().describe();
+  EXPECT_EQ(config->endpoint.base_url, "http://127.0.0.1:8765/v1");
+  EXPECT_EQ(config->endpoint.model, "p2p-rules-v1");
+  EXPECT_EQ(config->endpoint.max_retries, 2);
+  EXPECT_EQ(config->pipeline.max_reasks, 2);
+  EXPECT_EQ(config->descriptor.image_detail, ImageDetail::kLow);
+  EXPECT_EQ(config->descriptor.image_width, 640);
+  EXPECT_EQ(config->generator.temperature, 0.0);
+  EXPECT_EQ(config->modelFor(config->planner), "p2p-rules-v1");
+  EXPECT_EQ(config->offline_port, 8765);
+}
+
+TEST(Config, BadImageDetailSaysWhatIsExpected) {
+  const std::string path = ::testing::TempDir() + "/agents_bad.yaml";
+  std::ofstream(path) << "agents:\n  descriptor:\n    image_detail: ultra\n";
+  const auto config = loadAgentsConfig(path);
+  ASSERT_FALSE(config.ok());
+  EXPECT_EQ(config.error().message,
+            path + ": agents.descriptor: image_detail 'ultra', expected low or high");
+}
+
+TEST(Image, EncodesAResizedJpegDataUrl) {
+  const cv::Mat frame(1080, 1920, CV_8UC3, cv::Scalar(10, 200, 30));
+  const auto part = encodeJpegPart(frame, 640, ImageDetail::kLow);
+  ASSERT_TRUE(part.ok());
+  EXPECT_EQ(part->width_px, 640);
+  EXPECT_EQ(part->height_px, 360);
+  EXPECT_EQ(part->data_url.rfind("data:image/jpeg;base64,/9j/", 0), 0u);
+}
+
+TEST(Image, Base64RoundTrips) {
+  const std::string text = "any carnal pleasure.";
+  const auto encoded =
+      base64Encode(reinterpret_cast<const unsigned char*>(text.data()), text.size());
+  EXPECT_EQ(encoded, "YW55IGNhcm5hbCBwbGVhc3VyZS4=");
+  const auto decoded = base64Decode(encoded);
+  EXPECT_EQ(std::string(decoded.begin(), decoded.end()), text);
+}
+
+}  // namespace
+}  // namespace p2p::agents
