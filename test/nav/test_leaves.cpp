@@ -1,6 +1,8 @@
 // The navigation leaves against a scripted Services: port parsing, statuses, and that a
 // halted asynchronous leaf cancels its motion.
+#include <fstream>
 #include <memory>
+#include <sstream>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -8,6 +10,7 @@
 #include "fake_services.hpp"
 #include "prompts_to_pavement/bt/factory.hpp"
 #include "prompts_to_pavement/bt/node.hpp"
+#include "prompts_to_pavement/bt/validator.hpp"
 #include "prompts_to_pavement/nav/port_types.hpp"
 #include "prompts_to_pavement/nav/register_nodes.hpp"
 
@@ -335,6 +338,39 @@ TEST_F(LeafTest, EveryLeafIsRegisteredWithADescription) {
       EXPECT_FALSE(port.description().empty()) << id << "." << port.name();
     }
   }
+}
+
+std::string readTree(const std::string& relative_path) {
+  std::ifstream in(std::string(P2P_SOURCE_DIR) + "/" + relative_path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+TEST_F(LeafTest, TheBaselineTreeAndThePatchValidate) {
+  for (const char* path : {"trees/navigate_to_pose_w_replanning_and_recovery.xml",
+                           "test/trees/patch_pass_fire_truck.xml"}) {
+    const std::string xml = readTree(path);
+    ASSERT_FALSE(xml.empty()) << path;
+    EXPECT_EQ(bt::toString(bt::validate(factory_, xml)), "") << path;
+  }
+}
+
+TEST_F(LeafTest, TheBaselineRunsThePatchSlotFirstAndKeepsToItsLane) {
+  auto blackboard = bt::Blackboard::create();
+  blackboard->set<Pose2D>("goal", Pose2D{120.0, -1.75, 0.0});
+  services_->plan_result.path = straightPath(10.0);
+  services_->lane_policy = LanePolicy::allow_oncoming;
+  auto tree = factory_.createTreeFromText(
+      readTree("trees/navigate_to_pose_w_replanning_and_recovery.xml"), blackboard);
+  ASSERT_TRUE(tree.ok()) << tree.errorText();
+  EXPECT_EQ(tree->tickOnce(), NodeStatus::RUNNING);
+  EXPECT_EQ(services_->lane_policy, LanePolicy::keep_lane);
+  ASSERT_EQ(services_->planned_goals.size(), 1u);
+  EXPECT_DOUBLE_EQ(services_->planned_goals[0].x, 120.0);
+  EXPECT_EQ(services_->followed_paths.size(), 1u);
+  services_->finishMotion(MotionStatus::succeeded);
+  EXPECT_EQ(tree->tickOnce(), NodeStatus::SUCCESS);
 }
 
 }  // namespace

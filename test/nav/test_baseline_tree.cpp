@@ -1,0 +1,110 @@
+// The baseline tree in process: it reaches the goal on an open road; on fire_truck_blockage
+// it stops before the truck, runs its recoveries and fails; a patch in the AgentPatch slot
+// then takes the car past the truck to the goal.
+#include <algorithm>
+#include <fstream>
+#include <memory>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "prompts_to_pavement/bt/logger.hpp"
+#include "prompts_to_pavement/nav/episode.hpp"
+#include "prompts_to_pavement/world/scenario.hpp"
+
+namespace p2p::nav {
+namespace {
+
+const std::string kRoot = P2P_SOURCE_DIR;
+constexpr double kTruckRear_m = 55.0;
+constexpr double kTruckFront_m = 65.0;
+
+std::unique_ptr<Episode> makeEpisode(const std::string& scenario_name) {
+  auto scenario = world::loadScenario(kRoot + "/config/scenarios/" + scenario_name + ".yaml");
+  EXPECT_TRUE(scenario.ok()) << scenario.error();
+  EpisodeSettings settings;
+  settings.tree_path = kRoot + "/trees/navigate_to_pose_w_replanning_and_recovery.xml";
+  auto episode = Episode::create(scenario.value(), settings);
+  EXPECT_TRUE(episode.ok()) << episode.error();
+  return std::move(episode).value();
+}
+
+std::string readFile(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+/// How often the node at `path` went from IDLE to RUNNING or straight to SUCCESS/FAILURE.
+int startsOf(const bt::TransitionRecorder& recorder, const std::string& path) {
+  return static_cast<int>(std::count_if(
+      recorder.records().begin(), recorder.records().end(), [&](const bt::TransitionRecord& r) {
+        return r.node_path == path && r.previous == bt::NodeStatus::IDLE;
+      }));
+}
+
+double maxFrontBumper(const EpisodeResult& result, double front_offset_m) {
+  double front = -1e9;
+  for (const TrajectorySample& sample : result.trajectory) {
+    front = std::max(front, sample.pose.x + front_offset_m);
+  }
+  return front;
+}
+
+TEST(BaselineTree, ReachesTheGoalOnTheOpenRoad) {
+  auto episode = makeEpisode("open_road");
+  const EpisodeResult result = episode->run();
+  EXPECT_EQ(result.outcome, EpisodeOutcome::goal_reached) << toString(result.outcome);
+  EXPECT_LE(result.distance_to_goal_m, 1.0);
+  EXPECT_EQ(result.collision_count, 0);
+  EXPECT_TRUE(result.failures.empty());
+}
+
+TEST(BaselineTree, StopsBeforeTheFireTruckRecoversAndFails) {
+  auto episode = makeEpisode("fire_truck_blockage");
+  auto recorder = std::make_shared<bt::TransitionRecorder>();
+  episode->tree().addLogger(recorder);
+  const EpisodeResult result = episode->run();
+
+  EXPECT_EQ(result.outcome, EpisodeOutcome::root_failure) << toString(result.outcome);
+  EXPECT_EQ(result.collision_count, 0);
+  EXPECT_LT(result.end_time_s, 60.0);
+  ASSERT_EQ(result.failures.size(), 1u);
+  EXPECT_FALSE(result.failures[0].reason.empty());
+  const double front_offset = episode->services().settings().vehicle.footprint().frontOffset();
+  EXPECT_LT(maxFrontBumper(result, front_offset), kTruckRear_m);
+  EXPECT_GT(maxFrontBumper(result, front_offset), kTruckRear_m - 10.0) << "drove up to it";
+
+  const std::string recoveries =
+      "NavigateToPose/PatchThenNavigate/NavigateRecovery/RecoveryFallback/RecoveryActions/";
+  EXPECT_EQ(startsOf(*recorder, recoveries + "ClearCostmap-Subtree"), 1);
+  EXPECT_EQ(startsOf(*recorder, recoveries + "Wait"), 1);
+  EXPECT_EQ(startsOf(*recorder, recoveries + "BackUp"), 1);
+}
+
+TEST(BaselineTree, APatchInTheSlotPassesTheTruckAndReachesTheGoal) {
+  auto episode = makeEpisode("fire_truck_blockage");
+  const std::string patch = readFile(kRoot + "/test/trees/patch_pass_fire_truck.xml");
+  int swaps = 0;
+  const EpisodeResult result = episode->run([&](Episode& e, const RootFailure&) {
+    if (swaps++ > 0) return FailureResponse::end_episode;
+    const auto swapped = e.tree().replaceSubtree("AgentPatch", patch);
+    EXPECT_TRUE(swapped.ok()) << swapped.errorText();
+    return swapped.ok() ? FailureResponse::resume : FailureResponse::end_episode;
+  });
+
+  EXPECT_EQ(swaps, 1);
+  EXPECT_EQ(result.outcome, EpisodeOutcome::goal_reached) << toString(result.outcome);
+  EXPECT_LE(result.distance_to_goal_m, 1.0);
+  EXPECT_EQ(result.collision_count, 0);
+  EXPECT_EQ(episode->services().lanePolicy(), LanePolicy::keep_lane);
+  const double front_offset = episode->services().settings().vehicle.footprint().frontOffset();
+  EXPECT_GT(maxFrontBumper(result, front_offset), kTruckFront_m);
+  std::cout << "baseline FAILURE at " << result.failures.at(0).time_s << " s, goal reached at "
+            << result.end_time_s << " s\n";
+}
+
+}  // namespace
+}  // namespace p2p::nav

@@ -1,0 +1,164 @@
+// InProcessServices over the simulator: perception from LiDAR, lane lookups, the straight
+// drives and waits, and motion bookkeeping.
+#include <cmath>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "prompts_to_pavement/nav/in_process_services.hpp"
+#include "prompts_to_pavement/world/scenario.hpp"
+
+namespace p2p::nav {
+namespace {
+
+world::Scenario loadScenario(const std::string& name) {
+  auto scenario =
+      world::loadScenario(std::string(P2P_SOURCE_DIR) + "/config/scenarios/" + name + ".yaml");
+  EXPECT_TRUE(scenario.ok()) << scenario.error();
+  return scenario.value();
+}
+
+/// Steps until `id` ends or `limit_s` of sim time passed.
+MotionStatus runUntilFinished(InProcessServices& services, MotionId id, double limit_s) {
+  const double end = services.now() + limit_s;
+  while (services.motionState(id).status == MotionStatus::running && services.now() < end) {
+    services.step(0.1);
+  }
+  return services.motionState(id).status;
+}
+
+TEST(InProcessServices, SeesTheFireTruckAheadInTheEgoLaneOnly) {
+  InProcessServices services(loadScenario("fire_truck_blockage"));
+  services.step(0.2);
+  // Front bumper at 13.8 m, truck's rear at 55 m: 41.2 m ahead.
+  EXPECT_TRUE(services.isObstacleAhead(45.0));
+  EXPECT_FALSE(services.isObstacleAhead(35.0));
+  EXPECT_EQ(services.isLaneClear("ego", 50.0, 5.0), std::optional<bool>(false));
+  EXPECT_EQ(services.isLaneClear("oncoming", 50.0, 5.0), std::optional<bool>(true));
+  EXPECT_EQ(services.isLaneClear("bus_lane", 50.0, 5.0), std::nullopt);
+}
+
+TEST(InProcessServices, SeesOncomingTrafficInTheOncomingLane) {
+  InProcessServices services(loadScenario("fire_truck_blockage"));
+  // The oncoming car starts at x = 150 at 8 m/s: at t = 10 s it is at x = 70.
+  services.step(10.0);
+  EXPECT_EQ(services.isLaneClear("oncoming", 50.0, 5.0), std::optional<bool>(false));
+  EXPECT_EQ(services.isLaneClear("oncoming", 30.0, 5.0), std::optional<bool>(true));
+}
+
+TEST(InProcessServices, ResolvesLanesRelativeToTheCar) {
+  InProcessServices services(loadScenario("open_road"));
+  EXPECT_EQ(services.resolveLane("left"), std::optional<std::string>("oncoming"));
+  EXPECT_EQ(services.resolveLane("right"), std::nullopt);
+  EXPECT_EQ(services.resolveLane("ego"), std::optional<std::string>("ego"));
+  const auto lane = services.currentLane();
+  ASSERT_TRUE(lane.has_value());
+  EXPECT_EQ(lane->id, "ego");
+  EXPECT_FALSE(lane->is_oncoming);
+
+  const auto pose = services.lanePoseAhead("oncoming", 20.0);
+  ASSERT_TRUE(pose.has_value());
+  EXPECT_NEAR(pose->x, 30.0, 1e-9);
+  EXPECT_NEAR(pose->y, 1.75, 1e-9);
+  EXPECT_NEAR(pose->yaw, 0.0, 1e-9);
+  const auto shoulder = services.lanePoseAhead("shoulder", 20.0);
+  ASSERT_TRUE(shoulder.has_value());
+  EXPECT_LT(shoulder->y, -1.75) << "right of the ego lane centre";
+  EXPECT_GT(shoulder->y, -4.5) << "inside the road edge";
+  EXPECT_EQ(services.lanePoseAhead("oncoming", 500.0), std::nullopt);
+}
+
+TEST(InProcessServices, DriveOnHeadingCoversTheDistanceAndStops) {
+  InProcessServices services(loadScenario("open_road"));
+  const MotionId id = services.drive({5.0, 2.0, 20.0});
+  EXPECT_EQ(runUntilFinished(services, id, 20.0), MotionStatus::succeeded);
+  services.step(2.0);
+  EXPECT_NEAR(services.pose().x, 15.0, 0.3);
+  EXPECT_NEAR(services.pose().y, -1.75, 0.05);
+  EXPECT_NEAR(services.velocity().speed_m_s, 0.0, 1e-6);
+}
+
+TEST(InProcessServices, BackUpReversesTheDistance) {
+  InProcessServices services(loadScenario("open_road"));
+  const MotionId id = services.drive({2.0, -1.0, 10.0});
+  EXPECT_EQ(runUntilFinished(services, id, 10.0), MotionStatus::succeeded);
+  services.step(1.0);
+  EXPECT_NEAR(services.pose().x, 8.0, 0.2);
+}
+
+TEST(InProcessServices, DriveTowardsTheTruckEndsBlockedWithoutCollision) {
+  InProcessServices services(loadScenario("fire_truck_blockage"));
+  const MotionId id = services.drive({60.0, 5.0, 60.0});
+  EXPECT_EQ(runUntilFinished(services, id, 60.0), MotionStatus::blocked);
+  services.step(3.0);
+  EXPECT_EQ(services.simulation().collisionCount(), 0);
+  const double front = services.pose().x + services.settings().vehicle.footprint().frontOffset();
+  EXPECT_LT(front, 55.0);
+  EXPECT_GT(front, 50.0) << "it drove up to the truck";
+}
+
+TEST(InProcessServices, DriveFailsWhenTheTimeAllowanceRunsOut) {
+  InProcessServices services(loadScenario("open_road"));
+  const MotionId id = services.drive({50.0, 1.0, 2.0});
+  EXPECT_EQ(runUntilFinished(services, id, 10.0), MotionStatus::failed);
+  EXPECT_NE(services.motionState(id).message.find("time allowance"), std::string::npos);
+}
+
+TEST(InProcessServices, WaitSucceedsAfterItsDuration) {
+  InProcessServices services(loadScenario("open_road"));
+  const MotionId id = services.wait(1.5);
+  services.step(1.4);
+  EXPECT_EQ(services.motionState(id).status, MotionStatus::running);
+  services.step(0.2);
+  EXPECT_EQ(services.motionState(id).status, MotionStatus::succeeded);
+}
+
+TEST(InProcessServices, ANewMotionPreemptsAndCancellingAStaleIdDoesNothing) {
+  InProcessServices services(loadScenario("open_road"));
+  const MotionId first = services.wait(5.0);
+  const MotionId second = services.drive({3.0, 1.0, 10.0});
+  EXPECT_EQ(services.motionState(first).status, MotionStatus::preempted);
+  services.cancelMotion(first);
+  EXPECT_EQ(services.motionState(second).status, MotionStatus::running);
+  services.cancelMotion(second);
+  EXPECT_EQ(services.motionState(second).status, MotionStatus::cancelled);
+  EXPECT_EQ(services.motionState(999).status, MotionStatus::unknown);
+}
+
+TEST(InProcessServices, RejectsUnknownPlannerAndControllerIds) {
+  InProcessServices services(loadScenario("open_road"));
+  const PlanResult plan = services.plan({60.0, -1.75, 0.0}, "Astar");
+  EXPECT_EQ(plan.error, PlanError::unknown_planner);
+  EXPECT_EQ(plan.message, "planner_id 'Astar' is unknown; use '' or 'GridBased'");
+  Path path;
+  path.poses = {{10.0, -1.75, 0.0}, {20.0, -1.75, 0.0}};
+  const MotionId id = services.follow(path, "DWB");
+  EXPECT_EQ(services.motionState(id).status, MotionStatus::failed);
+}
+
+TEST(InProcessServices, PlansInTheEgoLaneUnderKeepLaneOnly) {
+  InProcessServices services(loadScenario("open_road"));
+  const PlanResult ego = services.plan({60.0, -1.75, 0.0}, "");
+  ASSERT_TRUE(ego.ok()) << ego.message;
+  EXPECT_TRUE(services.isPathValid(ego.path));
+  const PlanResult oncoming = services.plan({60.0, 1.75, 0.0}, "");
+  EXPECT_FALSE(oncoming.ok());
+  services.setLanePolicy(LanePolicy::allow_oncoming);
+  EXPECT_TRUE(services.plan({60.0, 1.75, 0.0}, "").ok());
+}
+
+TEST(InProcessServices, RequestOperatorStopsTheCarAndKeepsTheMessage) {
+  InProcessServices services(loadScenario("open_road"));
+  const MotionId id = services.drive({30.0, 3.0, 30.0});
+  services.step(2.0);
+  services.requestOperator("road closed");
+  EXPECT_EQ(services.motionState(id).status, MotionStatus::cancelled);
+  services.step(3.0);
+  EXPECT_NEAR(services.velocity().speed_m_s, 0.0, 1e-6);
+  ASSERT_TRUE(services.operatorRequest().has_value());
+  EXPECT_EQ(services.operatorRequest()->message, "road closed");
+  EXPECT_NEAR(services.operatorRequest()->stamp_s, 2.0, 0.05);
+}
+
+}  // namespace
+}  // namespace p2p::nav
