@@ -68,8 +68,7 @@ BtNavigator::BtNavigator(::ros::NodeHandle nh, ::ros::NodeHandle private_nh)
     : nh_(nh),
       settings_(BtNavigatorSettings::fromParams(private_nh)),
       scenario_(loadScenarioParam(private_nh)) {
-  services_ = std::make_shared<RosServices>(nh_, scenario_.road, loadVehicleParam(private_nh),
-                                            scenario_.grid_resolution_m);
+  services_ = std::make_shared<RosServices>(nh_, scenario_, loadVehicleParam(private_nh));
   factory_.setClock(std::make_shared<ServicesClock>(*services_));
   nav::registerNodes(factory_, services_);
   auto tree = factory_.createTreeFromFile(settings_.tree_path, bt::Blackboard::create());

@@ -3,7 +3,6 @@
 #include <nav_msgs/OccupancyGrid.h>
 #include <nav_msgs/Path.h>
 
-#include "prompts_to_pavement/planning/road_costmap.hpp"
 #include "prompts_to_pavement/ros/convert.hpp"
 #include "prompts_to_pavement/ros/node_support.hpp"
 
@@ -32,13 +31,12 @@ PlannerServer::PlannerServer(::ros::NodeHandle nh, ::ros::NodeHandle private_nh)
     : nh_(nh),
       tf_listener_(tf_buffer_),
       scenario_(loadScenarioParam(private_nh)),
+      costmap_(nh, scenario_.road, loadVehicleParam(private_nh), scenario_.grid_resolution_m,
+               ownDirectionOf(scenario_), tf_buffer_),
       server_(
           nh, "compute_path_to_pose",
           [this](const prompts_to_pavement::ComputePathToPoseGoalConstPtr& goal) { onGoal(goal); },
           false) {
-  const world::VehicleParams vehicle = loadVehicleParam(private_nh);
-  costmap_ = std::make_unique<planning::Costmap>(planning::makeRoadCostmap(
-      scenario_.road, scenario_.grid_resolution_m, planning::footprintOf(vehicle)));
   planning::PlannerSettings settings;
   private_nh.param("time_budget_ms", settings.time_budget_ms, settings.time_budget_ms);
   private_nh.param("turning_radius", settings.turning_radius_m, settings.turning_radius_m);
@@ -46,33 +44,10 @@ PlannerServer::PlannerServer(::ros::NodeHandle nh, ::ros::NodeHandle private_nh)
 
   plan_pub_ = nh_.advertise<nav_msgs::Path>("plan", 1, /*latch=*/true);
   costmap_pub_ = private_nh.advertise<nav_msgs::OccupancyGrid>("costmap", 1, /*latch=*/true);
-  scan_sub_ = nh_.subscribe("scan", 5, &PlannerServer::onScan, this);
-  policy_sub_ = nh_.subscribe("lane_policy", 1, &PlannerServer::onLanePolicy, this);
   costmap_timer_ = nh_.createTimer(::ros::Duration(1.0), &PlannerServer::publishCostmap, this);
   server_.start();
   ROS_INFO("planner_server: road of '%s', planning budget %.0f ms", scenario_.name.c_str(),
            settings.time_budget_ms);
-}
-
-void PlannerServer::onScan(const sensor_msgs::LaserScan::ConstPtr& scan) {
-  const auto sensor = lookupPose(tf_buffer_, scan->header.frame_id, scan->header.stamp);
-  if (!sensor) return;
-  const auto hits = scanBeamEndpoints(*scan, *sensor);
-  std::lock_guard<std::mutex> lock(mutex_);
-  costmap_->updateObstacles({sensor->x, sensor->y}, hits, scan->range_max);
-}
-
-void PlannerServer::onLanePolicy(const std_msgs::String& policy) {
-  const auto parsed = planning::parseLanePolicy(policy.data);
-  if (!parsed) {
-    ROS_ERROR(
-        "planner_server: /lane_policy '%s' is not keep_lane, allow_oncoming or "
-        "allow_shoulder; keeping the current policy",
-        policy.data.c_str());
-    return;
-  }
-  std::lock_guard<std::mutex> lock(mutex_);
-  costmap_->setLanePolicy(*parsed);
 }
 
 void PlannerServer::onGoal(const prompts_to_pavement::ComputePathToPoseGoalConstPtr& goal) {
@@ -90,9 +65,8 @@ void PlannerServer::onGoal(const prompts_to_pavement::ComputePathToPoseGoalConst
     return;
   }
   const geometry::Pose2D target = fromPoseMsg(goal->goal.pose);
-  std::unique_lock<std::mutex> lock(mutex_);
-  const planning::PlanResult plan = planner_->plan(*start, target, *costmap_);
-  lock.unlock();
+  const planning::PlanResult plan = costmap_.withCostmap(
+      [&](const planning::Costmap& costmap) { return planner_->plan(*start, target, costmap); });
   if (!plan.ok()) {
     result.error_code = errorCodeOf(plan.failure().kind);
     result.error_msg = plan.failure().message;
@@ -107,8 +81,9 @@ void PlannerServer::onGoal(const prompts_to_pavement::ComputePathToPoseGoalConst
 
 void PlannerServer::publishCostmap(const ::ros::TimerEvent&) {
   if (costmap_pub_.getNumSubscribers() == 0) return;
-  std::lock_guard<std::mutex> lock(mutex_);
-  costmap_pub_.publish(toOccupancyGridMsg(*costmap_, ::ros::Time::now()));
+  costmap_pub_.publish(costmap_.withCostmap([](const planning::Costmap& costmap) {
+    return toOccupancyGridMsg(costmap, ::ros::Time::now());
+  }));
 }
 
 }  // namespace p2p::ros

@@ -8,7 +8,6 @@
 #include <std_msgs/String.h>
 
 #include "prompts_to_pavement/geometry/angles.hpp"
-#include "prompts_to_pavement/planning/road_costmap.hpp"
 #include "prompts_to_pavement/ros/convert.hpp"
 #include "prompts_to_pavement/ros/node_support.hpp"
 
@@ -21,11 +20,6 @@ namespace {
 
 /// Spacing of the straight paths that carry DriveOnHeading and BackUp.
 constexpr double kDrivePathSpacing_m = 0.25;
-
-world::LaneDirection ownDirectionAt(const world::Road& road, const Vec2& point) {
-  const auto lane = road.laneAt(point);
-  return lane ? lane->direction : world::LaneDirection::forward;
-}
 
 nav::PlanError planErrorOf(std::uint8_t code) {
   switch (code) {
@@ -70,24 +64,23 @@ nav::MotionState motionStateOf(const actionlib::SimpleClientGoalState& state,
 
 }  // namespace
 
-RosServices::RosServices(::ros::NodeHandle nh, world::Road road,
-                         const world::VehicleParams& vehicle, double grid_resolution_m,
-                         const RosServicesSettings& settings)
+RosServices::RosServices(::ros::NodeHandle nh, const world::Scenario& scenario,
+                         const world::VehicleParams& vehicle, const RosServicesSettings& settings)
     : nh_(nh),
-      road_(std::move(road)),
+      road_(scenario.road),
       vehicle_(vehicle),
       settings_(settings),
+      own_direction_(ownDirectionOf(scenario)),
       tf_listener_(tf_buffer_),
       plan_client_(nh, "compute_path_to_pose", /*spin_thread=*/false),
       follow_client_(nh, "follow_path", /*spin_thread=*/false),
-      costmap_(
-          planning::makeRoadCostmap(road_, grid_resolution_m, planning::footprintOf(vehicle))) {
+      costmap_(nh, road_, vehicle, scenario.grid_resolution_m, own_direction_, tf_buffer_,
+               [this](const geometry::Pose2D&, const std::vector<Vec2>& hits) { onScan(hits); }) {
   policy_pub_ = nh_.advertise<std_msgs::String>("lane_policy", 1, /*latch=*/true);
   speed_pub_ = nh_.advertise<std_msgs::Float64>("speed_limit", 1, /*latch=*/true);
   clear_pub_ = nh_.advertise<std_msgs::Empty>("costmap/clear", 1);
   cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel", 1);
   operator_pub_ = nh_.advertise<std_msgs::String>("operator_request", 1, /*latch=*/true);
-  scan_sub_ = nh_.subscribe("scan", 5, &RosServices::onScan, this);
   odom_sub_ = nh_.subscribe("odom", 5, &RosServices::onOdom, this);
   setLanePolicy(nav::LanePolicy::keep_lane);
   setSpeedLimit(0.0);
@@ -108,7 +101,6 @@ bool RosServices::waitForServers() {
 void RosServices::setGoal(const nav::Pose2D& goal) {
   std::lock_guard<std::mutex> lock(mutex_);
   goal_ = goal;
-  own_direction_ = ownDirectionAt(road_, geometry::position(pose()));
 }
 
 void RosServices::clearOperatorRequest() {
@@ -116,16 +108,12 @@ void RosServices::clearOperatorRequest() {
   operator_request_.reset();
 }
 
-void RosServices::onScan(const sensor_msgs::LaserScan::ConstPtr& scan) {
-  const auto sensor = lookupPose(tf_buffer_, scan->header.frame_id, scan->header.stamp);
-  if (!sensor) return;
-  const auto ends = scanBeamEndpoints(*scan, *sensor);
+void RosServices::onScan(const std::vector<Vec2>& hits) {
   std::vector<Vec2> obstacles;
-  for (const Vec2& point : scanHitPoints(*scan, *sensor)) {
+  for (const Vec2& point : hits) {
     if (isOnCarriageway(point)) obstacles.push_back(point);
   }
   std::lock_guard<std::mutex> lock(mutex_);
-  costmap_.updateObstacles({sensor->x, sensor->y}, ends, scan->range_max);
   obstacle_points_ = std::move(obstacles);
 }
 
@@ -162,9 +150,10 @@ nav::PlanResult RosServices::plan(const nav::Pose2D& goal, const std::string& pl
 }
 
 bool RosServices::isPathValid(const nav::Path& path) {
-  std::lock_guard<std::mutex> lock(mutex_);
-  return std::all_of(path.poses.begin(), path.poses.end(),
-                     [&](const nav::Pose2D& pose) { return costmap_.isFootprintFree(pose); });
+  return costmap_.withCostmap([&](const planning::Costmap& costmap) {
+    return std::all_of(path.poses.begin(), path.poses.end(),
+                       [&](const nav::Pose2D& pose) { return costmap.isFootprintFree(pose); });
+  });
 }
 
 nav::MotionId RosServices::startMotion(Motion motion) {
@@ -293,26 +282,20 @@ void RosServices::publishZeroCommand() {
 }
 
 void RosServices::clearCostmap() {
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    costmap_.clearObstacles();
-  }
+  costmap_.withCostmap([](planning::Costmap& costmap) { costmap.clearObstacles(); });
   clear_pub_.publish(std_msgs::Empty());
 }
 
 void RosServices::setLanePolicy(nav::LanePolicy policy) {
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    costmap_.setLanePolicy(policy);
-  }
+  costmap_.withCostmap([&](planning::Costmap& costmap) { costmap.setLanePolicy(policy); });
   std_msgs::String msg;
   msg.data = std::string(planning::toString(policy));
   policy_pub_.publish(msg);
 }
 
 nav::LanePolicy RosServices::lanePolicy() const {
-  std::lock_guard<std::mutex> lock(mutex_);
-  return costmap_.lanePolicy();
+  return costmap_.withCostmap(
+      [](const planning::Costmap& costmap) { return costmap.lanePolicy(); });
 }
 
 void RosServices::setSpeedLimit(double speed_m_s) {
@@ -412,8 +395,9 @@ std::optional<nav::Pose2D> RosServices::lanePoseAhead(const std::string& lane,
   const double sign = travelSign();
   double lateral = 0.0;
   if (lane == "shoulder") {
-    std::lock_guard<std::mutex> lock(mutex_);
-    const double inset = costmap_.footprintCover().radius_m + 2.0 * costmap_.geometry().resolution;
+    const double inset = costmap_.withCostmap([](const planning::Costmap& costmap) {
+      return costmap.footprintCover().radius_m + 2.0 * costmap.geometry().resolution;
+    });
     lateral = sign > 0.0 ? road_.edgeRight() + inset : road_.edgeLeft() - inset;
   } else if (const world::Lane* target = laneNamed(lane)) {
     lateral = target->offset;

@@ -1,34 +1,29 @@
 #pragma once
 
 #include <memory>
-#include <mutex>
 #include <optional>
 
 #include <actionlib/server/simple_action_server.h>
 #include <ros/ros.h>
-#include <sensor_msgs/LaserScan.h>
-#include <std_msgs/String.h>
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
 
 #include "prompts_to_pavement/ComputePathToPoseAction.h"
-#include "prompts_to_pavement/planning/costmap.hpp"
 #include "prompts_to_pavement/planning/planner.hpp"
+#include "prompts_to_pavement/ros/scan_costmap.hpp"
 #include "prompts_to_pavement/world/scenario.hpp"
 
 namespace p2p::ros {
 
 /// The global planner as a ROS node. Its costmap's static layer comes from the road of the
 /// `~scenario` file only (the HD map); obstacles come only from /scan. Action
-/// `compute_path_to_pose`; publishes /plan and the costmap (`~costmap`, 1 Hz); /lane_policy
-/// (latched std_msgs/String) selects the drivable surfaces.
+/// `compute_path_to_pose`; publishes /plan and the costmap (`~costmap`, 1 Hz); see
+/// ScanCostmap for /lane_policy and /costmap/clear.
 class PlannerServer {
  public:
   PlannerServer(::ros::NodeHandle nh, ::ros::NodeHandle private_nh);
 
  private:
-  void onScan(const sensor_msgs::LaserScan::ConstPtr& scan);
-  void onLanePolicy(const std_msgs::String& policy);
   void onGoal(const prompts_to_pavement::ComputePathToPoseGoalConstPtr& goal);
   void publishCostmap(const ::ros::TimerEvent&);
 
@@ -36,11 +31,9 @@ class PlannerServer {
   tf2_ros::Buffer tf_buffer_;
   tf2_ros::TransformListener tf_listener_;
   world::Scenario scenario_;  ///< the road outlives the planner, which points into it
-  std::mutex mutex_;          ///< guards costmap_ (scan callbacks vs the action thread)
-  std::unique_ptr<planning::Costmap> costmap_;
+  ScanCostmap costmap_;
   std::unique_ptr<planning::Planner> planner_;
 
-  ::ros::Subscriber scan_sub_, policy_sub_;
   ::ros::Publisher plan_pub_, costmap_pub_;
   ::ros::Timer costmap_timer_;
   actionlib::SimpleActionServer<prompts_to_pavement::ComputePathToPoseAction> server_;

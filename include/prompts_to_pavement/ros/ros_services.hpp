@@ -10,15 +10,15 @@
 #include <actionlib/client/simple_action_client.h>
 #include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
-#include <sensor_msgs/LaserScan.h>
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
 
 #include "prompts_to_pavement/ComputePathToPoseAction.h"
 #include "prompts_to_pavement/FollowPathAction.h"
 #include "prompts_to_pavement/nav/services.hpp"
-#include "prompts_to_pavement/planning/costmap.hpp"
+#include "prompts_to_pavement/ros/scan_costmap.hpp"
 #include "prompts_to_pavement/world/road.hpp"
+#include "prompts_to_pavement/world/scenario.hpp"
 #include "prompts_to_pavement/world/vehicle.hpp"
 
 namespace p2p::ros {
@@ -43,8 +43,9 @@ struct RosServicesSettings {
 /// plan() blocks that thread until the planner answers.
 class RosServices : public nav::Services {
  public:
-  RosServices(::ros::NodeHandle nh, world::Road road, const world::VehicleParams& vehicle,
-              double grid_resolution_m, const RosServicesSettings& settings = {});
+  /// Uses the scenario's road (the HD map) and start lane only; never its obstacles.
+  RosServices(::ros::NodeHandle nh, const world::Scenario& scenario,
+              const world::VehicleParams& vehicle, const RosServicesSettings& settings = {});
   ~RosServices() override;
 
   /// Blocks until both action servers are up; false after `server_wait_s`.
@@ -92,7 +93,8 @@ class RosServices : public nav::Services {
     double deadline_s = 0.0;
   };
 
-  void onScan(const sensor_msgs::LaserScan::ConstPtr& scan);
+  /// Keeps the returns on the carriageway (not the curb) for the perception queries.
+  void onScan(const std::vector<geometry::Vec2>& hits);
   void onOdom(const nav_msgs::Odometry& odom);
   /// Starts a new motion, preempting the current one (caller holds mutex_).
   nav::MotionId startMotion(Motion motion);
@@ -110,16 +112,16 @@ class RosServices : public nav::Services {
   world::Road road_;
   world::VehicleParams vehicle_;
   RosServicesSettings settings_;
-  world::LaneDirection own_direction_ = world::LaneDirection::forward;
+  world::LaneDirection own_direction_;
   tf2_ros::Buffer tf_buffer_;
   tf2_ros::TransformListener tf_listener_;
   PlanClient plan_client_;
   FollowClient follow_client_;
-  ::ros::Subscriber scan_sub_, odom_sub_;
+  ::ros::Subscriber odom_sub_;
   ::ros::Publisher policy_pub_, speed_pub_, clear_pub_, cmd_pub_, operator_pub_;
 
+  ScanCostmap costmap_;
   mutable std::mutex mutex_;
-  planning::Costmap costmap_;
   std::vector<geometry::Vec2> obstacle_points_;
   nav::Velocity velocity_;
   /// Mutable: motionState() records a follow_path goal's end when it first sees it.

@@ -1,0 +1,26 @@
+#pragma once
+
+#include <memory>
+
+#include <ros/ros.h>
+
+namespace p2p::offline {
+class OfflineServer;
+}
+
+namespace p2p::ros {
+
+/// The offline reference backend of the agents as a node: an OpenAI-compatible
+/// chat-completions server on 127.0.0.1:`~port` (default: `offline.port` of
+/// `~agents_config`). It is rule-based (classical vision and rules), not a neural model;
+/// it sees only what a model would see, the requests.
+class OfflineAgentsNode {
+ public:
+  explicit OfflineAgentsNode(::ros::NodeHandle private_nh);
+  ~OfflineAgentsNode();
+
+ private:
+  std::unique_ptr<offline::OfflineServer> server_;
+};
+
+}  // namespace p2p::ros

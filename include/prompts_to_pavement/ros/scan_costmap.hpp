@@ -1,0 +1,60 @@
+#pragma once
+
+#include <functional>
+#include <mutex>
+#include <vector>
+
+#include <ros/ros.h>
+#include <sensor_msgs/LaserScan.h>
+#include <std_msgs/Empty.h>
+#include <std_msgs/String.h>
+#include <tf2_ros/buffer.h>
+
+#include "prompts_to_pavement/geometry/pose2d.hpp"
+#include "prompts_to_pavement/geometry/vec2.hpp"
+#include "prompts_to_pavement/planning/costmap.hpp"
+#include "prompts_to_pavement/world/road.hpp"
+#include "prompts_to_pavement/world/vehicle.hpp"
+
+namespace p2p::ros {
+
+/// The costmap a node keeps from the road of the HD map and the LiDAR: the static layer from
+/// `road`, obstacles marked and cleared by every /scan (sensor pose from tf), the lane policy
+/// from latched /lane_policy, emptied on /costmap/clear. The planner server, the controller
+/// server and the navigator's services each hold one. Thread-safe: use `withCostmap`.
+class ScanCostmap {
+ public:
+  /// Called on each scan (under the lock) with the sensor pose and the returns' points.
+  using ScanObserver =
+      std::function<void(const geometry::Pose2D& sensor, const std::vector<geometry::Vec2>& hits)>;
+
+  /// Lanes driven in `own_direction` are the car's own lanes (the ego's lane in a scenario).
+  ScanCostmap(::ros::NodeHandle nh, const world::Road& road, const world::VehicleParams& vehicle,
+              double resolution_m, world::LaneDirection own_direction,
+              const tf2_ros::Buffer& tf_buffer, ScanObserver on_scan = nullptr);
+
+  /// Runs `use` with the costmap under the lock and returns what it returns.
+  template <typename Function>
+  auto withCostmap(Function&& use) const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return use(costmap_);
+  }
+  template <typename Function>
+  auto withCostmap(Function&& use) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return use(costmap_);
+  }
+
+ private:
+  void onScan(const sensor_msgs::LaserScan::ConstPtr& scan);
+  void onLanePolicy(const std_msgs::String& policy);
+  void onClear(const std_msgs::Empty&);
+
+  const tf2_ros::Buffer& tf_buffer_;
+  ScanObserver on_scan_;
+  mutable std::mutex mutex_;
+  planning::Costmap costmap_;
+  ::ros::Subscriber scan_sub_, policy_sub_, clear_sub_;
+};
+
+}  // namespace p2p::ros

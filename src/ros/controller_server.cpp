@@ -1,0 +1,169 @@
+#include "prompts_to_pavement/ros/controller_server.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include <geometry_msgs/Twist.h>
+#include <nav_msgs/Path.h>
+#include <visualization_msgs/MarkerArray.h>
+
+#include "prompts_to_pavement/control/mppi_settings.hpp"
+#include "prompts_to_pavement/ros/convert.hpp"
+#include "prompts_to_pavement/ros/node_support.hpp"
+
+namespace p2p::ros {
+
+namespace {
+
+// Result codes of action/FollowPath.action.
+constexpr std::uint8_t kGoalReached = 0;
+constexpr std::uint8_t kBlocked = 1;
+constexpr std::uint8_t kNoProgress = 2;
+constexpr std::uint8_t kCancelled = 3;
+constexpr std::uint8_t kInvalidPath = 4;
+
+std::unique_ptr<control::Controller> makeController(const ::ros::NodeHandle& private_nh) {
+  auto settings = control::loadMppiSettings(requiredParam(private_nh, "mppi"));
+  if (!settings) throw std::runtime_error(settings.error());
+  settings->vehicle = loadVehicleParam(private_nh);
+  auto controller = control::Controller::create(settings.value());
+  if (!controller) throw std::runtime_error(controller.error());
+  return std::move(controller).value();
+}
+
+}  // namespace
+
+ControllerServer::ControllerServer(::ros::NodeHandle nh, ::ros::NodeHandle private_nh)
+    : nh_(nh),
+      tf_listener_(tf_buffer_),
+      scenario_(loadScenarioParam(private_nh)),
+      costmap_(nh, scenario_.road, loadVehicleParam(private_nh), scenario_.grid_resolution_m,
+               ownDirectionOf(scenario_), tf_buffer_),
+      controller_(makeController(private_nh)),
+      server_(
+          nh, "follow_path",
+          [this](const prompts_to_pavement::FollowPathGoalConstPtr& goal) { onGoal(goal); },
+          false) {
+  private_nh.param("control_rate", control_rate_hz_, control_rate_hz_);
+  private_nh.param("candidates", candidate_count_, candidate_count_);
+  cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel", 1);
+  local_plan_pub_ = nh_.advertise<nav_msgs::Path>("local_plan", 1);
+  candidates_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("mppi/candidates", 1);
+  odom_sub_ = nh_.subscribe("odom", 5, &ControllerServer::onOdom, this);
+  speed_sub_ = nh_.subscribe("speed_limit", 1, &ControllerServer::onSpeedLimit, this);
+  server_.start();
+  ROS_INFO("controller_server: MPPI with %d samples x %d steps at %.0f Hz",
+           controller_->settings().batch_size, controller_->settings().time_steps,
+           control_rate_hz_);
+}
+
+void ControllerServer::onOdom(const nav_msgs::Odometry& odom) {
+  std::lock_guard<std::mutex> lock(state_mutex_);
+  speed_m_s_ = odom.twist.twist.linear.x;
+}
+
+void ControllerServer::onSpeedLimit(const std_msgs::Float64& limit) {
+  std::lock_guard<std::mutex> lock(state_mutex_);
+  speed_limit_m_s_ = limit.data > 0.0 ? limit.data : 0.0;
+}
+
+void ControllerServer::publishStop() {
+  cmd_pub_.publish(geometry_msgs::Twist());
+}
+
+void ControllerServer::finish(std::uint8_t code, const std::string& message, bool succeeded) {
+  controller_->clearPath();
+  publishStop();
+  prompts_to_pavement::FollowPathResult result;
+  result.result_code = code;
+  result.message = message;
+  if (succeeded) {
+    server_.setSucceeded(result, message);
+  } else if (code == kCancelled) {
+    server_.setPreempted(result, message);
+  } else {
+    server_.setAborted(result, message);
+  }
+}
+
+void ControllerServer::onGoal(const prompts_to_pavement::FollowPathGoalConstPtr& goal) {
+  if (goal->path.poses.empty()) {
+    finish(kInvalidPath, "follow_path: the path is empty", false);
+    return;
+  }
+  const planning::Path path = fromPathMsg(goal->path);
+  const double reference = controller_->settings().reference_speed_m_s;
+  controller_->setPath(path);
+  ::ros::Rate rate(control_rate_hz_);
+  while (::ros::ok()) {
+    if (server_.isPreemptRequested()) {
+      finish(kCancelled, "follow_path: cancelled", false);
+      return;
+    }
+    const auto pose = lookupPose(tf_buffer_, kBaseFrame, ::ros::Time(0));
+    if (!pose) {
+      publishStop();
+      rate.sleep();
+      continue;
+    }
+    double speed = 0.0;
+    double cap = reference;
+    {
+      std::lock_guard<std::mutex> lock(state_mutex_);
+      speed = speed_m_s_;
+      if (speed_limit_m_s_ > 0.0) cap = std::min(cap, speed_limit_m_s_);
+    }
+    if (goal->max_speed > 0.0F) cap = std::min(cap, static_cast<double>(goal->max_speed));
+    controller_->setSpeedLimit(cap);
+    const double now_s = ::ros::Time::now().toSec();
+    const control::ControllerOutput output =
+        costmap_.withCostmap([&](const planning::Costmap& costmap) {
+          return controller_->computeCommand(*pose, speed, costmap, now_s);
+        });
+    switch (output.status) {
+      case control::ControllerStatus::goal_reached:
+        finish(kGoalReached, "goal reached", true);
+        return;
+      case control::ControllerStatus::blocked:
+        finish(kBlocked, output.message, false);
+        return;
+      case control::ControllerStatus::no_progress:
+        finish(kNoProgress, output.message, false);
+        return;
+      case control::ControllerStatus::no_path:
+        finish(kInvalidPath, output.message, false);
+        return;
+      case control::ControllerStatus::following:
+        break;
+    }
+    cmd_pub_.publish(toTwist({output.command.v_m_s, output.command.omega_rad_s}));
+    prompts_to_pavement::FollowPathFeedback feedback;
+    const auto& end = path.poses.back();
+    feedback.distance_to_goal = static_cast<float>(std::hypot(end.x - pose->x, end.y - pose->y));
+    feedback.speed = static_cast<float>(speed);
+    server_.publishFeedback(feedback);
+    publishTrajectories();
+    rate.sleep();
+  }
+}
+
+void ControllerServer::publishTrajectories() {
+  const ::ros::Time now = ::ros::Time::now();
+  if (local_plan_pub_.getNumSubscribers() > 0) {
+    planning::Path local;
+    local.poses = controller_->optimalTrajectory();
+    local_plan_pub_.publish(toPathMsg(local, now));
+  }
+  if (candidates_pub_.getNumSubscribers() > 0) {
+    visualization_msgs::MarkerArray markers;
+    const auto samples = controller_->sampledTrajectories(candidate_count_);
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+      markers.markers.push_back(toLineStripMarker(samples[i], static_cast<int>(i), "mppi", now,
+                                                  0.2F, 0.6F, 1.0F, 0.35F, 0.03));
+    }
+    candidates_pub_.publish(markers);
+  }
+}
+
+}  // namespace p2p::ros

@@ -1,0 +1,35 @@
+#include "prompts_to_pavement/ros/offline_agents_node.hpp"
+
+#include <stdexcept>
+
+// Eigen before httplib: httplib pulls in <resolv.h>, whose `_res` macro breaks Eigen headers
+// included after it.
+#include <Eigen/Core>
+
+#include "prompts_to_pavement/agents/config.hpp"
+#include "prompts_to_pavement/offline/backend.hpp"
+
+namespace p2p::ros {
+
+OfflineAgentsNode::OfflineAgentsNode(::ros::NodeHandle private_nh) {
+  offline::OfflineSettings settings;
+  std::string config_path;
+  if (private_nh.getParam("agents_config", config_path)) {
+    auto config = agents::loadAgentsConfig(config_path);
+    if (!config) throw std::runtime_error(config.error().describe());
+    settings.port = config->offline_port;
+  }
+  private_nh.param("port", settings.port, settings.port);
+  settings.log = [](const std::string& line) { ROS_INFO("offline_agents: %s", line.c_str()); };
+  server_ = std::make_unique<offline::OfflineServer>(settings);
+  const auto port = server_->start();
+  if (!port) throw std::runtime_error("offline_agents: " + port.error().describe());
+  ROS_INFO("offline_agents: rule-based reference backend (no neural model) serving %s",
+           server_->baseUrl().c_str());
+}
+
+OfflineAgentsNode::~OfflineAgentsNode() {
+  server_->stop();
+}
+
+}  // namespace p2p::ros
