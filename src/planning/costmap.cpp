@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "distance_transform.hpp"
+#include "prompts_to_pavement/planning/distance_transform.hpp"
 
 namespace p2p::planning {
 namespace {

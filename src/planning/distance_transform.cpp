@@ -1,4 +1,4 @@
-#include "distance_transform.hpp"
+#include "prompts_to_pavement/planning/distance_transform.hpp"
 
 #include <cmath>
 #include <limits>

@@ -1,0 +1,26 @@
+# control: MPPI path-following controller for the kinematic bicycle, its critics, progress
+# and goal checks.
+find_package(yaml-cpp REQUIRED)
+
+add_library(p2p_control
+  src/control/controller.cpp
+  src/control/critic_function.cpp
+  src/control/critics/constraint_critic.cpp
+  src/control/critics/goal_angle_critic.cpp
+  src/control/critics/goal_critic.cpp
+  src/control/critics/obstacle_critic.cpp
+  src/control/critics/path_align_critic.cpp
+  src/control/critics/path_follow_critic.cpp
+  src/control/critics/prefer_forward_critic.cpp
+  src/control/goal_checker.cpp
+  src/control/motion_model.cpp
+  src/control/mppi_settings.cpp
+  src/control/optimizer.cpp
+  src/control/path_tracker.cpp
+  src/control/progress_checker.cpp
+)
+target_link_libraries(p2p_control PUBLIC p2p_planning p2p_world Eigen3::Eigen PRIVATE yaml-cpp)
+
+p2p_add_benchmark(bench_mppi
+  SOURCES bench/control/bench_mppi.cpp
+  LIBS p2p_control)

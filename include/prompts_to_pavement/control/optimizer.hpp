@@ -1,0 +1,75 @@
+#pragma once
+
+#include <memory>
+#include <random>
+#include <vector>
+
+#include "prompts_to_pavement/control/critic_function.hpp"
+#include "prompts_to_pavement/control/motion_model.hpp"
+#include "prompts_to_pavement/control/mppi_settings.hpp"
+#include "prompts_to_pavement/control/samples.hpp"
+
+namespace p2p::control {
+
+/// What one optimisation needs besides the critics' own settings.
+struct OptimizerInput {
+  geometry::Pose2D pose;
+  double speed_m_s = 0.0;
+  const planning::Costmap* costmap = nullptr;
+  const PathTracker* path = nullptr;
+  double target_station_m = 0.0;
+  double speed_limit_m_s = 0.0;
+};
+
+/// The MPPI core: warm-started mean control sequence, batch sampling, rollout, critics,
+/// softmax averaging. Gaussian noise comes from a pool drawn once at construction; each
+/// iteration every time step copies a randomly chosen, randomly rotated pool column, which
+/// costs a copy instead of 2 x batch x steps normal draws. Sample 0 is always the
+/// noise-free mean.
+class Optimizer {
+ public:
+  /// Fails when a critic name in `settings.critics` is unknown.
+  static world::Result<std::unique_ptr<Optimizer>> create(const MppiSettings& settings);
+
+  const MppiSettings& settings() const { return settings_; }
+
+  /// Runs settings.iteration_count iterations and returns the new mean sequence.
+  const ControlSequence& optimize(const OptimizerInput& input);
+  /// Drops the first `steps` entries of the mean sequence (time has passed) and repeats the
+  /// last one: the warm start of the next optimisation.
+  void shiftControlSequence(int steps);
+  /// Back to standing still.
+  void reset();
+
+  const ControlSequence& controlSequence() const { return sequence_; }
+  /// The mean sequence after the car's limits, as it was rolled out: its first entry is the
+  /// command to send.
+  const ControlSamples& optimalControls() const { return optimal_controls_; }
+  /// The mean sequence rolled out from the last input pose.
+  const Trajectories& optimalTrajectory() const { return optimal_; }
+  const Trajectories& sampledTrajectories() const { return trajectories_; }
+  const Eigen::ArrayXf& sampleCosts() const { return costs_; }
+
+ private:
+  explicit Optimizer(const MppiSettings& settings);
+  void iterate(const OptimizerInput& input);
+  void drawNoise();
+
+  MppiSettings settings_;
+  BicycleMotionModel model_;
+  std::vector<std::unique_ptr<CriticFunction>> critics_;
+  std::mt19937 rng_;
+  Eigen::ArrayXXf noise_pool_v_;  // batch x (columns per step * steps) standard normals
+  Eigen::ArrayXXf noise_pool_w_;
+  Eigen::ArrayXXf noise_v_;
+  Eigen::ArrayXXf noise_w_;
+  ControlSamples samples_;
+  Trajectories trajectories_;
+  Eigen::ArrayXf costs_;
+  Eigen::ArrayXf weights_;
+  ControlSequence sequence_;
+  ControlSamples optimal_controls_;
+  Trajectories optimal_;
+};
+
+}  // namespace p2p::control

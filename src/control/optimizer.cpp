@@ -1,0 +1,122 @@
+#include "prompts_to_pavement/control/optimizer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+namespace p2p::control {
+namespace {
+
+// The noise pool of each channel holds this many batch-sized columns per time step.
+constexpr int kNoisePoolColumnsPerStep = 4;
+
+}  // namespace
+
+world::Result<std::unique_ptr<Optimizer>> Optimizer::create(const MppiSettings& settings) {
+  std::unique_ptr<Optimizer> optimizer(new Optimizer(settings));
+  for (const std::string& name : settings.critics) {
+    world::Result<std::unique_ptr<CriticFunction>> critic = makeCritic(name);
+    if (!critic) return world::Error{critic.error()};
+    critic.value()->initialize(settings);
+    optimizer->critics_.push_back(std::move(critic).value());
+  }
+  return optimizer;
+}
+
+Optimizer::Optimizer(const MppiSettings& settings)
+    : settings_(settings), model_(settings.vehicle), rng_(settings.seed) {
+  const int batch = settings_.batch_size;
+  const int steps = settings_.time_steps;
+  std::normal_distribution<float> normal(0.0f, 1.0f);
+  for (Eigen::ArrayXXf* pool : {&noise_pool_v_, &noise_pool_w_}) {
+    pool->resize(batch, kNoisePoolColumnsPerStep * steps);
+    for (float& value : pool->reshaped()) value = normal(rng_);
+  }
+  noise_v_.resize(batch, steps);
+  noise_w_.resize(batch, steps);
+  samples_.resize(batch, steps);
+  trajectories_.resize(batch, steps);
+  costs_.resize(batch);
+  weights_.resize(batch);
+  optimal_controls_.resize(1, steps);
+  optimal_.resize(1, steps);
+  reset();
+}
+
+void Optimizer::reset() {
+  sequence_.v.setZero(settings_.time_steps);
+  sequence_.w.setZero(settings_.time_steps);
+}
+
+void Optimizer::shiftControlSequence(int steps) {
+  const int n = settings_.time_steps;
+  const int shift = std::clamp(steps, 0, n - 1);
+  if (shift == 0) return;
+  for (Eigen::ArrayXf* channel : {&sequence_.v, &sequence_.w}) {
+    channel->head(n - shift) = channel->tail(n - shift).eval();
+    channel->tail(shift).setConstant((*channel)[n - 1]);
+  }
+}
+
+const ControlSequence& Optimizer::optimize(const OptimizerInput& input) {
+  for (int i = 0; i < std::max(1, settings_.iteration_count); ++i) iterate(input);
+  optimal_controls_.v.row(0) = sequence_.v.transpose();
+  optimal_controls_.w.row(0) = sequence_.w.transpose();
+  model_.applyLimits(optimal_controls_, input.speed_m_s, settings_.model_dt);
+  model_.rollout(optimal_controls_, input.pose, settings_.model_dt, optimal_);
+  return sequence_;
+}
+
+void Optimizer::drawNoise() {
+  // Each time step takes one pool column, rotated by a random number of rows: every entry
+  // stays a standard normal draw, entries of different samples and steps stay independent
+  // unless the same column and rotation repeat, and the copy is two memcpy per column.
+  const int batch = settings_.batch_size;
+  std::uniform_int_distribution<int> pick_column(0, static_cast<int>(noise_pool_v_.cols()) - 1);
+  std::uniform_int_distribution<int> pick_rotation(0, batch - 1);
+  for (auto [pool, noise] : {std::pair{&noise_pool_v_, &noise_v_}, {&noise_pool_w_, &noise_w_}}) {
+    for (int t = 0; t < settings_.time_steps; ++t) {
+      const float* column = pool->col(pick_column(rng_)).data();
+      const int rotation = pick_rotation(rng_);
+      float* target = noise->col(t).data();
+      std::copy(column + rotation, column + batch, target);
+      std::copy(column, column + rotation, target + (batch - rotation));
+    }
+  }
+  noise_v_.row(0).setZero();
+  noise_w_.row(0).setZero();
+}
+
+void Optimizer::iterate(const OptimizerInput& input) {
+  drawNoise();
+  const float v_std = static_cast<float>(settings_.v_std);
+  const float w_std = static_cast<float>(settings_.w_std);
+  samples_.v = (noise_v_ * v_std).rowwise() + sequence_.v.transpose();
+  samples_.w = (noise_w_ * w_std).rowwise() + sequence_.w.transpose();
+  model_.applyLimits(samples_, input.speed_m_s, settings_.model_dt);
+  model_.rollout(samples_, input.pose, settings_.model_dt, trajectories_);
+
+  // Control cost of the information-theoretic MPPI: gamma * u^T Sigma^-1 epsilon.
+  const float gamma = static_cast<float>(settings_.gamma);
+  costs_ = (noise_v_.matrix() * sequence_.v.matrix()).array() * (gamma / v_std) +
+           (noise_w_.matrix() * sequence_.w.matrix()).array() * (gamma / w_std);
+  CriticData data{samples_,
+                  trajectories_,
+                  input.pose,
+                  input.speed_m_s,
+                  *input.costmap,
+                  *input.path,
+                  input.target_station_m,
+                  input.speed_limit_m_s,
+                  settings_.model_dt,
+                  costs_};
+  for (const std::unique_ptr<CriticFunction>& critic : critics_) critic->score(data);
+
+  const float lowest = costs_.minCoeff();
+  weights_ = (-(costs_ - lowest) / static_cast<float>(settings_.temperature)).exp();
+  weights_ /= weights_.sum();
+  sequence_.v = (samples_.v.matrix().transpose() * weights_.matrix()).array();
+  sequence_.w = (samples_.w.matrix().transpose() * weights_.matrix()).array();
+}
+
+}  // namespace p2p::control
