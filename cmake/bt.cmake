@@ -16,7 +16,7 @@ endif()
 
 file(GLOB P2P_BT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/bt/*.cpp)
 if(P2P_BT_TEST_SOURCES)
-  p2p_add_gtest(test_bt SOURCES ${P2P_BT_TEST_SOURCES} LIBS p2p_bt)
+  p2p_add_gtest(test_bt SOURCES ${P2P_BT_TEST_SOURCES} LIBS p2p_bt gtest_main)
 endif()
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/bt/bench_bt.cpp)

@@ -131,7 +131,7 @@ NodeStatus TreeNode::executeTickWithConditions() {
       (void)post->evaluate(blackboard);
     }
   }
-  setStatus(result);
+  setStatus(result == NodeStatus::SKIPPED ? NodeStatus::IDLE : result);
   return result;
 }
 

@@ -132,8 +132,20 @@ TreeNode* TreeBuilder::buildSubTree(const XmlElement& element, SubtreeInstance& 
   return subtree;
 }
 
+bool TreeBuilder::admitNode(const XmlElement& element, const TreeNode* parent) {
+  if (++node_count_ <= factory_.limits.max_nodes) return true;
+  if (!size_reported_) {
+    size_reported_ = true;
+    report(element, parent,
+           "The tree would have more than " + std::to_string(factory_.limits.max_nodes) +
+               " nodes once its SubTrees are expanded; reuse fewer SubTrees.");
+  }
+  return false;
+}
+
 TreeNode* TreeBuilder::buildNode(const XmlElement& element, SubtreeInstance& instance,
                                  TreeNode* parent) {
+  if (!admitNode(element, parent)) return nullptr;
   if (element.tag == "SubTree") return buildSubTree(element, instance, parent);
   const auto* registration = factory_.find(elementNodeId(element));
   if (registration == nullptr) {

@@ -33,6 +33,8 @@ class TreeBuilder {
 
  private:
   TreeNode* buildNode(const XmlElement& element, SubtreeInstance& instance, TreeNode* parent);
+  /// Counts a node; false once SubTree expansion exceeds the loader's node limit.
+  bool admitNode(const XmlElement& element, const TreeNode* parent);
   TreeNode* buildSubTree(const XmlElement& element, SubtreeInstance& instance, TreeNode* parent);
   std::vector<PortBinding> bindPorts(const XmlElement& element, const NodeManifest& manifest,
                                      const Blackboard::Ptr& blackboard);
@@ -42,6 +44,8 @@ class TreeBuilder {
 
   const BehaviorTreeFactory::Impl& factory_;
   const DefinitionMap& definitions_;
+  std::size_t node_count_ = 0;
+  bool size_reported_ = false;
   const Clock* clock_;
   TransitionSink* sink_;
   std::vector<Problem>& problems_;

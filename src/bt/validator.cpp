@@ -19,6 +19,11 @@ std::vector<Problem> validate(const BehaviorTreeFactory& factory, std::string_vi
     ids.push_back(tree->id);
   }
   detail::checkRecursion(known, ids, problems);
+  if (problems.empty() && !document.trees.empty()) {
+    if (auto main_tree = detail::selectMainTree(document); !main_tree) {
+      problems.push_back({0, "", main_tree.error()});
+    }
+  }
   return problems;
 }
 

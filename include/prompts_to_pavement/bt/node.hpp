@@ -65,7 +65,8 @@ class TreeNode {
   NodeStatus executeTick() {
     if (conditions_ != nullptr) return executeTickWithConditions();
     const NodeStatus result = tick();
-    setStatus(result);
+    // A skipped node reports SKIPPED to its parent but stays IDLE itself.
+    setStatus(result == NodeStatus::SKIPPED ? NodeStatus::IDLE : result);
     return result;
   }
 
@@ -132,7 +133,7 @@ class TreeNode {
   /// Called by `haltNode()` while the node is RUNNING: stop children, cancel work.
   virtual void halt() {}
   void setStatus(NodeStatus new_status) {
-    if (new_status == status_ || new_status == NodeStatus::SKIPPED) return;
+    if (new_status == status_) return;
     const NodeStatus previous = status_;
     status_ = new_status;
     if (sink_ != nullptr) sink_->onStatusChange(*this, previous, new_status);

@@ -3,7 +3,8 @@
 namespace p2p::bt {
 
 PortsList Repeat::providedPorts() {
-  return {InputPort<int>("num_cycles", "Successful cycles before succeeding; -1 repeats forever")};
+  return {InputPort<int>("num_cycles", "Successful cycles before succeeding; -1 repeats forever")
+              .range(-1, 10000)};
 }
 
 NodeStatus Repeat::tick() {

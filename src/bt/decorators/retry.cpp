@@ -3,7 +3,8 @@
 namespace p2p::bt {
 
 PortsList RetryUntilSuccessful::providedPorts() {
-  return {InputPort<int>("num_attempts", "Attempts before failing; -1 retries forever")};
+  return {InputPort<int>("num_attempts", "Attempts before failing; -1 retries forever")
+              .range(-1, 10000)};
 }
 
 NodeStatus RetryUntilSuccessful::tick() {
