@@ -1,0 +1,32 @@
+# offline: the rule-based reference backend (classical vision + rules, no neural model)
+# behind an OpenAI-compatible server, and the `offline_agents` command.
+if(NOT TARGET p2p_agents OR NOT TARGET p2p_sim)
+  return()
+endif()
+
+add_library(p2p_offline STATIC
+  src/offline/backend.cpp
+  src/offline/rules.cpp
+  src/offline/scene_vision.cpp)
+target_link_libraries(p2p_offline
+  PUBLIC p2p_agents p2p_sim PkgConfig::CPP_HTTPLIB
+  PRIVATE opencv_imgproc opencv_imgcodecs)
+
+add_executable(offline_agents src/offline/offline_agents_main.cpp)
+target_link_libraries(offline_agents p2p_offline)
+install(TARGETS offline_agents RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
+p2p_add_gtest(test_offline_vision
+  SOURCES test/offline/test_vision.cpp test/offline/rendered_frames.cpp
+  LIBS p2p_offline gtest_main)
+
+# The end-to-end test validates against the navigation catalog, declared after this file.
+function(p2p_offline_add_nav_parts)
+  if(NOT TARGET p2p_nav OR NOT TARGET p2p_agents_bt)
+    return()
+  endif()
+  p2p_add_gtest(test_offline_e2e
+    SOURCES test/offline/test_offline_e2e.cpp test/offline/rendered_frames.cpp
+    LIBS p2p_offline p2p_agents_bt p2p_nav gtest_main)
+endfunction()
+cmake_language(DEFER CALL p2p_offline_add_nav_parts)

@@ -1,0 +1,200 @@
+#include "prompts_to_pavement/offline/scene_vision.hpp"
+
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace p2p::offline {
+namespace {
+
+/// An HSV window (OpenCV ranges: H 0-180, S and V 0-255) of one obstacle colour.
+struct ColourClass {
+  const char* type;
+  int h_min, h_max;  ///< h_min > h_max wraps around red
+  int s_min, s_max;
+  int v_min, v_max;
+  double min_fill;  ///< blob area / box area; thin markings fall below
+};
+
+// Body colours of sim::SceneColors after face shading (x0.7 .. x1.0 of the value).
+const ColourClass kClasses[] = {
+    {"fire_truck", 172, 5, 150, 255, 90, 255, 0.45},   {"barrier", 7, 11, 200, 255, 120, 255, 0.25},
+    {"cone", 12, 17, 200, 255, 120, 255, 0.3},         {"bus", 19, 28, 180, 255, 120, 255, 0.55},
+    {"cyclist", 58, 78, 150, 255, 80, 255, 0.35},      {"car", 100, 125, 150, 255, 80, 255, 0.45},
+    {"pedestrian", 135, 160, 120, 255, 80, 255, 0.35}, {"truck", 0, 180, 0, 25, 140, 222, 0.55},
+};
+
+cv::Mat classMask(const cv::Mat& hsv, const ColourClass& colour) {
+  cv::Mat mask;
+  if (colour.h_min <= colour.h_max) {
+    cv::inRange(hsv, cv::Scalar(colour.h_min, colour.s_min, colour.v_min),
+                cv::Scalar(colour.h_max, colour.s_max, colour.v_max), mask);
+  } else {
+    cv::Mat low, high;
+    cv::inRange(hsv, cv::Scalar(0, colour.s_min, colour.v_min),
+                cv::Scalar(colour.h_max, colour.s_max, colour.v_max), low);
+    cv::inRange(hsv, cv::Scalar(colour.h_min, colour.s_min, colour.v_min),
+                cv::Scalar(180, colour.s_max, colour.v_max), high);
+    mask = low | high;
+  }
+  cv::morphologyEx(mask, mask, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_RECT, {2, 2}));
+  return mask;
+}
+
+struct Blob {
+  cv::Rect box;
+  int area = 0;
+};
+
+// Joins blobs of one colour split by stripes, windows or bands of another colour: same
+// columns, small vertical gap.
+std::vector<Blob> mergeStackedBlobs(std::vector<Blob> blobs) {
+  bool merged = true;
+  while (merged) {
+    merged = false;
+    for (size_t i = 0; i < blobs.size() && !merged; ++i) {
+      for (size_t j = i + 1; j < blobs.size() && !merged; ++j) {
+        const cv::Rect& a = blobs[i].box;
+        const cv::Rect& b = blobs[j].box;
+        const int overlap_x = std::min(a.x + a.width, b.x + b.width) - std::max(a.x, b.x);
+        const int gap_y = std::max(a.y, b.y) - std::min(a.y + a.height, b.y + b.height);
+        const int max_gap = std::max(3, std::max(a.height, b.height) / 3);
+        if (overlap_x > std::min(a.width, b.width) / 2 && gap_y <= max_gap) {
+          blobs[i].box = a | b;
+          blobs[i].area += blobs[j].area;
+          blobs.erase(blobs.begin() + static_cast<long>(j));
+          merged = true;
+        }
+      }
+    }
+  }
+  return blobs;
+}
+
+std::vector<Blob> findBlobs(const cv::Mat& mask, int min_area_px) {
+  cv::Mat labels, stats, centroids;
+  const int count = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8);
+  std::vector<Blob> blobs;
+  for (int label = 1; label < count; ++label) {
+    const int area = stats.at<int>(label, cv::CC_STAT_AREA);
+    if (area < min_area_px) continue;
+    blobs.push_back(Blob{
+        cv::Rect(stats.at<int>(label, cv::CC_STAT_LEFT), stats.at<int>(label, cv::CC_STAT_TOP),
+                 stats.at<int>(label, cv::CC_STAT_WIDTH), stats.at<int>(label, cv::CC_STAT_HEIGHT)),
+        area});
+  }
+  return mergeStackedBlobs(std::move(blobs));
+}
+
+// The yellow centre line's lateral offset, as the median over the image's lower rows.
+bool estimateCentreLine(const cv::Mat& hsv, const sim::CameraModel& camera, double& lateral_m) {
+  cv::Mat yellow;
+  cv::inRange(hsv, cv::Scalar(21, 150, 150), cv::Scalar(28, 255, 255), yellow);
+  const auto& intrinsics = camera.intrinsics();
+  const int first_row = static_cast<int>(intrinsics.cy + 0.35 * (hsv.rows - intrinsics.cy));
+  std::vector<double> laterals;
+  for (int row = first_row; row < hsv.rows; row += 2) {
+    const uchar* pixels = yellow.ptr<uchar>(row);
+    int sum = 0, count = 0;
+    for (int col = 0; col < yellow.cols; ++col) {
+      if (pixels[col] != 0) {
+        sum += col;
+        ++count;
+      }
+    }
+    if (count == 0 || count > yellow.cols / 8) continue;  // a bus, not a line
+    const auto ground = camera.pixelToGround(static_cast<double>(sum) / count + 0.5, row + 0.5);
+    if (ground) laterals.push_back(ground->y());
+  }
+  if (laterals.size() < 3) return false;
+  std::nth_element(laterals.begin(), laterals.begin() + laterals.size() / 2, laterals.end());
+  lateral_m = laterals[laterals.size() / 2];
+  return true;
+}
+
+std::string laneAt(double lateral_m, double centre_m, double lane_width_m) {
+  if (lateral_m > centre_m + lane_width_m) return "off_road";
+  if (lateral_m > centre_m) return "oncoming";
+  if (lateral_m >= centre_m - lane_width_m) return "ego";
+  if (lateral_m >= centre_m - lane_width_m - 1.0) return "shoulder";
+  return "off_road";
+}
+
+// The image row where the obstacle meets the road. Below the body the renderer draws a dark
+// contact shadow, so the base is the last dark row under the blob; polygon vertices are
+// rounded to whole pixels, so the contact edge lies at that row's index (within half a row).
+double groundContactRow(const cv::Mat& hsv, const cv::Rect& box) {
+  const int first_col = box.x + box.width / 4;
+  const int last_col = std::max(first_col + 1, box.x + (3 * box.width) / 4);
+  const int body_bottom = box.y + box.height - 1;
+  const int max_row = std::min(hsv.rows - 1, body_bottom + std::max(3, box.height / 2));
+  int last_row = body_bottom;
+  for (int row = body_bottom + 1; row <= max_row; ++row) {
+    int dark = 0;
+    for (int col = first_col; col < last_col; ++col) {
+      if (hsv.at<cv::Vec3b>(row, col)[2] < 60) ++dark;
+    }
+    if (2 * dark < last_col - first_col) break;
+    last_row = row;
+  }
+  return last_row;
+}
+
+bool mostlyInside(const cv::Rect& inner, const cv::Rect& outer) {
+  const cv::Rect grown(outer.x - outer.width / 4, outer.y - outer.height / 2,
+                       outer.width + outer.width / 2, outer.height + outer.height);
+  return (inner & grown).area() * 2 > inner.area();
+}
+
+}  // namespace
+
+SceneGeometry analyseFrame(const cv::Mat& frame_bgr, const sim::CameraModel& camera,
+                           const VisionSettings& settings) {
+  SceneGeometry scene;
+  if (frame_bgr.empty()) return scene;
+  cv::Mat hsv;
+  cv::cvtColor(frame_bgr, hsv, cv::COLOR_BGR2HSV);
+  scene.centre_line_seen = estimateCentreLine(hsv, camera, scene.centre_line_lateral_m);
+  if (!scene.centre_line_seen) scene.centre_line_lateral_m = settings.lane_width_m / 2;
+
+  const auto& intrinsics = camera.intrinsics();
+  std::vector<DetectedObstacle> found;
+  for (const auto& colour : kClasses) {
+    for (const Blob& blob : findBlobs(classMask(hsv, colour), settings.min_area_px)) {
+      const cv::Rect& box = blob.box;
+      if (static_cast<double>(blob.area) / box.area() < colour.min_fill) continue;
+      const double base_row = groundContactRow(hsv, box);
+      const auto centre = camera.pixelToGround(box.x + 0.5 * box.width, base_row);
+      if (!centre || centre->x() > settings.max_range_m) continue;
+      DetectedObstacle obstacle;
+      obstacle.type = colour.type;
+      obstacle.box = box;
+      obstacle.distance_m = centre->x();
+      obstacle.lateral_m = centre->y();
+      obstacle.left_m = camera.pixelToGround(box.x, base_row)->y();
+      obstacle.right_m = camera.pixelToGround(box.x + box.width, base_row)->y();
+      obstacle.width_m = obstacle.left_m - obstacle.right_m;
+      obstacle.height_m = box.height * obstacle.distance_m / intrinsics.fy;
+      if (obstacle.height_m < settings.min_height_m) continue;
+      obstacle.lane =
+          laneAt(obstacle.lateral_m, scene.centre_line_lateral_m, settings.lane_width_m);
+      found.push_back(obstacle);
+    }
+  }
+  // Larger blobs first: parts of a bigger obstacle (a fire truck's roof lights and white
+  // stripe) are dropped rather than reported as obstacles of their own.
+  std::sort(found.begin(), found.end(),
+            [](const auto& a, const auto& b) { return a.box.area() > b.box.area(); });
+  for (const auto& candidate : found) {
+    const bool is_part = std::any_of(
+        scene.obstacles.begin(), scene.obstacles.end(),
+        [&](const DetectedObstacle& kept) { return mostlyInside(candidate.box, kept.box); });
+    if (!is_part) scene.obstacles.push_back(candidate);
+  }
+  std::sort(scene.obstacles.begin(), scene.obstacles.end(),
+            [](const auto& a, const auto& b) { return a.distance_m < b.distance_m; });
+  return scene;
+}
+
+}  // namespace p2p::offline

@@ -1,0 +1,90 @@
+#include <gtest/gtest.h>
+
+#include "prompts_to_pavement/offline/rules.hpp"
+#include "prompts_to_pavement/offline/scene_vision.hpp"
+#include "rendered_frames.hpp"
+
+namespace p2p::offline {
+namespace {
+
+using testing::renderScenarioFrame;
+
+SceneGeometry analyse(const cv::Mat& frame) {
+  return analyseFrame(frame, sim::CameraModel::withResolution(frame.cols, frame.rows));
+}
+
+TEST(OfflineVision, FireTruckAt25mStandsInTheEgoLane) {
+  const auto scene = analyse(renderScenarioFrame("fire_truck_blockage", 25.0));
+  ASSERT_EQ(scene.obstacles.size(), 1u);
+  const auto& truck = scene.obstacles[0];
+  EXPECT_EQ(truck.type, "fire_truck");
+  EXPECT_NEAR(truck.distance_m, 25.0, 1.0);
+  EXPECT_NEAR(truck.lateral_m, 0.0, 0.3);
+  EXPECT_NEAR(truck.width_m, 2.5, 0.4);
+  EXPECT_NEAR(truck.height_m, 3.5, 0.5);
+  EXPECT_EQ(truck.lane, "ego");
+  EXPECT_TRUE(scene.centre_line_seen);
+  EXPECT_NEAR(scene.centre_line_lateral_m, 1.75, 0.2);
+}
+
+TEST(OfflineVision, FireTruckAt50mIsStillMeasured) {
+  const auto scene = analyse(renderScenarioFrame("fire_truck_blockage", 50.0));
+  ASSERT_EQ(scene.obstacles.size(), 1u);
+  EXPECT_EQ(scene.obstacles[0].type, "fire_truck");
+  EXPECT_NEAR(scene.obstacles[0].distance_m, 50.0, 3.0);
+  EXPECT_EQ(scene.obstacles[0].lane, "ego");
+}
+
+TEST(OfflineVision, FullHdFrameGivesTheSameDistance) {
+  const auto scene = analyse(renderScenarioFrame("fire_truck_blockage", 25.0, 1920, 1080));
+  ASSERT_EQ(scene.obstacles.size(), 1u);
+  EXPECT_NEAR(scene.obstacles[0].distance_m, 25.0, 0.5);
+}
+
+TEST(OfflineVision, OpenRoadHasNoObstacles) {
+  const auto scene = analyse(renderScenarioFrame("open_road", 0.0));
+  EXPECT_TRUE(scene.obstacles.empty());
+  EXPECT_TRUE(scene.centre_line_seen);
+}
+
+TEST(OfflineRules, FireTruckSceneIsCriticalAndExplainsTheBlockage) {
+  const auto answer = describeScene(analyse(renderScenarioFrame("fire_truck_blockage", 25.0)));
+  EXPECT_TRUE(answer["isCritical"].get<bool>());
+  ASSERT_EQ(answer["objects"].size(), 2u);
+  EXPECT_EQ(answer["objects"][1]["symbol"], "F1");
+  EXPECT_EQ(answer["objects"][1]["lane"], "ego");
+  const std::string explanation = answer["issueExplanation"];
+  EXPECT_NE(explanation.find("The ego lane is blocked by a fire truck (F1)"), std::string::npos)
+      << explanation;
+  bool blocks = false;
+  for (const auto& relation : answer["relations"]) blocks |= relation["expression"] == "F1 X E";
+  EXPECT_TRUE(blocks);
+  EXPECT_GE(answer["confidence"].get<int>(), 80);
+}
+
+TEST(OfflineRules, OpenRoadIsNotCritical) {
+  const auto answer = describeScene(analyse(renderScenarioFrame("open_road", 0.0)));
+  EXPECT_FALSE(answer["isCritical"].get<bool>());
+  EXPECT_EQ(answer["objects"].size(), 1u);
+}
+
+TEST(OfflineRules, PlanPassesInTheOncomingLaneAfterCheckingItIsClear) {
+  const auto scene = describeScene(analyse(renderScenarioFrame("fire_truck_blockage", 25.0)));
+  const auto plan = planFromScene(scene, "");
+  const std::vector<std::string> expected = {
+      "Set the lane policy to allow_oncoming.", "Check that the oncoming lane is clear for 75 m.",
+      "Change to the oncoming lane and drive 45 m at 4 m/s to pass the fire truck.",
+      "Return to the ego lane.", "Restore the keep_lane lane policy."};
+  EXPECT_EQ(plan["subgoals"].get<std::vector<std::string>>(), expected);
+}
+
+TEST(OfflineRules, OperatorInstructionToUseTheShoulderIsFollowed) {
+  const auto scene = describeScene(analyse(renderScenarioFrame("fire_truck_blockage", 25.0)));
+  const auto plan = planFromScene(scene, "Use the shoulder.");
+  EXPECT_EQ(plan["subgoals"][0], "Set the lane policy to allow_shoulder.");
+  EXPECT_EQ(plan["subgoals"][2],
+            "Change to the shoulder and drive 45 m at 4 m/s to pass the fire truck.");
+}
+
+}  // namespace
+}  // namespace p2p::offline
