@@ -1,0 +1,1 @@
+<BehaviorTree ID="Slot"><Fallback><IsClear/><Drive goal="{goal}"/></Fallback></BehaviorTree>
