@@ -3,6 +3,8 @@
 // every tick). Run: scripts/bench --benchmark_filter=BT
 #include <benchmark/benchmark.h>
 
+#include <time.h>
+
 #include <string>
 
 #include "prompts_to_pavement/bt/factory.hpp"
@@ -68,10 +70,17 @@ void registerLeaves(BehaviorTreeFactory& factory) {
   factory.registerNodeType<IsReady>("IsReady", "Always ready.");
 }
 
-// Nanoseconds per `per_iteration` units, from the benchmark's own time measurement.
-benchmark::Counter nanosecondsPer(benchmark::State& state, double per_iteration) {
-  return benchmark::Counter(static_cast<double>(state.iterations()) * per_iteration * 1e-9,
-                            benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+// CPU time of the calling thread (what the benchmark's CPU column measures), so that the
+// counters stay meaningful on a loaded machine.
+double threadCpuNanoseconds() {
+  timespec now{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+  return static_cast<double>(now.tv_sec) * 1e9 + static_cast<double>(now.tv_nsec);
+}
+
+double nanosecondsPer(const benchmark::State& state, double start_ns, double units_per_iteration) {
+  return (threadCpuNanoseconds() - start_ns) /
+         (static_cast<double>(state.iterations()) * units_per_iteration);
 }
 
 void BM_BT_Tick1011Nodes(benchmark::State& state) {
@@ -82,8 +91,9 @@ void BM_BT_Tick1011Nodes(benchmark::State& state) {
     state.SkipWithError(tree.errorText().c_str());
     return;
   }
+  const double start = threadCpuNanoseconds();
   for (auto _ : state) benchmark::DoNotOptimize(tree->tickOnce());
-  state.counters["ns_per_node"] = nanosecondsPer(state, kTreeNodes);
+  state.counters["ns_per_node"] = nanosecondsPer(state, start, kTreeNodes);
 }
 BENCHMARK(BM_BT_Tick1011Nodes);
 
@@ -91,6 +101,7 @@ void BM_BT_Load1011NodesFromXml(benchmark::State& state) {
   BehaviorTreeFactory factory;
   registerLeaves(factory);
   const std::string xml = wideTreeDocument();
+  const double start = threadCpuNanoseconds();
   for (auto _ : state) {
     auto tree = factory.createTreeFromText(xml);
     if (!tree.ok()) {
@@ -99,7 +110,7 @@ void BM_BT_Load1011NodesFromXml(benchmark::State& state) {
     }
     benchmark::DoNotOptimize(tree->rootNode());
   }
-  state.counters["ns_per_node"] = nanosecondsPer(state, kTreeNodes);
+  state.counters["ns_per_node"] = nanosecondsPer(state, start, kTreeNodes);
 }
 BENCHMARK(BM_BT_Load1011NodesFromXml);
 
@@ -112,6 +123,7 @@ void BM_BT_Swap50NodeSlot(benchmark::State& state) {
     return;
   }
   const std::string patch = slotPatch();
+  const double start = threadCpuNanoseconds();
   for (auto _ : state) {
     auto swapped = tree->replaceSubtree("AgentPatch", patch);
     if (!swapped.ok()) {
@@ -119,9 +131,9 @@ void BM_BT_Swap50NodeSlot(benchmark::State& state) {
       return;
     }
   }
-  if (tree->tickOnce() != NodeStatus::SUCCESS) state.SkipWithError("swapped tree did not succeed");
+  if (tree->tickOnce() != NodeStatus::SUCCESS) state.SkipWithError("the swapped tree failed");
   // For the swap, ns_per_node is the time of one whole swap (as issue 2 asks).
-  state.counters["ns_per_node"] = nanosecondsPer(state, 1.0);
+  state.counters["ns_per_node"] = nanosecondsPer(state, start, 1.0);
   state.counters["slot_nodes"] = kSlotNodes;
 }
 BENCHMARK(BM_BT_Swap50NodeSlot);

@@ -46,7 +46,8 @@ Blackboard* Blackboard::root() {
 }
 
 Blackboard::EntryPtr Blackboard::getEntry(std::string_view key) const {
-  if (!key.empty() && key.front() == '@') {
+  if (key.empty()) return nullptr;
+  if (key.front() == '@') {
     return const_cast<Blackboard*>(this)->root()->getEntry(key.substr(1));
   }
   if (const auto found = entries_.find(std::string(key)); found != entries_.end()) {

@@ -59,32 +59,37 @@ void BehaviorTreeFactory::registerBuilder(NodeManifest manifest, NodeBuilder bui
   if (!inserted) throw std::invalid_argument("node type '" + id + "' is already registered");
 }
 
-void BehaviorTreeFactory::registerSimpleAction(const std::string& id,
-                                               const std::string& description,
-                                               SimpleTickFunction tick, PortsList ports) {
+namespace {
+
+template <typename Node>
+void registerSimpleNode(BehaviorTreeFactory& factory, NodeType type, const std::string& id,
+                        const std::string& description, SimpleTickFunction tick, PortsList ports) {
   NodeManifest manifest;
   manifest.id = id;
   manifest.description = description;
-  manifest.type = NodeType::Action;
+  manifest.type = type;
   manifest.ports = std::move(ports);
   setDefaultChildrenRange(manifest);
-  registerBuilder(std::move(manifest), [tick](const std::string& name, const NodeConfig& config) {
-    return std::make_unique<SimpleActionNode>(name, config, tick);
+  factory.registerBuilder(std::move(manifest), [tick = std::move(tick)](const std::string& name,
+                                                                        const NodeConfig& config) {
+    return std::make_unique<Node>(name, config, tick);
   });
+}
+
+}  // namespace
+
+void BehaviorTreeFactory::registerSimpleAction(const std::string& id,
+                                               const std::string& description,
+                                               SimpleTickFunction tick, PortsList ports) {
+  registerSimpleNode<SimpleActionNode>(*this, NodeType::Action, id, description, std::move(tick),
+                                       std::move(ports));
 }
 
 void BehaviorTreeFactory::registerSimpleCondition(const std::string& id,
                                                   const std::string& description,
                                                   SimpleTickFunction tick, PortsList ports) {
-  NodeManifest manifest;
-  manifest.id = id;
-  manifest.description = description;
-  manifest.type = NodeType::Condition;
-  manifest.ports = std::move(ports);
-  setDefaultChildrenRange(manifest);
-  registerBuilder(std::move(manifest), [tick](const std::string& name, const NodeConfig& config) {
-    return std::make_unique<SimpleConditionNode>(name, config, tick);
-  });
+  registerSimpleNode<SimpleConditionNode>(*this, NodeType::Condition, id, description,
+                                          std::move(tick), std::move(ports));
 }
 
 bool BehaviorTreeFactory::isRegistered(std::string_view id) const {

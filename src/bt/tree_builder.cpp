@@ -170,6 +170,7 @@ TreeNode* TreeBuilder::buildNode(const XmlElement& element, SubtreeInstance& ins
     report(element, parent, "'" + registration->manifest.id + "' cannot have children.");
     return built;
   }
+  if (control != nullptr) control->reserveChildren(element.children.size());
   for (const XmlElement& child_element : element.children) {
     TreeNode* child = buildNode(child_element, instance, built);
     if (child == nullptr) continue;

@@ -11,13 +11,24 @@
 namespace p2p::bt::detail {
 namespace {
 
-bool containsIgnoringCase(std::string_view text, std::string_view needle) {
-  auto found =
-      std::search(text.begin(), text.end(), needle.begin(), needle.end(), [](char a, char b) {
-        return std::toupper(static_cast<unsigned char>(a)) ==
-               std::toupper(static_cast<unsigned char>(b));
-      });
-  return found != text.end();
+// True when the text contains "<!DOCTYPE" or "<!ENTITY" in any letter case. Scans for "<!"
+// first so that ordinary documents cost one fast pass.
+bool declaresDocumentType(std::string_view text) {
+  auto startsWithIgnoringCase = [](std::string_view text, std::string_view prefix) {
+    if (text.size() < prefix.size()) return false;
+    for (std::size_t index = 0; index < prefix.size(); ++index) {
+      if (std::toupper(static_cast<unsigned char>(text[index])) != prefix[index]) return false;
+    }
+    return true;
+  };
+  for (std::size_t pos = text.find("<!"); pos != std::string_view::npos;
+       pos = text.find("<!", pos + 2)) {
+    const std::string_view rest = text.substr(pos + 2);
+    if (startsWithIgnoringCase(rest, "DOCTYPE") || startsWithIgnoringCase(rest, "ENTITY")) {
+      return true;
+    }
+  }
+  return false;
 }
 
 class DocumentConverter {
@@ -25,7 +36,7 @@ class DocumentConverter {
   DocumentConverter(const LoaderLimits& limits, std::vector<Problem>& problems)
       : limits_(limits), problems_(problems) {}
 
-  // Copies `source` into `target`; `path` holds the labels of the ancestors.
+  // Copies `source` into `target`, `depth` levels below the document root.
   void convert(const tinyxml2::XMLElement& source, XmlElement& target, int depth) {
     target.tag = source.Name();
     target.line = source.GetLineNum();
@@ -54,30 +65,32 @@ class DocumentConverter {
       ++child_count;
     }
     target.children.resize(child_count);
-    labels_.push_back(std::string(elementLabel(target)));
+    ancestors_.push_back(&target);
     std::size_t index = 0;
     for (const tinyxml2::XMLElement* child = source.FirstChildElement(); child != nullptr;
          child = child->NextSiblingElement()) {
       convert(*child, target.children[index++], depth + 1);
     }
-    labels_.pop_back();
+    ancestors_.pop_back();
   }
 
-  void setTreePrefix(std::string tree_id) {
-    labels_.clear();
-    labels_.push_back(std::move(tree_id));
+  void setTreeId(std::string tree_id) {
+    tree_id_ = std::move(tree_id);
+    ancestors_.clear();
   }
 
  private:
   std::string pathTo(const XmlElement& element) const {
-    std::string path;
-    for (const std::string& label : labels_) path += label + "/";
+    std::string path = tree_id_ + "/";
+    for (const XmlElement* ancestor : ancestors_)
+      path += std::string(elementLabel(*ancestor)) + "/";
     return path + std::string(elementLabel(element));
   }
 
   const LoaderLimits& limits_;
   std::vector<Problem>& problems_;
-  std::vector<std::string> labels_;
+  std::string tree_id_;
+  std::vector<const XmlElement*> ancestors_;
   std::size_t element_count_ = 0;
   bool depth_reported_ = false;
 };
@@ -112,7 +125,7 @@ void addDefinition(const tinyxml2::XMLElement& tree_element, DocumentConverter& 
                             std::to_string(roots) + "; wrap them in a <Sequence>."});
   }
   if (roots >= 1) {
-    converter.setTreePrefix(definition->id);
+    converter.setTreeId(definition->id);
     converter.convert(*tree_element.FirstChildElement(), definition->root, 2);
     definition->has_root = roots == 1;
   }
@@ -165,7 +178,7 @@ TreeDocument parseDocument(std::string_view xml, const LoaderLimits& limits, boo
              std::to_string(limits.max_document_bytes) + " bytes; send a smaller tree."});
     return document;
   }
-  if (containsIgnoringCase(xml, "<!DOCTYPE") || containsIgnoringCase(xml, "<!ENTITY")) {
+  if (declaresDocumentType(xml)) {
     problems.push_back({0, "",
                         "Document type declarations and entity definitions "
                         "(<!DOCTYPE>, <!ENTITY>) are not allowed; remove them."});

@@ -199,6 +199,7 @@ class ControlNode : public TreeNode {
   using TreeNode::TreeNode;
   NodeType type() const override { return NodeType::Control; }
   void addChild(TreeNode* child) { children_.push_back(child); }
+  void reserveChildren(std::size_t count) { children_.reserve(count); }
   const std::vector<TreeNode*>& children() const { return children_; }
   std::size_t childCount() const override { return children_.size(); }
   TreeNode* childAt(std::size_t index) const override { return children_[index]; }
