@@ -220,6 +220,37 @@ TEST(LoaderErrors, ProblemsCarryLineAndNodePath) {
   EXPECT_EQ(loaded.problems()[0].node_path, "MainTree/Drive/Fallback/Inverter");
 }
 
+TEST(LoaderErrors, LimitsAreConfigurable) {
+  BehaviorTreeFactory factory;
+  LoaderLimits limits;
+  limits.max_depth = 3;
+  factory.setLoaderLimits(limits);
+  EXPECT_TRUE(factory.createTreeFromText(document("<Inverter><AlwaysSuccess/></Inverter>")).ok());
+  auto deep = factory.createTreeFromText(
+      document("<Inverter><Inverter><AlwaysSuccess/></Inverter></Inverter>"));
+  ASSERT_FALSE(deep.ok());
+  EXPECT_EQ(deep.problems()[0].message,
+            "Nodes are nested deeper than 3 levels; flatten the tree (use SubTrees or fewer "
+            "wrappers).");
+}
+
+TEST(LoaderErrors, SubTreeExpansionIsBoundedByTheNodeLimit) {
+  BehaviorTreeFactory factory;
+  std::string xml = "<root BTCPP_format=\"4\" main_tree_to_execute=\"T0\">";
+  for (int level = 0; level < 20; ++level) {
+    const std::string next = "T" + std::to_string(level + 1);
+    xml += "<BehaviorTree ID=\"T" + std::to_string(level) + "\"><Sequence><SubTree ID=\"" + next +
+           "\"/><SubTree ID=\"" + next + "\"/></Sequence></BehaviorTree>";
+  }
+  xml += "<BehaviorTree ID=\"T20\"><AlwaysSuccess/></BehaviorTree></root>";
+  auto loaded = factory.createTreeFromText(xml);
+  ASSERT_FALSE(loaded.ok()) << "2^20 SubTree instances must not be built";
+  EXPECT_NE(loaded.errorText().find("The tree would have more than 20000 nodes once its SubTrees "
+                                    "are expanded; reuse fewer SubTrees."),
+            std::string::npos)
+      << loaded.errorText().substr(0, 500);
+}
+
 TEST(LoaderErrors, FileThatDoesNotExistIsReported) {
   BehaviorTreeFactory factory;
   auto loaded = factory.createTreeFromFile("/nonexistent/tree.xml");

@@ -87,6 +87,19 @@ TEST(TextRendering, IndentsNodesWithTheirStatus) {
             "MainTree\n  Go (Sequence)\n    AlwaysSuccess\n    DriveToGoal (Drive)\n");
 }
 
+TEST(TextRendering, ToXmlLoadsBackIntoTheSameTree) {
+  Harness h;
+  h.action("Drive");
+  Tree tree = h.loadDocument(R"(<root BTCPP_format="4" main_tree_to_execute="MainTree">
+    <BehaviorTree ID="MainTree"><Sequence name="Go"><SubTree ID="Inner" goal="{goal}"/></Sequence></BehaviorTree>
+    <BehaviorTree ID="Inner"><Fallback><Drive _skipIf="goal == ''"/><AlwaysFailure/></Fallback></BehaviorTree>
+  </root>)");
+  auto reloaded = h.factory.createTreeFromText(tree.toXml());
+  ASSERT_TRUE(reloaded.ok()) << reloaded.errorText() << tree.toXml();
+  EXPECT_EQ(reloaded->toText(), tree.toText());
+  EXPECT_EQ(reloaded->nodeCount(), 5u);
+}
+
 TEST(Loggers, ConsoleLoggerWritesOneLinePerTransition) {
   Harness h;
   Tree tree = h.load("<Sequence><AlwaysSuccess/></Sequence>");

@@ -180,6 +180,15 @@ TEST_F(PortsTest, PortsOfDifferentTypesCannotShareAnEntry) {
       << tree.errorText();
 }
 
+TEST_F(PortsTest, EnumNamesOfPortTypesAreScriptLiterals) {
+  Tree tree = h.load(
+      "<Sequence><Script code=\"mode := allow_shoulder\"/><Probe speed=\"1\" lane=\"{mode}\"/>"
+      "</Sequence>");
+  ASSERT_EQ(tree.tickOnce(), kSuccess) << captured.error;
+  EXPECT_EQ(captured.lane, LanePolicy::AllowShoulder);
+  EXPECT_EQ(tree.rootBlackboard()->getEntry("mode")->toString(), "allow_shoulder");
+}
+
 TEST(Conversion, PoseTextRoundTrips) {
   auto pose = convertFromString<geometry::Pose2D>("1.5;-2;0.25");
   ASSERT_TRUE(pose);
