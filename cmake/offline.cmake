@@ -20,7 +20,8 @@ p2p_add_gtest(test_offline_vision
   SOURCES test/offline/test_vision.cpp test/offline/rendered_frames.cpp
   LIBS p2p_offline gtest_main)
 
-# The end-to-end test validates against the navigation catalog, declared after this file.
+# The end-to-end test and the agents benchmarks validate against the navigation catalog,
+# whose target is declared after this file.
 function(p2p_offline_add_nav_parts)
   if(NOT TARGET p2p_nav OR NOT TARGET p2p_agents_bt)
     return()
@@ -28,5 +29,8 @@ function(p2p_offline_add_nav_parts)
   p2p_add_gtest(test_offline_e2e
     SOURCES test/offline/test_offline_e2e.cpp test/offline/rendered_frames.cpp
     LIBS p2p_offline p2p_agents_bt p2p_nav gtest_main)
+  p2p_add_benchmark(bench_agents
+    SOURCES bench/agents/bench_agents.cpp test/offline/rendered_frames.cpp
+    LIBS p2p_offline p2p_agents_bt p2p_nav)
 endfunction()
 cmake_language(DEFER CALL p2p_offline_add_nav_parts)

@@ -2,7 +2,10 @@
 
 #include <tinyxml2.h>
 
+#include <algorithm>
+#include <cctype>
 #include <regex>
+#include <set>
 #include <sstream>
 
 namespace p2p::agents {
@@ -39,6 +42,34 @@ std::string nodeDescription(const tinyxml2::XMLElement& node) {
     if (child->ToText() != nullptr) return oneLine(child->Value());
   }
   return "";
+}
+
+// "IsLaneClear" -> "Is Lane Clear".
+std::string splitCamelCase(const std::string& id) {
+  std::string out;
+  for (size_t i = 0; i < id.size(); ++i) {
+    if (i > 0 && std::isupper(static_cast<unsigned char>(id[i])) != 0) out += ' ';
+    out += id[i];
+  }
+  return out;
+}
+
+// Lower-case content words: four letters or more, common function words left out.
+std::set<std::string> words(const std::string& text) {
+  static const std::set<std::string> kFunctionWords = {"that", "when",  "with",  "from",  "into",
+                                                       "then", "this",  "than",  "until", "once",
+                                                       "each", "every", "after", "before"};
+  std::set<std::string> found;
+  std::string word;
+  for (const char c : text + " ") {
+    if (std::isalpha(static_cast<unsigned char>(c)) != 0) {
+      word += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    } else {
+      if (word.size() >= 4 && kFunctionWords.count(word) == 0) found.insert(word);
+      word.clear();
+    }
+  }
+  return found;
 }
 
 }  // namespace
@@ -108,60 +139,104 @@ Result<std::vector<CatalogNode>> parseCatalogXml(const std::string& xml) {
   return nodes;
 }
 
-std::string renderCatalogText(const std::vector<CatalogNode>& nodes) {
-  std::ostringstream out;
+std::string renderCatalogText(const std::vector<CatalogNode>& nodes, const std::string& focus,
+                              std::size_t detailed_count) {
+  std::ostringstream actions;
+  std::ostringstream conditions;
+  std::vector<std::pair<int, const CatalogNode*>> ranked;
+  const auto focus_words = words(focus);
   for (const auto& node : nodes) {
-    out << node.id << " (" << node.kind << ")";
-    if (!node.description.empty()) out << ": " << node.description;
-    out << '\n';
+    if (node.kind != "Action" && node.kind != "Condition") continue;
+    std::ostringstream& out = node.kind == "Action" ? actions : conditions;
+    out << node.id << '(';
+    bool first = true;
     for (const auto& port : node.ports) {
-      out << "  " << port.direction << ' ' << port.name << ": "
+      if (port.direction == "out") continue;
+      out << (first ? "" : ", ") << port.name << (port.has_default ? "" : "*") << ':'
           << (port.type.empty() ? "any" : port.type);
-      if (port.has_default) out << " = " << port.default_value;
-      if (!port.constraints.empty()) {
-        out << " [";
-        for (size_t i = 0; i < port.constraints.size(); ++i) {
-          out << (i > 0 ? ", " : "") << port.constraints[i].first << '='
-              << port.constraints[i].second;
-        }
-        out << ']';
+      if (port.has_default) out << '=' << port.default_value;
+      const std::string min = port.constraint("min");
+      const std::string max = port.constraint("max");
+      if (!min.empty() || !max.empty()) out << '[' << min << ".." << max << ']';
+      for (const auto& [key, value] : port.constraints) {
+        if (key != "min" && key != "max") out << '[' << value << ']';
       }
-      if (!port.description.empty()) out << " - " << port.description;
-      out << '\n';
+      first = false;
+    }
+    out << ")\n";
+    int score = 0;
+    for (const auto& word : words(splitCamelCase(node.id) + " " + node.description)) {
+      score += static_cast<int>(focus_words.count(word));
+    }
+    if (score > 0) ranked.emplace_back(score, &node);
+  }
+  std::stable_sort(ranked.begin(), ranked.end(),
+                   [](const auto& a, const auto& b) { return a.first > b.first; });
+  std::string text = "Actions:\n" + actions.str() + "Conditions:\n" + conditions.str();
+  if (!ranked.empty() && detailed_count > 0) {
+    text += "Details:\n";
+    for (std::size_t i = 0; i < ranked.size() && i < detailed_count; ++i) {
+      const CatalogNode& node = *ranked[i].second;
+      text += node.id + ":" + (node.description.empty() ? "" : " " + node.description);
+      bool first_port = true;
+      for (const auto& port : node.ports) {
+        if (port.direction == "out" || port.description.empty()) continue;
+        text += (first_port ? " " : "; ") + port.name + ": " + port.description;
+        first_port = false;
+      }
+      text += '\n';
     }
   }
-  return out.str();
+  return text;
 }
 
 std::vector<CatalogNode> parseCatalogText(const std::string& text) {
-  static const std::regex kNodeLine(
-      R"(^(\w+) \((Action|Condition|Control|Decorator|SubTree)\)(?:: (.*))?$)");
-  static const std::regex kPortLine(
-      R"(^  (in|out|inout) (\w+): (\S+)(?: = (.*?))?(?: \[(.*)\])?(?: - (.*))?$)");
-  static const std::regex kConstraint(R"(\s*([^=,]+)=([^,]*))");
+  static const std::regex kSignature(R"(^(\w+)\((.*)\)$)");
+  static const std::regex kPort(R"(^(\w+)(\*?):([^=\[]+)(?:=([^\[]*))?((?:\[[^\]]*\])*)$)");
+  static const std::regex kConstraint(R"(\[([^\]]*)\])");
   std::vector<CatalogNode> nodes;
   std::istringstream lines(text);
   std::string line;
+  std::string kind;
   std::smatch match;
   while (std::getline(lines, line)) {
     if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (std::regex_match(line, match, kNodeLine)) {
-      nodes.push_back(CatalogNode{match[1], match[2], {}, match[3]});
-    } else if (!nodes.empty() && std::regex_match(line, match, kPortLine)) {
+    if (line == "Actions:" || line == "Conditions:") {
+      kind = line == "Actions:" ? "Action" : "Condition";
+      continue;
+    }
+    if (kind.empty() || !std::regex_match(line, match, kSignature)) continue;
+    CatalogNode node;
+    node.id = match[1];
+    node.kind = kind;
+    const std::string ports = match[2];
+    std::istringstream items(ports);
+    std::string item;
+    while (std::getline(items, item, ',')) {
+      if (!item.empty() && item.front() == ' ') item.erase(0, 1);
+      std::smatch port_match;
+      if (!std::regex_match(item, port_match, kPort)) continue;
       CatalogPort port;
-      port.direction = match[1];
-      port.name = match[2];
-      port.type = match[3];
-      port.has_default = match[4].matched;
-      port.default_value = match[4];
-      const std::string constraints = match[5];
+      port.direction = "in";
+      port.name = port_match[1];
+      port.has_default = port_match[2].length() == 0;
+      port.type = port_match[3];
+      port.default_value = port_match[4];
+      const std::string constraints = port_match[5];
       for (std::sregex_iterator it(constraints.begin(), constraints.end(), kConstraint), end;
            it != end; ++it) {
-        port.constraints.emplace_back((*it)[1], (*it)[2]);
+        const std::string value = (*it)[1];
+        const auto dots = value.find("..");
+        if (dots != std::string::npos) {
+          if (dots > 0) port.constraints.emplace_back("min", value.substr(0, dots));
+          if (dots + 2 < value.size()) port.constraints.emplace_back("max", value.substr(dots + 2));
+        } else {
+          port.constraints.emplace_back("values", value);
+        }
       }
-      port.description = match[6];
-      nodes.back().ports.push_back(std::move(port));
+      node.ports.push_back(std::move(port));
     }
+    nodes.push_back(std::move(node));
   }
   return nodes;
 }

@@ -41,10 +41,14 @@ Result<Pipeline> Pipeline::create(const AgentsConfig& config, PromptLibrary prom
   Pipeline pipeline;
   pipeline.config_ = config;
   pipeline.prompts_ = std::move(prompts);
-  pipeline.catalog_text_ = renderCatalogText(catalog.value());
+  pipeline.catalog_ = std::move(catalog).value();
   pipeline.validator_ = std::move(validator);
   pipeline.client_ = client ? std::move(client) : std::make_shared<ChatClient>(config.endpoint);
   return pipeline;
+}
+
+std::string Pipeline::catalogTextFor(const std::string& subgoal) const {
+  return renderCatalogText(catalog_, subgoal);
 }
 
 Result<ChatResponse> Pipeline::call(const std::string& agent, const ChatRequest& request,
@@ -79,7 +83,7 @@ Result<std::string> Pipeline::generateSubtree(const std::string& subgoal, int in
                                               RunReport& report) const {
   const std::string label = "sub-goal " + std::to_string(index + 1);
   auto request = buildGeneratorRequest(prompts_.generator, config_.modelFor(config_.generator),
-                                       config_.generator, catalog_text_, subgoal);
+                                       config_.generator, catalogTextFor(subgoal), subgoal);
   if (!request.ok()) return request.error();
   std::vector<std::string> messages;
   std::string rejected_answer;

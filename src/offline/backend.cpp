@@ -241,6 +241,9 @@ OfflineServer::OfflineServer(OfflineSettings settings)
                   response.status = reply.status;
                   response.set_content(reply.body.dump(), "application/json");
                 });
+  // Answers go out as two writes (headers, body); without TCP_NODELAY, Nagle's algorithm and
+  // delayed ACKs can hold the second one back by tens of milliseconds.
+  server_->set_tcp_nodelay(true);
   server_->Get("/v1/models", [](const httplib::Request&, httplib::Response& response) {
     response.set_content(OfflineBackend::models().dump(), "application/json");
   });

@@ -52,27 +52,42 @@ const char* kCatalogXml = R"(<root BTCPP_format="4"><TreeNodesModel>
   </Condition>
 </TreeNodesModel></root>)";
 
-TEST(CatalogText, RendersOneLinePerNodeAndPortAndParsesBack) {
+TEST(CatalogText, RendersLeafSignaturesAndDetailsForTheFocusAndParsesBack) {
   const auto nodes = parseCatalogXml(kCatalogXml);
   ASSERT_TRUE(nodes.ok()) << nodes.error().describe();
-  const std::string text = renderCatalogText(nodes.value());
+  const std::string text = renderCatalogText(nodes.value(), "Check that the lane is clear.");
   EXPECT_EQ(text,
-            "SetLanePolicy (Action): Sets which lanes the planner may use.\n"
-            "  in policy: LanePolicy [values=keep_lane|allow_oncoming|allow_shoulder] - keep_lane "
-            "or allow_oncoming\n"
-            "IsLaneClear (Condition)\n"
-            "  in lane: std::string = left - A lane id\n"
-            "  in distance_ahead: double = 40 [min=0, max=50] - Stretch ahead, m.\n");
-  const auto parsed = parseCatalogText("Catalog:\n" + text + "Reply in JSON.\n");
+            "Actions:\n"
+            "SetLanePolicy(policy*:LanePolicy[keep_lane|allow_oncoming|allow_shoulder])\n"
+            "Conditions:\n"
+            "IsLaneClear(lane:std::string=left, distance_ahead:double=40[0..50])\n"
+            "Details:\n"
+            "IsLaneClear: lane: A lane id; distance_ahead: Stretch ahead, m.\n"
+            "SetLanePolicy: Sets which lanes the planner may use. policy: keep_lane or "
+            "allow_oncoming\n");
+  const auto parsed = parseCatalogText("Leaves:\n" + text + "Reply in JSON.\n");
   ASSERT_EQ(parsed.size(), 2u);
   EXPECT_EQ(parsed[0].id, "SetLanePolicy");
+  EXPECT_EQ(parsed[0].kind, "Action");
   EXPECT_EQ(parsed[0].ports[0].constraint("values"), "keep_lane|allow_oncoming|allow_shoulder");
   EXPECT_FALSE(parsed[0].ports[0].has_default);
+  EXPECT_EQ(parsed[1].kind, "Condition");
   ASSERT_NE(parsed[1].port("distance_ahead"), nullptr);
   EXPECT_EQ(parsed[1].port("distance_ahead")->default_value, "40");
+  EXPECT_EQ(parsed[1].port("distance_ahead")->constraint("min"), "0");
   EXPECT_EQ(parsed[1].port("distance_ahead")->constraint("max"), "50");
-  EXPECT_EQ(parsed[1].port("distance_ahead")->description, "Stretch ahead, m.");
-  EXPECT_EQ(renderCatalogText(parsed), text);
+  EXPECT_EQ(renderCatalogText(parsed), renderCatalogText(nodes.value()));
+}
+
+TEST(CatalogText, ControlsAndOutputPortsAreLeftOut) {
+  const auto nodes = parseCatalogXml(R"(<TreeNodesModel>
+    <Control ID="Sequence"/>
+    <Action ID="ComputePathToPose"><input_port name="goal" type="Pose2D"/>
+      <output_port name="path" type="Path" default="{path}"/></Action>
+  </TreeNodesModel>)");
+  ASSERT_TRUE(nodes.ok());
+  EXPECT_EQ(renderCatalogText(nodes.value()),
+            "Actions:\nComputePathToPose(goal*:Pose2D)\nConditions:\n");
 }
 
 TEST(CatalogText, MissingTreeNodesModelIsAnError) {

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <utility>
 #include <vector>
@@ -35,12 +36,24 @@ struct CatalogNode {
 /// Reads a `<TreeNodesModel>` (inside `<root>` or alone), e.g. trees/catalog.xml.
 Result<std::vector<CatalogNode>> parseCatalogXml(const std::string& xml);
 
-/// The compact text the Generator prompt shows: one line per node, one indented line per port:
-///   SetLanePolicy (Action): Sets which lanes the planner may use.
-///     in policy: string = keep_lane [values=keep_lane|allow_oncoming] - lane policy
-std::string renderCatalogText(const std::vector<CatalogNode>& nodes);
+/// The compact text the Generator prompt shows: one signature line per leaf (input ports:
+/// `name` with `*` when required, type, `=default`, `[min..max]` or `[a|b|c]`), grouped
+/// under "Actions:" and "Conditions:", then description lines for the `detailed_count`
+/// leaves whose words best match `focus` (the sub-goal):
+///   Actions:
+///   ChangeLane(lane:std::string=left, distance:double=25[8..100])
+///   Conditions:
+///   IsLaneClear(lane:std::string=left, distance_ahead:double=40[0..50])
+///   Details:
+///   ChangeLane: Moves the car into lane. lane: Target lane id. distance: Road length, m.
+/// Controls and decorators are left out (the prompt names the ones to use); output ports are
+/// left out (their defaults connect the leaves). Signatures keep the prompt small; the details
+/// keep what matters for this sub-goal.
+std::string renderCatalogText(const std::vector<CatalogNode>& nodes, const std::string& focus = "",
+                              std::size_t detailed_count = 3);
 
-/// Inverse of renderCatalogText; lines of other text around the catalog are ignored.
+/// Reads the signature lines of renderCatalogText back (ports without descriptions); other
+/// text around them is ignored.
 std::vector<CatalogNode> parseCatalogText(const std::string& text);
 
 }  // namespace p2p::agents

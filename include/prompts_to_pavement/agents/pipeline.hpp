@@ -7,6 +7,7 @@
 #include <opencv2/core.hpp>
 
 #include "prompts_to_pavement/agents/agents.hpp"
+#include "prompts_to_pavement/agents/catalog_text.hpp"
 #include "prompts_to_pavement/agents/chat_client.hpp"
 #include "prompts_to_pavement/agents/config.hpp"
 #include "prompts_to_pavement/agents/prompts.hpp"
@@ -43,7 +44,8 @@ class Pipeline {
 
   PipelineResult run(const PipelineInput& input) const;
 
-  const std::string& catalogText() const { return catalog_text_; }
+  /// The catalog as the Generator sees it for one sub-goal.
+  std::string catalogTextFor(const std::string& subgoal) const;
   const ChatClient& client() const { return *client_; }
 
  private:
@@ -58,7 +60,7 @@ class Pipeline {
 
   AgentsConfig config_;
   PromptLibrary prompts_;
-  std::string catalog_text_;
+  std::vector<CatalogNode> catalog_;
   TreeValidator validator_;
   std::shared_ptr<const ChatClient> client_;
 };

@@ -1,0 +1,150 @@
+// Agents pipeline benchmarks: per-scene overhead without model time, the whole pipeline on
+// the offline reference backend, and the tokens the shipped prompts cost per scene.
+#include <benchmark/benchmark.h>
+
+#include <atomic>
+#include <chrono>
+#include <memory>
+
+#include "../../test/offline/rendered_frames.hpp"
+#include "prompts_to_pavement/agents/bt_validator.hpp"
+#include "prompts_to_pavement/agents/pipeline.hpp"
+#include "prompts_to_pavement/nav/catalog.hpp"
+#include "prompts_to_pavement/nav/register_nodes.hpp"
+#include "prompts_to_pavement/offline/backend.hpp"
+
+// Last: <httplib.h> brings <resolv.h>, whose `_res` macro breaks Eigen headers after it.
+#include <httplib.h>
+
+namespace {
+
+using namespace p2p;
+
+/// Serves recorded chat-completions bodies in a loop, with no work per request: what is left
+/// of a pipeline run is its own overhead plus loopback HTTP.
+class ReplayServer {
+ public:
+  explicit ReplayServer(std::vector<std::string> bodies) : bodies_(std::move(bodies)) {
+    server_.Post("/v1/chat/completions", [this](const httplib::Request&, httplib::Response& out) {
+      out.set_content(bodies_[next_++ % bodies_.size()], "application/json");
+    });
+    port_ = server_.bind_to_any_port("127.0.0.1");
+    thread_ = std::thread([this] { server_.listen_after_bind(); });
+    while (!server_.is_running()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  ~ReplayServer() {
+    server_.stop();
+    thread_.join();
+  }
+  std::string baseUrl() const { return "http://127.0.0.1:" + std::to_string(port_) + "/v1"; }
+
+ private:
+  std::vector<std::string> bodies_;
+  std::atomic<size_t> next_{0};
+  httplib::Server server_;
+  std::thread thread_;
+  int port_ = 0;
+};
+
+struct Fixture {
+  Fixture() {
+    nav::registerNodes(factory, nullptr);
+    catalog = nav::catalogXml();
+    prompts = agents::PromptLibrary::load(std::string(P2P_SOURCE_DIR) + "/prompts").value();
+    input.frame_bgr = offline::testing::renderScenarioFrame("fire_truck_blockage", 25.0);
+    input.failure_context = {{"failed_node", "MainTree/NavigateRecovery/ComputePathToPose"},
+                             {"reason", "no path to the goal within the lane policy keep_lane"}};
+  }
+
+  agents::Pipeline pipeline(const std::string& base_url, const std::string& model) const {
+    agents::AgentsConfig config;
+    config.endpoint.base_url = base_url;
+    config.endpoint.model = model;
+    config.endpoint.api_key_env = "";
+    return agents::Pipeline::create(config, prompts, catalog, agents::makeBtValidator(factory))
+        .value();
+  }
+
+  bt::BehaviorTreeFactory factory;
+  std::string catalog;
+  agents::PromptLibrary prompts;
+  agents::PipelineInput input;
+};
+
+const Fixture& fixture() {
+  static const Fixture instance;
+  return instance;
+}
+
+offline::OfflineServer& offlineServer() {
+  static offline::OfflineServer* server = [] {
+    offline::OfflineSettings settings;
+    settings.port = 0;
+    auto* made = new offline::OfflineServer(settings);
+    made->start();
+    return made;
+  }();
+  return *server;
+}
+
+using Clock = std::chrono::steady_clock;
+
+/// Runs the pipeline once per iteration; ms_per_scene is wall time (the servers' threads
+/// included), which CPU time of this thread would miss.
+agents::PipelineResult runScenes(benchmark::State& state, const agents::Pipeline& pipeline,
+                                 const agents::PipelineInput& input) {
+  agents::PipelineResult last;
+  const auto start = Clock::now();
+  for (auto _ : state) {
+    last = pipeline.run(input);
+    benchmark::DoNotOptimize(last.xml);
+  }
+  const double total_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+  state.counters["ms_per_scene"] = total_ms / static_cast<double>(state.iterations());
+  if (last.outcome != agents::PipelineOutcome::kPatched) state.SkipWithError(last.reason.c_str());
+  return last;
+}
+
+// Everything but the model's time: image encode, prompt build, loopback HTTP, JSON parse,
+// validation. The model's answers are the offline backend's, recorded once and replayed.
+void BM_AgentsPipelineOverhead(benchmark::State& state) {
+  const Fixture& f = fixture();
+  agents::PipelineResult recorded =
+      f.pipeline(offlineServer().baseUrl(), offline::kModelName).run(f.input);
+  std::vector<std::string> bodies;
+  for (const auto& call : recorded.report.calls) {
+    bodies.push_back(nlohmann::json{
+        {"object", "chat.completion"},
+        {"model", "replay"},
+        {"choices",
+         {{{"index", 0},
+           {"message", {{"role", "assistant"}, {"content", call.output.dump()}}},
+           {"finish_reason", "stop"}}}},
+        {"usage",
+         {{"prompt_tokens", call.prompt_tokens}, {"completion_tokens", call.completion_tokens}}}}
+                         .dump());
+  }
+  ReplayServer replay(bodies);
+  runScenes(state, f.pipeline(replay.baseUrl(), "replay"), f.input);
+}
+BENCHMARK(BM_AgentsPipelineOverhead)->Unit(benchmark::kMillisecond);
+
+// The whole pipeline against the offline reference backend (vision and rules included).
+void BM_AgentsPipelineOffline(benchmark::State& state) {
+  const Fixture& f = fixture();
+  runScenes(state, f.pipeline(offlineServer().baseUrl(), offline::kModelName), f.input);
+}
+BENCHMARK(BM_AgentsPipelineOffline)->Unit(benchmark::kMillisecond);
+
+// Prompt + completion tokens of one fire-truck scene with the shipped prompts, counted as
+// gpt-4o-mini would bill them (low-detail 640x360 frame: 2,833 image tokens).
+void BM_AgentsTokensPerScene(benchmark::State& state) {
+  const Fixture& f = fixture();
+  const auto last = runScenes(state, f.pipeline(offlineServer().baseUrl(), "gpt-4o-mini"), f.input);
+  state.counters["tokens_per_scene"] = last.report.totalTokens();
+}
+BENCHMARK(BM_AgentsTokensPerScene)->Unit(benchmark::kMillisecond)->Iterations(5);
+
+}  // namespace
+
+BENCHMARK_MAIN();
