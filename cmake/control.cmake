@@ -24,3 +24,7 @@ target_link_libraries(p2p_control PUBLIC p2p_planning p2p_world Eigen3::Eigen PR
 p2p_add_benchmark(bench_mppi
   SOURCES bench/control/bench_mppi.cpp
   LIBS p2p_control)
+
+p2p_add_gtest(test_control_closed_loop
+  SOURCES test/control/test_closed_loop.cpp
+  LIBS p2p_control p2p_sim gtest_main)

@@ -95,9 +95,13 @@ ControllerOutput Controller::computeCommand(const geometry::Pose2D& pose, double
 
   const double braking_m = speed_m_s * speed_m_s / (2.0 * config.vehicle.max_decel_m_s2) +
                            std::abs(speed_m_s) * config.model_dt;
-  const double free_m = freeDistanceAhead(costmap, braking_m + checks.blockage_lookahead_m);
+  const double free_m =
+      freeDistanceAhead(costmap, braking_m + checks.stop_clearance_m + checks.blockage_lookahead_m);
+  // Where the car stops for a blockage: the stop clearance short of the first path pose
+  // whose footprint is blocked.
+  const double stop_ahead_m = free_m - checks.stop_clearance_m;
   const bool is_stopped = std::abs(speed_m_s) <= checks.stopped_speed_m_s;
-  if (is_stopped && free_m < checks.blockage_standoff_m) {
+  if (is_stopped && stop_ahead_m < checks.blockage_standoff_m) {
     if (!stopped_at_blockage_since_s_) stopped_at_blockage_since_s_ = now_s;
     if (now_s - *stopped_at_blockage_since_s_ >= checks.blocked_time_s) is_blocked_ = true;
   } else if (!is_blocked_) {
@@ -123,11 +127,10 @@ ControllerOutput Controller::computeCommand(const geometry::Pose2D& pose, double
   input.speed_m_s = speed_m_s;
   input.costmap = &costmap;
   input.path = &tracker_;
-  // Stop one path spacing short of the first pose whose lengthened footprint is blocked.
-  input.target_station_m =
-      std::isfinite(free_m)
-          ? std::max(tracker_.progressStation(), tracker_.progressStation() + free_m - 0.25)
-          : tracker_.length();
+  input.target_station_m = std::isfinite(free_m)
+                               ? std::clamp(tracker_.progressStation() + stop_ahead_m,
+                                            tracker_.progressStation(), tracker_.length())
+                               : tracker_.length();
   input.speed_limit_m_s = speed_limit_m_s_;
   optimizer_->optimize(input);
 
@@ -147,30 +150,28 @@ ControllerOutput Controller::computeCommand(const geometry::Pose2D& pose, double
 }
 
 double Controller::freeDistanceAhead(const planning::Costmap& costmap, double lookahead_m) const {
-  const double clearance = settings().checks.stop_clearance_m;
   const double from = tracker_.progressStation();
   const std::vector<geometry::Pose2D>& poses = tracker_.path().poses;
   for (size_t i = tracker_.progressIndex(); i < poses.size(); ++i) {
     const double ahead = tracker_.stationOf(i) - from;
     if (ahead > lookahead_m) break;
-    if (!costmap.isFootprintFree(poses[i], clearance)) return ahead;
+    if (!costmap.isFootprintFree(poses[i])) return ahead;
   }
   return std::numeric_limits<double>::infinity();
 }
 
 bool Controller::isOptimalTrajectorySafe(const planning::Costmap& costmap, double speed_m_s) const {
+  // Every state the car could reach before it has braked to a stop, plus the stop
+  // clearance, must keep its footprint free.
   const MppiSettings& config = settings();
-  const double braking_m = speed_m_s * speed_m_s / (2.0 * config.vehicle.max_decel_m_s2) + 0.5;
+  const double reach_m = speed_m_s * speed_m_s / (2.0 * config.vehicle.max_decel_m_s2) +
+                         config.checks.stop_clearance_m;
   const Trajectories& optimal = optimizer_->optimalTrajectory();
   const ControlSamples& controls = optimizer_->optimalControls();
   double travelled = 0.0;
-  for (int t = 0; t < optimal.x.cols() && travelled <= braking_m; ++t) {
-    const double v = controls.v(0, t);
-    travelled += std::abs(v) * config.model_dt;
-    // Only forward motion needs the clearance ahead of the bumper.
-    const double extra_front = v >= 0.0 ? config.checks.stop_clearance_m : 0.0;
-    if (!costmap.isFootprintFree({optimal.x(0, t), optimal.y(0, t), optimal.yaw(0, t)},
-                                 extra_front)) {
+  for (int t = 0; t < optimal.x.cols() && travelled <= reach_m; ++t) {
+    travelled += std::abs(controls.v(0, t)) * config.model_dt;
+    if (!costmap.isFootprintFree({optimal.x(0, t), optimal.y(0, t), optimal.yaw(0, t)})) {
       return false;
     }
   }

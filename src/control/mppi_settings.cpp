@@ -91,10 +91,10 @@ class MapReader {
 MppiSettings parse(const YAML::Node& root) {
   MppiSettings s;
   const MapReader top(
-      root, "",
-      {"batch_size", "time_steps", "model_dt", "iteration_count", "temperature", "gamma", "v_std",
-       "w_std", "reference_speed", "seed", "critics", "path_follow", "path_align", "goal",
-       "goal_angle", "obstacle", "constraint", "prefer_forward", "checks"});
+      root, "", {"batch_size", "time_steps", "model_dt",    "iteration_count",   "temperature",
+                 "gamma",      "v_std",      "w_std",       "noise_correlation", "reference_speed",
+                 "seed",       "critics",    "path_follow", "path_align",        "goal",
+                 "goal_angle", "obstacle",   "constraint",  "prefer_forward",    "checks"});
   top.positiveInteger("batch_size", s.batch_size);
   top.positiveInteger("time_steps", s.time_steps);
   top.positive("model_dt", s.model_dt);
@@ -103,6 +103,7 @@ MppiSettings parse(const YAML::Node& root) {
   top.nonNegative("gamma", s.gamma);
   top.positive("v_std", s.v_std);
   top.positive("w_std", s.w_std);
+  top.number("noise_correlation", s.noise_correlation, 0.0, 0.99, "expected a number in [0, 0.99]");
   top.positive("reference_speed", s.reference_speed_m_s);
   int seed = static_cast<int>(s.seed);
   top.positiveInteger("seed", seed);
@@ -117,8 +118,9 @@ MppiSettings parse(const YAML::Node& root) {
     r->nonNegative("weight", s.path_align.weight);
     r->positiveInteger("step_stride", s.path_align.step_stride);
   }
-  if (auto r = top.section("goal", {"weight", "activation_distance"})) {
+  if (auto r = top.section("goal", {"weight", "overshoot_weight", "activation_distance"})) {
     r->nonNegative("weight", s.goal.weight);
+    r->nonNegative("overshoot_weight", s.goal.overshoot_weight);
     r->positive("activation_distance", s.goal.activation_distance_m);
   }
   if (auto r = top.section("goal_angle", {"weight", "activation_distance"})) {
@@ -132,9 +134,11 @@ MppiSettings parse(const YAML::Node& root) {
     r->nonNegative("repulsion_distance", s.obstacle.repulsion_distance_m);
     r->positiveInteger("step_stride", s.obstacle.step_stride);
   }
-  if (auto r = top.section("constraint", {"speed_weight", "curvature_rate_weight"})) {
+  if (auto r = top.section("constraint",
+                           {"speed_weight", "lateral_accel_weight", "max_lateral_accel"})) {
     r->nonNegative("speed_weight", s.constraint.speed_weight);
-    r->nonNegative("curvature_rate_weight", s.constraint.curvature_rate_weight);
+    r->nonNegative("lateral_accel_weight", s.constraint.lateral_accel_weight);
+    r->positive("max_lateral_accel", s.constraint.max_lateral_accel_m_s2);
   }
   if (auto r = top.section("prefer_forward", {"weight"})) {
     r->nonNegative("weight", s.prefer_forward.weight);

@@ -83,6 +83,15 @@ void Optimizer::drawNoise() {
       std::copy(column, column + rotation, target + (batch - rotation));
     }
   }
+  const float correlation = static_cast<float>(settings_.noise_correlation);
+  if (correlation > 0.0f) {
+    const float innovation = std::sqrt(1.0f - correlation * correlation);
+    for (Eigen::ArrayXXf* noise : {&noise_v_, &noise_w_}) {
+      for (int t = 1; t < settings_.time_steps; ++t) {
+        noise->col(t) = correlation * noise->col(t - 1) + innovation * noise->col(t);
+      }
+    }
+  }
   noise_v_.row(0).setZero();
   noise_w_.row(0).setZero();
 }

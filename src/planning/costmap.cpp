@@ -13,6 +13,8 @@ namespace {
 
 // Clearance reported where no lethal cell exists at all.
 constexpr float kUnboundedClearance_m = 1.0e3f;
+constexpr double kFree = -std::numeric_limits<double>::infinity();
+constexpr double kKnown = std::numeric_limits<double>::infinity();
 
 }  // namespace
 
@@ -20,7 +22,7 @@ Costmap::Costmap(GridGeometry geometry, std::vector<CellClass> cell_classes, Foo
                  CostmapSettings settings)
     : geometry_(geometry),
       classes_(std::move(cell_classes)),
-      obstacles_(classes_.size(), 0),
+      obstacles_(classes_.size(), kFree),
       footprint_(footprint),
       settings_(settings),
       cover_(coverWithCircles(footprint, settings.footprint_circles)) {
@@ -44,7 +46,8 @@ void Costmap::setLanePolicy(LanePolicy policy) {
 }
 
 void Costmap::updateObstacles(const Eigen::Vector2d& sensor_origin,
-                              const std::vector<Eigen::Vector2d>& points, double max_range_m) {
+                              const std::vector<Eigen::Vector2d>& points, double max_range_m,
+                              double stamp_s) {
   const double res = geometry_.resolution;
   for (const Eigen::Vector2d& point : points) {
     const Eigen::Vector2d ray = point - sensor_origin;
@@ -57,11 +60,17 @@ void Costmap::updateObstacles(const Eigen::Vector2d& sensor_origin,
     for (int i = 0; i <= steps; ++i) {
       const double t = steps > 0 ? clear_until * i / (steps * range) : 0.0;
       const int index = cellIndex(sensor_origin.x() + t * ray.x(), sensor_origin.y() + t * ray.y());
-      if (index >= 0) obstacles_[index] = 0;
+      if (index >= 0 && obstacles_[index] != kKnown) obstacles_[index] = kFree;
     }
     if (is_hit) {
       const int index = cellIndex(point.x(), point.y());
-      if (index >= 0) obstacles_[index] = 1;
+      if (index >= 0 && obstacles_[index] != kKnown) obstacles_[index] = stamp_s;
+    }
+  }
+  if (settings_.obstacle_decay_s > 0.0) {
+    const double forget_before = stamp_s - settings_.obstacle_decay_s;
+    for (double& marked : obstacles_) {
+      if (marked < forget_before) marked = kFree;
     }
   }
   refreshClearance();
@@ -70,7 +79,7 @@ void Costmap::updateObstacles(const Eigen::Vector2d& sensor_origin,
 void Costmap::markObstacles(const std::vector<Eigen::Vector2d>& points) {
   for (const Eigen::Vector2d& point : points) {
     const int index = cellIndex(point.x(), point.y());
-    if (index >= 0) obstacles_[index] = 1;
+    if (index >= 0) obstacles_[index] = kKnown;
   }
   refreshClearance();
 }
@@ -87,7 +96,7 @@ void Costmap::markBoxes(const std::vector<geometry::OrientedBox>& boxes) {
       for (int ix = x_min; ix <= x_max; ++ix) {
         const geometry::OrientedBox cell{
             {geometry_.centerX(ix), geometry_.centerY(iy)}, 0.0, res, res};
-        if (geometry::overlaps(box, cell)) obstacles_[geometry_.index(ix, iy)] = 1;
+        if (geometry::overlaps(box, cell)) obstacles_[geometry_.index(ix, iy)] = kKnown;
       }
     }
   }
@@ -95,7 +104,7 @@ void Costmap::markBoxes(const std::vector<geometry::OrientedBox>& boxes) {
 }
 
 void Costmap::clearObstacles() {
-  std::fill(obstacles_.begin(), obstacles_.end(), 0);
+  std::fill(obstacles_.begin(), obstacles_.end(), kFree);
   refreshClearance();
 }
 
@@ -110,7 +119,7 @@ bool Costmap::isDrivable(double x, double y) const {
 
 bool Costmap::isObstacle(double x, double y) const {
   const int index = cellIndex(x, y);
-  return index >= 0 && obstacles_[index] != 0;
+  return index >= 0 && obstacles_[index] != kFree;
 }
 
 bool Costmap::isLethal(double x, double y) const {
@@ -140,25 +149,30 @@ double Costmap::staticFootprintMargin(const geometry::Pose2D& pose) const {
 
 double Costmap::marginOver(const std::vector<float>& field, const geometry::Pose2D& pose,
                            double extra_front_m) const {
+  // The cover of the car itself, plus circles of the same radius over the lengthened front:
+  // the lateral reach stays that of the car.
   const int circles = static_cast<int>(cover_.offsets_m.size());
-  const double segment = (footprint_.length_m + extra_front_m) / circles;
-  const double radius = std::hypot(0.5 * segment, 0.5 * footprint_.width_m);
+  const double segment = footprint_.length_m / circles;
+  const int extra_circles =
+      extra_front_m > 0.0 ? static_cast<int>(std::ceil(extra_front_m / segment)) : 0;
+  const double extra_spacing = extra_circles > 0 ? extra_front_m / extra_circles : 0.0;
+  const double front = footprint_.length_m - footprint_.rear_overhang_m;
   const double c = std::cos(pose.yaw);
   const double s = std::sin(pose.yaw);
-  double margin = std::numeric_limits<double>::infinity();
-  for (int i = 0; i < circles; ++i) {
-    const double offset = -footprint_.rear_overhang_m + (i + 0.5) * segment;
+  double nearest = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < circles + extra_circles; ++i) {
+    const double offset =
+        i < circles ? cover_.offsets_m[i] : front + (i - circles + 0.5) * extra_spacing;
     const int index = cellIndex(pose.x + offset * c, pose.y + offset * s);
-    const double clearance = index < 0 ? 0.0 : field[index];
-    margin = std::min(margin, clearance - radius);
+    nearest = std::min(nearest, index < 0 ? 0.0 : static_cast<double>(field[index]));
   }
-  return margin;
+  return nearest - cover_.radius_m;
 }
 
 void Costmap::refreshClearance() {
   std::vector<bool> lethal(classes_.size());
   for (size_t i = 0; i < classes_.size(); ++i) {
-    lethal[i] = obstacles_[i] != 0 || !isClassDrivable(classes_[i]);
+    lethal[i] = obstacles_[i] != kFree || !isClassDrivable(classes_[i]);
   }
   clearance_ = clearanceOf(lethal);
 }

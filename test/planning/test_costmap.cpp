@@ -87,6 +87,23 @@ TEST(Costmap, BeamsMarkTheirHitAndClearWhatTheyPassThrough) {
   EXPECT_FALSE(costmap.isObstacle(70.0, -1.75));
 }
 
+TEST(Costmap, ObstaclesNotSeenAgainDecayWhenDecayIsSet) {
+  const world::Road road = test::makeTwoLaneRoad(100.0);
+  CostmapSettings settings;
+  settings.obstacle_decay_s = 3.0;
+  Costmap costmap = makeRoadCostmap(road, 0.2, Footprint{}, settings);
+  const Eigen::Vector2d sensor(20.0, -1.75);
+  costmap.markBoxes({{{80.0, -1.75}, 0.0, 1.0, 1.0}});
+  costmap.updateObstacles(sensor, {{30.0, 1.75}}, 50.0, 10.0);
+  EXPECT_TRUE(costmap.isObstacle(30.0, 1.75));
+  // A later scan looks elsewhere (the cell is in a shadow): kept for 3 s, then forgotten.
+  costmap.updateObstacles(sensor, {{20.0, -3.0}}, 50.0, 12.9);
+  EXPECT_TRUE(costmap.isObstacle(30.0, 1.75));
+  costmap.updateObstacles(sensor, {{20.0, -3.0}}, 50.0, 13.1);
+  EXPECT_FALSE(costmap.isObstacle(30.0, 1.75));
+  EXPECT_TRUE(costmap.isObstacle(80.0, -1.75)) << "known boxes never decay";
+}
+
 TEST(Costmap, ClearObstaclesKeepsTheStaticLayer) {
   const world::Road road = test::makeTwoLaneRoad(100.0);
   Costmap costmap = test::makeTwoLaneCostmap(road);

@@ -34,19 +34,19 @@ struct ControllerOutput {
   Command command;
   ControllerStatus status = ControllerStatus::no_path;
   std::string message;
-  /// Distance along the path from the car to where its footprint (with the stop clearance)
-  /// would first touch a lethal cell; infinity when the looked-ahead part is clear.
+  /// Distance along the path from the car to where its footprint would first touch a
+  /// lethal cell; infinity when the looked-ahead part is clear.
   double free_distance_m = 0.0;
   /// True when the safety check overrode MPPI's command with braking.
   bool is_safety_stop = false;
 };
 
 /// Follows a path with MPPI and decides when following has succeeded or failed. Each call
-/// re-optimises from the warm start; then a safety check rolls the chosen sequence out over
-/// the braking distance with the footprint lengthened by the stop clearance, and brakes at
-/// the car's limit if it would touch a lethal cell, so the car never drives into an
-/// obstacle to follow the path. A blockage on the path ahead also moves MPPI's target to a
-/// stopping point before it; once the car stands there for blocked_time_s the status is
+/// re-optimises from the warm start; then a safety check walks the chosen trajectory over
+/// the braking distance plus the stop clearance and brakes at the car's limit if the
+/// footprint would touch a lethal cell there, so the car never drives into an obstacle to
+/// follow the path. A blockage on the path ahead moves MPPI's target to a stopping point the
+/// stop clearance before it; once the car stands there for blocked_time_s the status is
 /// `blocked` and stays so until the next setPath().
 class Controller {
  public:

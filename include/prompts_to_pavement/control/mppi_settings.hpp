@@ -21,8 +21,9 @@ struct PathAlignSettings {
 };
 
 struct GoalSettings {
-  double weight = 6.0;
-  double activation_distance_m = 6.0;  ///< active once the car is this close to the goal
+  double weight = 6.0;                  ///< per metre between the final state and the target
+  double overshoot_weight = 30.0;       ///< per metre past the target, mean over the states
+  double activation_distance_m = 15.0;  ///< active this close to the goal (> braking distance)
 };
 
 struct GoalAngleSettings {
@@ -41,8 +42,9 @@ struct ObstacleSettings {
 };
 
 struct ConstraintSettings {
-  double speed_weight = 10.0;           ///< per m/s above the speed limit, per step
-  double curvature_rate_weight = 20.0;  ///< per 1/(m s) beyond the steering rate, per step
+  double speed_weight = 10.0;         ///< per m/s above the speed limit, per step
+  double lateral_accel_weight = 5.0;  ///< per m/s^2 above the limit, per step
+  double max_lateral_accel_m_s2 = 3.0;
 };
 
 struct PreferForwardSettings {
@@ -54,13 +56,14 @@ struct ControllerCheckSettings {
   double goal_xy_tolerance_m = 0.5;
   double goal_yaw_tolerance_rad = 0.3;
   double stopped_speed_m_s = 0.1;
-  /// Free distance kept in front of the bumper when braking for a blockage (>= 1 m plus the
-  /// costmap's discretisation).
-  double stop_clearance_m = 1.3;
+  /// Free distance kept in front of the footprint when stopping for a blockage (>= 1 m; the
+  /// costmap's conservative footprint test adds a few decimetres).
+  double stop_clearance_m = 1.2;
   /// How long the car must stand in front of a blockage before the status turns `blocked`.
   double blocked_time_s = 1.0;
-  /// Standing still with a blockage closer than this along the path counts as blocked.
-  double blockage_standoff_m = 2.5;
+  /// Standing still less than this before the stopping point of a blockage counts as
+  /// blocked.
+  double blockage_standoff_m = 1.5;
   /// The path ahead is checked for blockages this far beyond the braking distance.
   double blockage_lookahead_m = 25.0;
   double progress_radius_m = 0.5;  ///< moving less than this ...
@@ -76,10 +79,13 @@ struct MppiSettings {
   int time_steps = 56;
   double model_dt = 0.05;
   int iteration_count = 1;
-  double temperature = 0.3;
+  double temperature = 1.0;
   double gamma = 0.015;  ///< weight of the control-cost term of the information-theoretic cost
   double v_std = 0.6;    ///< noise std of the speed command, m/s
-  double w_std = 0.4;    ///< noise std of the yaw-rate command, rad/s
+  double w_std = 0.1;    ///< noise std of the yaw-rate command, rad/s
+  /// Correlation of consecutive noise steps (AR(1), same marginal std): smoother samples
+  /// than white noise, so that fewer of them leave a narrow lane.
+  double noise_correlation = 0.0;
   double reference_speed_m_s = 8.0;  ///< cruise speed; SetSpeedLimit can only lower it
   unsigned int seed = 7;
   /// Critics in scoring order; names as in config/mppi.yaml.

@@ -19,6 +19,10 @@ enum class CellClass : std::uint8_t { off_road, shoulder, own_lane, oncoming_lan
 struct CostmapSettings {
   int footprint_circles = 4;       ///< circles of the footprint cover (see CircleCover)
   double inflation_decay_m = 1.0;  ///< scale of the exponential cost fall-off past the cover
+  /// Obstacle cells not seen again for this long are forgotten (0: kept until a beam clears
+  /// them). Cells in a blockage's shadow are never crossed by a beam, so without decay a
+  /// car that drove through the shadow stays there.
+  double obstacle_decay_s = 0.0;
 };
 
 /// Nav2-style cost values for display and for the path-validity checks of the tree.
@@ -43,10 +47,12 @@ class Costmap {
   void setLanePolicy(LanePolicy policy);
 
   /// Clears every cell a beam crosses from `sensor_origin` to each point and marks the point's
-  /// cell, unless the point lies at `max_range_m` (a beam that hit nothing).
+  /// cell, unless the point lies at `max_range_m` (a beam that hit nothing). With
+  /// obstacle_decay_s set, cells last marked before stamp_s - obstacle_decay_s are forgotten.
   void updateObstacles(const Eigen::Vector2d& sensor_origin,
-                       const std::vector<Eigen::Vector2d>& points, double max_range_m);
-  /// Marks world points as obstacles without clearing (e.g. known static obstacles).
+                       const std::vector<Eigen::Vector2d>& points, double max_range_m,
+                       double stamp_s = 0.0);
+  /// Marks world points as obstacles without clearing or decay (known static obstacles).
   void markObstacles(const std::vector<Eigen::Vector2d>& points);
   /// Marks every cell that any of the boxes overlaps (known obstacles, ground truth in tests).
   void markBoxes(const std::vector<geometry::OrientedBox>& boxes);
@@ -89,7 +95,8 @@ class Costmap {
 
   GridGeometry geometry_;
   std::vector<CellClass> classes_;
-  std::vector<std::uint8_t> obstacles_;
+  // Time each obstacle cell was last marked; -inf: free, +inf: known, never decays.
+  std::vector<double> obstacles_;
   std::vector<float> clearance_;
   std::vector<float> static_clearance_;
   Footprint footprint_;

@@ -11,10 +11,20 @@ void GoalCritic::score(CriticData& data) {
       std::hypot(target.x - data.pose.x, target.y - data.pose.y) < settings_.activation_distance_m;
   if (!is_near) return;
   const Trajectories& trajectories = data.trajectories;
-  const auto dx = trajectories.x - static_cast<float>(target.x);
-  const auto dy = trajectories.y - static_cast<float>(target.y);
-  const float per_step = static_cast<float>(settings_.weight / trajectories.x.cols());
-  data.costs += per_step * (dx * dx + dy * dy).sqrt().rowwise().sum();
+  const int last = static_cast<int>(trajectories.x.cols()) - 1;
+  const auto dx = trajectories.x.col(last) - static_cast<float>(target.x);
+  const auto dy = trajectories.y.col(last) - static_cast<float>(target.y);
+  // How far each state lies beyond the target, measured along the path's heading there.
+  const float along_x = static_cast<float>(std::cos(target.yaw));
+  const float along_y = static_cast<float>(std::sin(target.yaw));
+  const float overshoot_per_step =
+      static_cast<float>(settings_.overshoot_weight / trajectories.x.cols());
+  data.costs += static_cast<float>(settings_.weight) * (dx * dx + dy * dy).sqrt() +
+                overshoot_per_step * ((trajectories.x - static_cast<float>(target.x)) * along_x +
+                                      (trajectories.y - static_cast<float>(target.y)) * along_y)
+                                         .max(0.0f)
+                                         .rowwise()
+                                         .sum();
 }
 
 }  // namespace p2p::control

@@ -4,8 +4,9 @@
 
 namespace p2p::control {
 
-/// Near the goal: mean distance of each trajectory's states to the target point (the goal,
-/// or the stopping point before a blockage), so that the car arrives and stops there.
+/// Near the target point (the goal, or the stopping point before a blockage): distance of
+/// each trajectory's final state to it, plus a penalty for every state that runs past it
+/// along the path, so that the car arrives and stops there.
 class GoalCritic : public CriticFunction {
  public:
   const char* name() const override { return "goal"; }
