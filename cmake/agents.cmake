@@ -39,3 +39,16 @@ if(TARGET p2p_bt)
     SOURCES test/agents/test_pipeline.cpp test/agents/fake_server.cpp
     LIBS p2p_agents_bt PkgConfig::CPP_HTTPLIB gtest_main)
 endif()
+
+# `p2p_agents` validates against the navigation leaves, whose target is declared after this
+# file; the executable target has its own name because the library is p2p_agents.
+function(p2p_agents_add_command)
+  if(NOT TARGET p2p_nav OR NOT TARGET p2p_agents_bt)
+    return()
+  endif()
+  add_executable(p2p_agents_command src/agents/p2p_agents_main.cpp)
+  set_target_properties(p2p_agents_command PROPERTIES OUTPUT_NAME p2p_agents)
+  target_link_libraries(p2p_agents_command p2p_agents_bt p2p_nav opencv_imgcodecs)
+  install(TARGETS p2p_agents_command RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+endfunction()
+cmake_language(DEFER CALL p2p_agents_add_command)

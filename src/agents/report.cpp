@@ -64,16 +64,14 @@ std::string RunReport::summary() const {
   out << "outcome: " << toString(outcome) << '\n';
   if (!reason.empty()) out << "reason: " << reason << '\n';
   for (const auto& call : calls) {
+    std::string label = call.agent;
+    if (call.subgoal_index >= 0) label += " #" + std::to_string(call.subgoal_index + 1);
+    if (call.attempt > 0) label += " re-ask " + std::to_string(call.attempt);
     char line[256];
-    std::snprintf(line, sizeof(line), "  %-10s %s%7.1f ms  %6d + %5d tokens%s%s\n",
-                  call.agent.c_str(),
-                  call.subgoal_index >= 0 ? ("#" + std::to_string(call.subgoal_index + 1) + "." +
-                                             std::to_string(call.attempt) + " ")
-                                                .c_str()
-                                          : "",
+    std::snprintf(line, sizeof(line), "  %-22s %8.1f ms %7d + %5d tokens%s", label.c_str(),
                   call.latency_ms, call.prompt_tokens, call.completion_tokens,
-                  call.tokens_estimated ? " (estimated)" : "", call.error.empty() ? "" : "  ERROR");
-    out << line;
+                  call.tokens_estimated ? " (estimated)" : "");
+    out << line << (call.error.empty() ? "" : "  error: " + call.error) << '\n';
   }
   out << "validator messages: " << validator_messages.size() << '\n';
   out << "total: " << total_ms << " ms, " << totalTokens() << " tokens"
