@@ -1,6 +1,10 @@
 // One MPPI optimisation iteration with the shipped settings (config/mppi.yaml: 2000 samples
 // x 56 steps x 0.05 s, all critics) on one core: following a 100 m lane on a two-lane road
 // with a truck 30 m ahead in the costmap.
+#include <time.h>
+
+#include <chrono>
+
 #include <benchmark/benchmark.h>
 
 #include "prompts_to_pavement/control/optimizer.hpp"
@@ -10,6 +14,12 @@
 namespace {
 
 using namespace p2p;
+
+double threadCpuMs() {
+  timespec now{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+  return 1e3 * now.tv_sec + 1e-6 * now.tv_nsec;
+}
 
 void BM_MppiOptimizerIteration(benchmark::State& state) {
   world::Result<control::MppiSettings> settings =
@@ -44,16 +54,23 @@ void BM_MppiOptimizerIteration(benchmark::State& state) {
   input.path = &tracker;
   input.target_station_m = tracker.length();
   input.speed_limit_m_s = 8.0;
+  // Thread CPU time is the one-core cost; wall time also holds what a loaded machine adds.
+  double cpu_ms = 0.0, wall_ms = 0.0;
   for (auto _ : state) {
+    const double cpu_begin = threadCpuMs();
+    const auto wall_begin = std::chrono::steady_clock::now();
     benchmark::DoNotOptimize(optimizer.value()->optimize(input));
+    wall_ms +=
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - wall_begin)
+            .count();
+    cpu_ms += threadCpuMs() - cpu_begin;
     optimizer.value()->shiftControlSequence(1);
   }
+  const double iterations = static_cast<double>(state.iterations());
   const double sample_steps = static_cast<double>(settings->batch_size) * settings->time_steps;
-  state.counters["ms_per_iteration"] = benchmark::Counter(
-      1e-3 * state.iterations(), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
-  state.counters["ns_per_sample_step"] =
-      benchmark::Counter(1e-9 * sample_steps * state.iterations(),
-                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["ms_per_iteration"] = cpu_ms / iterations;
+  state.counters["wall_ms_per_iteration"] = wall_ms / iterations;
+  state.counters["ns_per_sample_step"] = 1e6 * cpu_ms / iterations / sample_steps;
 }
 
 }  // namespace
