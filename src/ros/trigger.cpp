@@ -9,7 +9,7 @@
 #include "prompts_to_pavement/agents/prompts.hpp"
 #include "prompts_to_pavement/nav/register_nodes.hpp"
 #include "prompts_to_pavement/ros/node_support.hpp"
-#include "prompts_to_pavement/runner/tree_validator.hpp"
+#include "prompts_to_pavement/agents/bt_validator.hpp"
 
 namespace p2p::ros {
 
@@ -65,7 +65,7 @@ Trigger::Trigger(::ros::NodeHandle nh, ::ros::NodeHandle private_nh)
   // Registration records node models only; the validator never builds a node.
   nav::registerNodes(factory_, nullptr);
   auto pipeline = agents::Pipeline::create(config.value(), std::move(prompts).value(), catalog,
-                                           runner::treeValidator(factory_));
+                                           agents::makeBtValidator(factory_));
   if (!pipeline) throw std::runtime_error(pipeline.error().describe());
   pipeline_ = std::make_unique<agents::Pipeline>(std::move(pipeline).value());
 

@@ -1,0 +1,64 @@
+// p2p_run_scenario: one scenario headless, in process, faster than real time.
+#include <cstring>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <string>
+
+#include "prompts_to_pavement/runner/scenario_runner.hpp"
+
+namespace {
+
+int usage(const char* program) {
+  std::cerr << "usage: " << program
+            << " <scenario.yaml> [--baseline-only] [--out DIR] [--agents-config FILE]\n"
+               "  Runs the scenario with the baseline tree and, on its FAILURE, the agents;\n"
+               "  exits 0 only when the outcome matches the scenario's `expect`.\n";
+  return 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  p2p::runner::RunnerSettings settings;
+  settings.package_root = P2P_PACKAGE_ROOT;
+  std::string scenario_path;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--baseline-only") {
+      settings.use_agents = false;
+    } else if (arg == "--out" && i + 1 < argc) {
+      settings.output_dir = argv[++i];
+    } else if (arg == "--agents-config" && i + 1 < argc) {
+      settings.agents_config = std::filesystem::absolute(argv[++i]).string();
+    } else if (arg == "-h" || arg == "--help" || !scenario_path.empty() || arg[0] == '-') {
+      return usage(argv[0]);
+    } else {
+      scenario_path = arg;
+    }
+  }
+  if (scenario_path.empty()) return usage(argv[0]);
+
+  const auto run = p2p::runner::runScenario(scenario_path, settings, std::cout);
+  if (!run) {
+    std::cerr << "p2p_run_scenario: " << run.error() << '\n';
+    return 1;
+  }
+  const auto& summary = run.value();
+  const auto& episode = summary.episode;
+  std::cout << std::fixed << std::setprecision(2)
+            << "\nresult: " << (summary.outcome ? p2p::world::toString(*summary.outcome) : "none")
+            << " (expected " << p2p::world::toString(summary.expected) << ") -> "
+            << (summary.matchesExpectation() ? "PASS" : "FAIL") << '\n'
+            << "  scenario time " << episode.end_time_s << " s sim, " << summary.wall_time_s
+            << " s wall (" << episode.end_time_s / summary.wall_time_s << "x real time)\n";
+  for (const double ms : summary.failure_to_swap_ms) {
+    std::cout << "  failure -> swap: " << ms << " ms wall (agents + validation + swap)\n";
+  }
+  std::cout << "  agent pipeline runs: " << summary.pipeline_runs << ", swaps: " << summary.swaps
+            << ", collisions: " << episode.collision_count << '\n'
+            << "run folder: " << std::filesystem::absolute(summary.run_dir).string() << '\n'
+            << "  report.json  timeline.txt  baseline_tree.xml  final_tree.xml  top_down.png"
+            << (summary.pipeline_runs > 0 ? "  descriptor_frame.png" : "") << '\n';
+  return summary.matchesExpectation() ? 0 : 1;
+}
