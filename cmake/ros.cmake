@@ -1,57 +1,53 @@
-# The ROS layer: node classes (library p2p_ros), their mains under src/nodes/, and the
-# rostests. Each node is built once the core modules it wraps exist.
+# The ROS layer: node classes under src/ros/ (one library per node, so each node links only
+# the core modules it wraps), their mains under src/nodes/, and the rostests. Each node is
+# built once the modules it stands on exist.
 find_package(std_srvs REQUIRED)
 find_package(rosgraph_msgs REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
+# p2p_add_ros_node(<node> SOURCES <node class sources...> LIBS <core targets...>)
+# Library p2p_ros_<node> and executable <node> from src/nodes/<node>_node.cpp.
+function(p2p_add_ros_node node)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_library(p2p_ros_${node} ${ARG_SOURCES})
+  target_link_libraries(p2p_ros_${node} PUBLIC p2p_ros ${ARG_LIBS})
+  add_executable(${node}_node src/nodes/${node}_node.cpp)
+  set_target_properties(${node}_node PROPERTIES OUTPUT_NAME ${node})
+  target_link_libraries(${node}_node p2p_ros_${node})
+  install(TARGETS ${node}_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+endfunction()
+
 if(TARGET p2p_sim AND TARGET p2p_planning)
-  set(P2P_ROS_SOURCES
+  # Conversions and the helpers every node shares.
+  add_library(p2p_ros
     src/ros/convert.cpp
     src/ros/node_support.cpp
-    src/ros/scan_costmap.cpp
-    src/ros/sim_node.cpp
-    src/ros/planner_server.cpp)
-  set(P2P_ROS_LIBS p2p_sim p2p_planning nlohmann_json::nlohmann_json)
-  set(P2P_ROS_NODES sim planner_server)
-
-  if(TARGET p2p_control)
-    list(APPEND P2P_ROS_SOURCES src/ros/controller_server.cpp)
-    list(APPEND P2P_ROS_LIBS p2p_control)
-    list(APPEND P2P_ROS_NODES controller_server)
-  endif()
-  if(TARGET p2p_nav)
-    list(APPEND P2P_ROS_SOURCES src/ros/ros_services.cpp src/ros/bt_navigator.cpp)
-    list(APPEND P2P_ROS_LIBS p2p_nav)
-    list(APPEND P2P_ROS_NODES bt_navigator)
-  endif()
-  if(TARGET p2p_nav AND TARGET p2p_runner)
-    list(APPEND P2P_ROS_SOURCES src/ros/trigger.cpp)
-    list(APPEND P2P_ROS_LIBS p2p_runner p2p_agents)
-    list(APPEND P2P_ROS_NODES trigger)
-  endif()
-  if(TARGET p2p_offline)
-    list(APPEND P2P_ROS_SOURCES src/ros/offline_agents_node.cpp)
-    list(APPEND P2P_ROS_LIBS p2p_offline)
-    list(APPEND P2P_ROS_NODES offline_agents)
-  endif()
-
-  add_library(p2p_ros ${P2P_ROS_SOURCES})
+    src/ros/scan_costmap.cpp)
   target_include_directories(p2p_ros SYSTEM PUBLIC ${catkin_INCLUDE_DIRS})
-  target_link_libraries(p2p_ros PUBLIC ${P2P_ROS_LIBS} ${catkin_LIBRARIES} Threads::Threads)
+  target_link_libraries(p2p_ros PUBLIC p2p_sim p2p_planning ${catkin_LIBRARIES} Threads::Threads)
   add_dependencies(p2p_ros ${PROJECT_NAME}_generate_messages_cpp)
 
-  foreach(node ${P2P_ROS_NODES})
-    add_executable(${node}_node src/nodes/${node}_node.cpp)
-    set_target_properties(${node}_node PROPERTIES OUTPUT_NAME ${node})
-    target_link_libraries(${node}_node p2p_ros)
-    install(TARGETS ${node}_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-  endforeach()
+  p2p_add_ros_node(sim SOURCES src/ros/sim_node.cpp)
+  p2p_add_ros_node(planner_server SOURCES src/ros/planner_server.cpp)
+  if(TARGET p2p_control)
+    p2p_add_ros_node(controller_server SOURCES src/ros/controller_server.cpp LIBS p2p_control)
+  endif()
+  if(TARGET p2p_nav)
+    p2p_add_ros_node(bt_navigator
+      SOURCES src/ros/ros_services.cpp src/ros/bt_navigator.cpp
+      LIBS p2p_nav nlohmann_json::nlohmann_json)
+  endif()
+  if(TARGET p2p_nav AND TARGET p2p_runner)
+    p2p_add_ros_node(trigger SOURCES src/ros/trigger.cpp LIBS p2p_nav p2p_runner p2p_agents)
+  endif()
+  if(TARGET p2p_offline)
+    p2p_add_ros_node(offline_agents SOURCES src/ros/offline_agents_node.cpp LIBS p2p_offline)
+  endif()
 endif()
 
-# rostests of the full stack; their test executables are built by `make tests`.
-set(P2P_STACK_NODES sim planner_server controller_server bt_navigator trigger offline_agents)
+# rostests of the full stack; their test executable is built by `make tests`.
 set(P2P_STACK_COMPLETE TRUE)
-foreach(node ${P2P_STACK_NODES})
+foreach(node sim planner_server controller_server bt_navigator trigger offline_agents)
   if(NOT TARGET ${node}_node)
     set(P2P_STACK_COMPLETE FALSE)
   endif()

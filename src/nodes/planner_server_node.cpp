@@ -1,10 +1,17 @@
+#include <exception>
+
 #include <ros/ros.h>
 
 #include "prompts_to_pavement/ros/planner_server.hpp"
 
 int main(int argc, char** argv) {
   ros::init(argc, argv, "planner_server");
-  p2p::ros::PlannerServer server(ros::NodeHandle(), ros::NodeHandle("~"));
-  ros::spin();
+  try {
+    p2p::ros::PlannerServer server(ros::NodeHandle(), ros::NodeHandle("~"));
+    ros::spin();
+  } catch (const std::exception& error) {
+    ROS_FATAL("%s", error.what());
+    return 1;
+  }
   return 0;
 }

@@ -1,10 +1,17 @@
+#include <exception>
+
 #include <ros/ros.h>
 
 #include "prompts_to_pavement/ros/sim_node.hpp"
 
 int main(int argc, char** argv) {
   ros::init(argc, argv, "sim");
-  p2p::ros::SimNode node(ros::NodeHandle(), ros::NodeHandle("~"));
-  node.spin();
+  try {
+    p2p::ros::SimNode node(ros::NodeHandle(), ros::NodeHandle("~"));
+    node.spin();
+  } catch (const std::exception& error) {
+    ROS_FATAL("%s", error.what());
+    return 1;
+  }
   return 0;
 }

@@ -1,10 +1,17 @@
+#include <exception>
+
 #include <ros/ros.h>
 
 #include "prompts_to_pavement/ros/trigger.hpp"
 
 int main(int argc, char** argv) {
   ros::init(argc, argv, "trigger");
-  p2p::ros::Trigger trigger(ros::NodeHandle(), ros::NodeHandle("~"));
-  ros::spin();
+  try {
+    p2p::ros::Trigger trigger(ros::NodeHandle(), ros::NodeHandle("~"));
+    ros::spin();
+  } catch (const std::exception& error) {
+    ROS_FATAL("%s", error.what());
+    return 1;
+  }
   return 0;
 }

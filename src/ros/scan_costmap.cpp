@@ -20,7 +20,11 @@ ScanCostmap::ScanCostmap(::ros::NodeHandle nh, const world::Road& road,
 }
 
 void ScanCostmap::onScan(const sensor_msgs::LaserScan::ConstPtr& scan) {
-  const auto sensor = lookupPose(tf_buffer_, scan->header.frame_id, scan->header.stamp);
+  // The car's tf at the scan's stamp may arrive after the scan; the latest pose is at most
+  // one simulation step older.
+  auto sensor = tf_buffer_.canTransform(kMapFrame, scan->header.frame_id, scan->header.stamp)
+                    ? lookupPose(tf_buffer_, scan->header.frame_id, scan->header.stamp)
+                    : lookupPose(tf_buffer_, scan->header.frame_id, ::ros::Time(0));
   if (!sensor) return;
   const auto ends = scanBeamEndpoints(*scan, *sensor);
   std::lock_guard<std::mutex> lock(mutex_);

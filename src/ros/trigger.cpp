@@ -5,11 +5,11 @@
 #include <stdexcept>
 
 #include "prompts_to_pavement/LoadSubtree.h"
+#include "prompts_to_pavement/agents/bt_validator.hpp"
 #include "prompts_to_pavement/agents/config.hpp"
 #include "prompts_to_pavement/agents/prompts.hpp"
 #include "prompts_to_pavement/nav/register_nodes.hpp"
 #include "prompts_to_pavement/ros/node_support.hpp"
-#include "prompts_to_pavement/agents/bt_validator.hpp"
 
 namespace p2p::ros {
 
