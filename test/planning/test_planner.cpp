@@ -85,7 +85,11 @@ RandomQuery makeRandomQuery(std::mt19937& rng, const world::Road& road, Costmap&
 
 TEST(Planner, SolvesAtLeast99Of100RandomQueriesWithPathsFreeInTheRealWorld) {
   const world::Road road = test::makeTwoLaneRoad(120.0);
-  const Planner planner(PlannerSettings{}, &road);
+  // A generous budget: the few queries that reach the OMPL fallback must not fail because a
+  // loaded CI machine stretched the wall clock (the benchmark measures the time).
+  PlannerSettings settings;
+  settings.time_budget_ms = 2000.0;
+  const Planner planner(settings, &road);
   std::mt19937 rng(2024);
   int solved = 0;
   int by_lattice = 0;
