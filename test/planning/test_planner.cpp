@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include "prompts_to_pavement/geometry/angles.hpp"
 #include "prompts_to_pavement/planning/planner.hpp"
 #include "prompts_to_pavement/world/collision.hpp"
 #include "two_lane_road.hpp"
@@ -196,6 +197,34 @@ TEST(Planner, OpenRoadUnderKeepLaneStaysOnTheLaneCentre) {
   for (const Pose2D& pose : result.path().poses) {
     EXPECT_NEAR(pose.y, -1.75, 1e-6);
     EXPECT_NEAR(pose.yaw, 0.0, 1e-6);
+  }
+}
+
+TEST(Planner, PassesABlockageOnACurvedRoad) {
+  // A quarter circle of 80 m radius, sampled every 2 degrees.
+  std::vector<geometry::Vec2> centerline;
+  for (int degrees = 0; degrees <= 90; degrees += 2) {
+    const double angle = degrees * geometry::kPi / 180.0;
+    centerline.emplace_back(80.0 * std::sin(angle), 80.0 * (1.0 - std::cos(angle)));
+  }
+  const world::Road road(geometry::Polyline(centerline),
+                         {{"ego", -1.75, 3.5, world::LaneDirection::forward},
+                          {"oncoming", 1.75, 3.5, world::LaneDirection::backward}},
+                         1.0);
+  Costmap costmap = test::makeTwoLaneCostmap(road);
+  costmap.setLanePolicy(LanePolicy::allow_oncoming);
+  const Pose2D blockage = road.lanePoseAt(*road.findLane("ego"), 60.0);
+  const std::vector<world::Obstacle> obstacles = {
+      makeObstacle(world::ObstacleType::truck, blockage.x, blockage.y, blockage.yaw, 8.0, 2.5)};
+  costmap.markBoxes(footprints(obstacles));
+  const Planner planner(PlannerSettings{}, &road);
+  const Pose2D start = road.lanePoseAt(*road.findLane("ego"), 10.0);
+  const Pose2D goal = road.lanePoseAt(*road.findLane("ego"), 115.0);
+  const PlanResult result = planner.plan(start, goal, costmap);
+  ASSERT_TRUE(result.ok()) << result.failure().message;
+  EXPECT_EQ(result.stage(), PlanStage::lane_lattice);
+  for (const Pose2D& pose : result.path().poses) {
+    ASSERT_FALSE(collidesInWorld(pose, road, obstacles)) << "(" << pose.x << ", " << pose.y << ")";
   }
 }
 
