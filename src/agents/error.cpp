@@ -22,6 +22,8 @@ const char* toString(ErrorKind kind) {
       return "content_not_json";
     case ErrorKind::kMissingKeys:
       return "missing_keys";
+    case ErrorKind::kInvalidTree:
+      return "invalid_tree";
   }
   return "unknown";
 }

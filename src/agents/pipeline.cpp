@@ -115,7 +115,7 @@ Result<std::string> Pipeline::generateSubtree(const std::string& subgoal, int in
   }
   std::string last;
   for (const auto& message : messages) last += (last.empty() ? "" : "; ") + message;
-  return Error{ErrorKind::kMissingKeys, label + " '" + subgoal + "' still fails validation after " +
+  return Error{ErrorKind::kInvalidTree, label + " '" + subgoal + "' still fails validation after " +
                                             std::to_string(config_.pipeline.max_reasks) +
                                             " re-asks: " + last};
 }

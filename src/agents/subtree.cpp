@@ -33,7 +33,7 @@ Result<std::string> extractSubtreeRoot(const std::string& xml,
                                        std::vector<ValidationProblem>& problems) {
   auto fail = [&problems](int line, std::string path, std::string message) {
     problems.push_back(ValidationProblem{line, std::move(path), message});
-    return Error{ErrorKind::kMissingKeys, problems.back().describe()};
+    return Error{ErrorKind::kInvalidTree, problems.back().describe()};
   };
   tinyxml2::XMLDocument document;
   if (document.Parse(xml.c_str(), xml.size()) != tinyxml2::XML_SUCCESS) {

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <thread>
+
 #include "fake_server.hpp"
 #include "prompts_to_pavement/agents/chat_client.hpp"
 
@@ -76,6 +78,23 @@ TEST(ChatClient, TimeoutIsRetriedThenReportedAsTimeout) {
   EXPECT_EQ(server.requests().size(), 3u);
   ASSERT_EQ(recorder.delays.size(), 2u);
   expectBackoffBounds(recorder.delays);
+}
+
+TEST(ChatClient, TimeoutsFireInConcurrentThreads) {
+  FakeChatServer server({{200, completionBody(kAnswer), {}, 400}});
+  EndpointConfig config = RecordingClient::makeConfig(server.baseUrl(), 100);
+  config.max_retries = 0;
+  const ChatClient client(config);
+  std::vector<ErrorKind> kinds(4, ErrorKind::kConfig);
+  std::vector<std::thread> threads;
+  for (size_t i = 0; i < kinds.size(); ++i) {
+    threads.emplace_back([&, i] {
+      const auto result = client.complete(plannerLikeRequest());
+      kinds[i] = result.ok() ? ErrorKind::kConfig : result.error().kind;
+    });
+  }
+  for (auto& thread : threads) thread.join();
+  for (const ErrorKind kind : kinds) EXPECT_EQ(kind, ErrorKind::kTimeout);
 }
 
 TEST(ChatClient, TooManyRequestsHonoursRetryAfterThenSucceeds) {

@@ -135,6 +135,7 @@ TEST_F(PipelineTest, InvalidThreeTimesGivesAFailSafeResultWithoutATree) {
       << result.reason;
   EXPECT_NE(result.reason.find("FlyOver"), std::string::npos);
   EXPECT_EQ(result.report.validator_messages.size(), 3u);
+  EXPECT_EQ(result.reason.rfind("Generator: sub-goal 1", 0), 0u) << result.reason;
   EXPECT_EQ(result.report.toJson()["outcome"], "fail_safe");
   EXPECT_EQ(result.report.toJson()["final_xml"], "");
 }

@@ -16,7 +16,8 @@ enum class ErrorKind {
   kRefusal,          ///< the model refused (`message.refusal`)
   kTruncated,        ///< `finish_reason: length`: the answer was cut at max_tokens
   kContentNotJson,   ///< the message content is not a JSON object
-  kMissingKeys,      ///< the content lacks keys the agent's schema requires
+  kMissingKeys,      ///< the content lacks keys (or key types) the agent contract requires
+  kInvalidTree,      ///< a generated subtree fails the BT validator (after the re-asks)
 };
 
 const char* toString(ErrorKind kind);
