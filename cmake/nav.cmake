@@ -24,3 +24,15 @@ if(TARGET p2p_bt AND TARGET p2p_planning)
   p2p_add_gtest(test_nav_leaves SOURCES test/nav/test_leaves.cpp LIBS p2p_nav gtest_main)
   p2p_add_gtest(test_nav_catalog SOURCES test/nav/test_catalog.cpp LIBS p2p_nav gtest_main)
 endif()
+
+if(TARGET p2p_nav AND TARGET p2p_sim AND TARGET p2p_control)
+  add_library(p2p_nav_in_process STATIC
+    src/nav/in_process_services.cpp
+    src/nav/episode.cpp)
+  target_link_libraries(p2p_nav_in_process PUBLIC p2p_nav p2p_sim p2p_planning p2p_control)
+
+  p2p_add_gtest(test_nav_in_process_services SOURCES test/nav/test_in_process_services.cpp
+    LIBS p2p_nav_in_process gtest_main)
+  p2p_add_gtest(test_nav_baseline_tree SOURCES test/nav/test_baseline_tree.cpp
+    LIBS p2p_nav_in_process gtest_main)
+endif()

@@ -11,8 +11,8 @@
             <input_port name="lane" type="std::string" default="left">Target lane: a lane id of the road map (e.g. oncoming), or left / right of the current lane.</input_port>
             <input_port name="distance" type="double" default="25" min="8" max="100">Road length over which to complete the change, m.</input_port>
         </Action>
-        <Action ID="ClearEntireCostmap" description="Forgets the obstacles the sensors marked in the costmap; fresh scans mark them again.">
-            <input_port name="service_name" type="std::string" default="">Accepted for Nav2 trees; the car has one costmap, which is always cleared.</input_port>
+        <Action ID="ClearEntireCostmap" description="Forgets the obstacles the sensors marked in the costmaps (service_name picks one); fresh scans mark them again.">
+            <input_port name="service_name" type="std::string" default="">Which costmap: a name containing global_costmap (the planner's) or local_costmap (the controller's), as in Nav2 trees; empty clears both.</input_port>
         </Action>
         <Action ID="ComputePathToPose" description="Plans a path from the car to goal under the current lane policy; fails when no drivable path exists.">
             <input_port name="goal" type="Pose2D">Destination pose "x;y;yaw" (m, m, rad).</input_port>
@@ -78,13 +78,13 @@
             <input_port name="number_of_retries" type="int" default="1" min="0" max="1000">How many times the recovery may run before the node fails</input_port>
         </Control>
         <Decorator ID="Repeat" description="Repeats a succeeding child num_cycles times.">
-            <input_port name="num_cycles" type="int">Successful cycles before succeeding; -1 repeats forever</input_port>
+            <input_port name="num_cycles" type="int" min="-1" max="10000">Successful cycles before succeeding; -1 repeats forever</input_port>
         </Decorator>
         <Action ID="RequestOperator" description="Stops the car and asks a human operator for help with message; stays RUNNING while waiting.">
             <input_port name="message" type="std::string" default="Operator assistance requested.">What the operator is asked to do or look at.</input_port>
         </Action>
         <Decorator ID="RetryUntilSuccessful" description="Retries a failing child up to num_attempts times.">
-            <input_port name="num_attempts" type="int">Attempts before failing; -1 retries forever</input_port>
+            <input_port name="num_attempts" type="int" min="-1" max="10000">Attempts before failing; -1 retries forever</input_port>
         </Decorator>
         <Control ID="RoundRobin" description="Nav2 round robin: tries one child per attempt, continuing after the last one tried; succeeds at the first success."/>
         <Decorator ID="RunOnce" description="Runs the child to completion only once.">

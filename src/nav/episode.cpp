@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <stdexcept>
 
 #include "prompts_to_pavement/nav/port_types.hpp"
 #include "prompts_to_pavement/nav/register_nodes.hpp"
@@ -60,7 +61,11 @@ world::Result<std::unique_ptr<Episode>> Episode::create(world::Scenario scenario
   auto state = std::make_unique<State>();
   state->settings = settings;
   state->scenario = scenario;
-  state->services = std::make_shared<InProcessServices>(std::move(scenario), settings.services);
+  try {
+    state->services = std::make_shared<InProcessServices>(std::move(scenario), settings.services);
+  } catch (const std::invalid_argument& error) {
+    return world::Error{error.what()};
+  }
   state->services->setGoal(state->scenario.goal);
   state->factory.setClock(std::make_shared<SimClock>(*state->services));
   registerNodes(state->factory, state->services);

@@ -4,8 +4,9 @@
 #include <cmath>
 #include <map>
 #include <memory>
+#include <stdexcept>
 
-#include "path_follower.hpp"
+#include "prompts_to_pavement/control/controller.hpp"
 #include "prompts_to_pavement/geometry/angles.hpp"
 #include "prompts_to_pavement/planning/road_costmap.hpp"
 
@@ -22,6 +23,11 @@ constexpr const char* kControllerId = "FollowPath";
 constexpr double kHeadingGain = 1.5;
 /// A straight drive is complete within this distance of its end.
 constexpr double kDriveTolerance_m = 0.02;
+/// Paths closer than this (poses, goal position) follow the same route.
+constexpr double kSameRouteTolerance_m = 0.35;
+constexpr double kSameGoalYaw_rad = 0.1;
+/// Extra look-ahead of the straight drives beyond their braking distance.
+constexpr double kBrakingMargin_m = 0.5;
 
 PlanError toPlanError(planning::PlanFailureKind kind) {
   switch (kind) {
@@ -37,14 +43,59 @@ PlanError toPlanError(planning::PlanFailureKind kind) {
   return PlanError::no_path_within_budget;
 }
 
+/// True when `replacement` ends where `path` ends and none of its poses strays more than
+/// kSameRouteTolerance_m from `path`.
+bool isSameRoute(const Path& path, const Path& replacement) {
+  if (path.empty() || replacement.empty()) return false;
+  const Pose2D& goal = path.poses.back();
+  const Pose2D& new_goal = replacement.poses.back();
+  if (std::hypot(goal.x - new_goal.x, goal.y - new_goal.y) > kSameRouteTolerance_m ||
+      std::abs(geometry::angleDifference(goal.yaw, new_goal.yaw)) > kSameGoalYaw_rad) {
+    return false;
+  }
+  return std::all_of(replacement.poses.begin(), replacement.poses.end(), [&](const Pose2D& p) {
+    return std::any_of(path.poses.begin(), path.poses.end(), [&](const Pose2D& q) {
+      return std::hypot(p.x - q.x, p.y - q.y) <= kSameRouteTolerance_m;
+    });
+  });
+}
+
 world::LaneDirection ownDirectionOf(const world::Scenario& scenario) {
   const auto lane = scenario.road.laneAt(geometry::position(scenario.ego));
   return lane ? lane->direction : world::LaneDirection::forward;
 }
 
+planning::Costmap makeCostmap(const world::Scenario& scenario, const world::VehicleParams& vehicle,
+                              world::LaneDirection own_direction) {
+  return planning::makeRoadCostmap(scenario.road, scenario.grid_resolution_m,
+                                   planning::footprintOf(vehicle), {}, own_direction);
+}
+
 }  // namespace
 
-std::unique_ptr<PathFollower> makePathFollower(const InProcessSettings& settings);
+MotionStatus toMotionStatus(control::ControllerStatus status) {
+  switch (status) {
+    case control::ControllerStatus::following:
+      return MotionStatus::running;
+    case control::ControllerStatus::goal_reached:
+      return MotionStatus::succeeded;
+    case control::ControllerStatus::blocked:
+      return MotionStatus::blocked;
+    case control::ControllerStatus::no_progress:
+      return MotionStatus::no_progress;
+    case control::ControllerStatus::no_path:
+      return MotionStatus::failed;
+  }
+  return MotionStatus::failed;
+}
+
+std::unique_ptr<control::Controller> makeController(const InProcessSettings& settings) {
+  control::MppiSettings mppi = settings.mppi;
+  mppi.vehicle = settings.vehicle;
+  auto controller = control::Controller::create(mppi);
+  if (!controller) throw std::invalid_argument("MPPI settings: " + controller.error());
+  return std::move(controller).value();
+}
 
 struct Motion {
   enum class Kind { follow, drive, wait };
@@ -64,10 +115,10 @@ struct InProcessServices::Impl {
       : settings(s),
         own_direction(ownDirectionOf(scenario)),
         sim(std::move(scenario), s.vehicle, s.simulation),
-        costmap(planning::makeRoadCostmap(sim.scenario().road, sim.scenario().grid_resolution_m,
-                                          planning::footprintOf(s.vehicle), {}, own_direction)),
+        global_costmap(makeCostmap(sim.scenario(), s.vehicle, own_direction)),
+        local_costmap(global_costmap),
         planner(s.planner, &sim.scenario().road),
-        follower(makePathFollower(s)) {}
+        controller(makeController(s)) {}
 
   const world::Road& road() const { return sim.scenario().road; }
   Pose2D pose() const { return sim.vehicle().pose; }
@@ -107,7 +158,8 @@ struct InProcessServices::Impl {
       beam_ends.push_back(end);
       if (hit && isOnCarriageway(end)) obstacle_points.push_back(end);
     }
-    costmap.updateObstacles(origin, beam_ends, scan.range_max_m);
+    global_costmap.updateObstacles(origin, beam_ends, scan.range_max_m);
+    local_costmap.updateObstacles(origin, beam_ends, scan.range_max_m);
   }
 
   /// True for a point on the road surface away from the curb (a return there is an object).
@@ -154,7 +206,12 @@ struct InProcessServices::Impl {
                                        " m to go");
       return {};
     }
-    if (isCorridorBlocked(remaining + settings.drive_clearance_m, backwards)) {
+    // Look as far as the car needs to brake (plus one control period), so the drive goes up
+    // to an obstacle and stops drive_clearance_m short of it.
+    const double speed_now = std::abs(sim.vehicle().speed_m_s);
+    const double braking_m = speed_now * speed_now / (2.0 * settings.vehicle.max_decel_m_s2) +
+                             speed_now / settings.control_rate_hz + kBrakingMargin_m;
+    if (isCorridorBlocked(std::min(remaining, braking_m) + settings.drive_clearance_m, backwards)) {
       finish(MotionStatus::blocked, std::string("obstacle ") + (backwards ? "behind" : "ahead") +
                                         " within " + std::to_string(remaining) + " m");
       return {};
@@ -174,13 +231,15 @@ struct InProcessServices::Impl {
   }
 
   sim::VelocityCommand controlFollow() {
-    const FollowStep step =
-        follower->computeCommand(sim.vehicle(), costmap, speedCap(), sim.time());
-    if (step.status != MotionStatus::running) {
-      finish(step.status, step.message);
+    controller->setSpeedLimit(speedCap());
+    const control::ControllerOutput output =
+        controller->computeCommand(pose(), sim.vehicle().speed_m_s, local_costmap, sim.time());
+    const MotionStatus status = toMotionStatus(output.status);
+    if (status != MotionStatus::running) {
+      finish(status, output.message);
       return {};
     }
-    return step.command;
+    return {output.command.v_m_s, output.command.omega_rad_s};
   }
 
   void control() {
@@ -234,9 +293,12 @@ struct InProcessServices::Impl {
   InProcessSettings settings;
   world::LaneDirection own_direction;
   sim::Simulation sim;
-  planning::Costmap costmap;
+  // The planner's and the controller's costmaps, as Nav2 keeps them: the tree clears the
+  // planner's to replan without stale marks while the controller keeps seeing the obstacle.
+  planning::Costmap global_costmap;
+  planning::Costmap local_costmap;
   planning::Planner planner;
-  std::unique_ptr<PathFollower> follower;
+  std::unique_ptr<control::Controller> controller;
 
   std::optional<Motion> current;
   std::map<MotionId, MotionState> history;
@@ -248,6 +310,17 @@ struct InProcessServices::Impl {
   std::optional<double> speed_limit;
   std::optional<OperatorRequest> operator_request;
 };
+
+world::Result<InProcessSettings> loadInProcessSettings(const std::string& config_dir) {
+  auto vehicle = world::loadVehicleParams(config_dir + "/vehicle.yaml");
+  if (!vehicle) return world::Error{vehicle.error()};
+  auto mppi = control::loadMppiSettings(config_dir + "/mppi.yaml");
+  if (!mppi) return world::Error{mppi.error()};
+  InProcessSettings settings;
+  settings.vehicle = vehicle.value();
+  settings.mppi = mppi.value();
+  return settings;
+}
 
 InProcessServices::InProcessServices(world::Scenario scenario, const InProcessSettings& settings)
     : impl_(std::make_unique<Impl>(std::move(scenario), settings)) {}
@@ -276,8 +349,11 @@ const sim::Simulation& InProcessServices::simulation() const {
 sim::Simulation& InProcessServices::simulation() {
   return impl_->sim;
 }
-const planning::Costmap& InProcessServices::costmap() const {
-  return impl_->costmap;
+const planning::Costmap& InProcessServices::globalCostmap() const {
+  return impl_->global_costmap;
+}
+const planning::Costmap& InProcessServices::localCostmap() const {
+  return impl_->local_costmap;
 }
 const InProcessSettings& InProcessServices::settings() const {
   return impl_->settings;
@@ -299,29 +375,38 @@ PlanResult InProcessServices::plan(const Pose2D& goal, const std::string& planne
             "planner_id '" + planner_id + "' is unknown; use '' or '" + kPlannerId + "'"};
   }
   impl_->applyNewScan();
-  const planning::PlanResult result = impl_->planner.plan(impl_->pose(), goal, impl_->costmap);
+  const planning::PlanResult result =
+      impl_->planner.plan(impl_->pose(), goal, impl_->global_costmap);
   if (!result.ok()) return {{}, toPlanError(result.failure().kind), result.failure().message};
   return {result.path(), PlanError::none, ""};
 }
 
 bool InProcessServices::isPathValid(const Path& path) {
   impl_->applyNewScan();
-  return std::all_of(path.poses.begin(), path.poses.end(),
-                     [&](const Pose2D& pose) { return impl_->costmap.isFootprintFree(pose); });
+  return std::all_of(path.poses.begin(), path.poses.end(), [&](const Pose2D& pose) {
+    return impl_->global_costmap.isFootprintFree(pose);
+  });
 }
 
 MotionId InProcessServices::follow(const Path& path, const std::string& controller_id) {
+  // A replanned path along the same route (the tree replans every second) leaves the
+  // controller on its current path: restarting it would also restart its blockage and
+  // progress timers, so a car held up by an obstacle would never be reported blocked.
+  const auto& current = impl_->current;
+  const bool continues_route = current && current->kind == Motion::Kind::follow &&
+                               current->state.status == MotionStatus::running &&
+                               isSameRoute(current->path, path);
   Motion motion;
   motion.kind = Motion::Kind::follow;
-  motion.path = path;
+  motion.path = continues_route ? current->path : path;
   const MotionId id = impl_->start(std::move(motion));
   if (!controller_id.empty() && controller_id != kControllerId) {
     impl_->finish(MotionStatus::failed, "controller_id '" + controller_id +
                                             "' is unknown; use '' or '" + kControllerId + "'");
   } else if (path.empty()) {
     impl_->finish(MotionStatus::failed, "the path is empty");
-  } else {
-    impl_->follower->setPath(path, impl_->sim.time());
+  } else if (!continues_route) {
+    impl_->controller->setPath(path);
   }
   return id;
 }
@@ -367,14 +452,24 @@ void InProcessServices::stop() {
 }
 
 void InProcessServices::clearCostmap() {
-  impl_->costmap.clearObstacles();
+  impl_->global_costmap.clearObstacles();
+  impl_->local_costmap.clearObstacles();
+}
+
+void InProcessServices::clearGlobalCostmap() {
+  impl_->global_costmap.clearObstacles();
+}
+
+void InProcessServices::clearLocalCostmap() {
+  impl_->local_costmap.clearObstacles();
 }
 
 void InProcessServices::setLanePolicy(LanePolicy policy) {
-  impl_->costmap.setLanePolicy(policy);
+  impl_->global_costmap.setLanePolicy(policy);
+  impl_->local_costmap.setLanePolicy(policy);
 }
 LanePolicy InProcessServices::lanePolicy() const {
-  return impl_->costmap.lanePolicy();
+  return impl_->global_costmap.lanePolicy();
 }
 
 void InProcessServices::setSpeedLimit(double speed_m_s) {
@@ -424,8 +519,8 @@ std::optional<Pose2D> InProcessServices::lanePoseAhead(const std::string& lane,
   double lateral = 0.0;
   if (lane == "shoulder") {
     // As far right as the footprint cover still clears the road edge, with one cell spare.
-    const double inset =
-        impl_->costmap.footprintCover().radius_m + 2.0 * impl_->costmap.geometry().resolution;
+    const double inset = impl_->global_costmap.footprintCover().radius_m +
+                         2.0 * impl_->global_costmap.geometry().resolution;
     lateral = sign > 0.0 ? road.edgeRight() + inset : road.edgeLeft() - inset;
   } else if (const world::Lane* target = impl_->laneNamed(lane)) {
     lateral = target->offset;

@@ -54,6 +54,8 @@ class FakeServices : public Services {
   }
 
   void clearCostmap() override { ++clear_count; }
+  void clearGlobalCostmap() override { ++global_clear_count; }
+  void clearLocalCostmap() override { ++local_clear_count; }
   void setLanePolicy(LanePolicy policy) override { lane_policy = policy; }
   LanePolicy lanePolicy() const override { return lane_policy; }
   void setSpeedLimit(double speed_m_s) override {
@@ -136,6 +138,8 @@ class FakeServices : public Services {
   mutable std::vector<LaneQuery> lane_pose_queries;
   int stop_count = 0;
   int clear_count = 0;
+  int global_clear_count = 0;
+  int local_clear_count = 0;
   MotionId current_motion = kNoMotion;
   std::map<MotionId, MotionState> motions;
 

@@ -24,6 +24,9 @@ std::unique_ptr<Episode> makeEpisode(const std::string& scenario_name) {
   auto scenario = world::loadScenario(kRoot + "/config/scenarios/" + scenario_name + ".yaml");
   EXPECT_TRUE(scenario.ok()) << scenario.error();
   EpisodeSettings settings;
+  auto services = loadInProcessSettings(kRoot + "/config");
+  EXPECT_TRUE(services.ok()) << services.error();
+  settings.services = services.value();
   settings.tree_path = kRoot + "/trees/navigate_to_pose_w_replanning_and_recovery.xml";
   auto episode = Episode::create(scenario.value(), settings);
   EXPECT_TRUE(episode.ok()) << episode.error();

@@ -40,10 +40,11 @@ TEST(InProcessServices, SeesTheFireTruckAheadInTheEgoLaneOnly) {
 
 TEST(InProcessServices, SeesOncomingTrafficInTheOncomingLane) {
   InProcessServices services(loadScenario("fire_truck_blockage"));
-  // The oncoming car starts at x = 150 at 8 m/s: at t = 10 s it is at x = 70.
-  services.step(10.0);
+  // The oncoming car starts at x = 150 at 8 m/s: at t = 14 s its front is 26 m ahead of
+  // the car's rear axle (x = 10), inside the LiDAR's 50 m.
+  services.step(14.0);
   EXPECT_EQ(services.isLaneClear("oncoming", 50.0, 5.0), std::optional<bool>(false));
-  EXPECT_EQ(services.isLaneClear("oncoming", 30.0, 5.0), std::optional<bool>(true));
+  EXPECT_EQ(services.isLaneClear("oncoming", 20.0, 5.0), std::optional<bool>(true));
 }
 
 TEST(InProcessServices, ResolvesLanesRelativeToTheCar) {

@@ -182,10 +182,17 @@ TEST_F(LeafTest, StopSucceedsOnceTheCarStandsStill) {
   EXPECT_EQ(services_->stop_count, 1);
 }
 
-TEST_F(LeafTest, ClearEntireCostmapAcceptsNav2ServiceName) {
-  auto tree =
+TEST_F(LeafTest, ClearEntireCostmapClearsTheCostmapItsNav2ServiceNameNames) {
+  auto local =
       build(R"(<ClearEntireCostmap service_name="local_costmap/clear_entirely_local_costmap"/>)");
-  EXPECT_EQ(tree.tickOnce(), NodeStatus::SUCCESS);
+  EXPECT_EQ(local.tickOnce(), NodeStatus::SUCCESS);
+  auto global =
+      build(R"(<ClearEntireCostmap service_name="global_costmap/clear_entirely_global_costmap"/>)");
+  EXPECT_EQ(global.tickOnce(), NodeStatus::SUCCESS);
+  auto both = build(R"(<ClearEntireCostmap/>)");
+  EXPECT_EQ(both.tickOnce(), NodeStatus::SUCCESS);
+  EXPECT_EQ(services_->local_clear_count, 1);
+  EXPECT_EQ(services_->global_clear_count, 1);
   EXPECT_EQ(services_->clear_count, 1);
 }
 

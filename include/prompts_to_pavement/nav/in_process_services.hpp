@@ -4,6 +4,7 @@
 #include <optional>
 #include <string>
 
+#include "prompts_to_pavement/control/mppi_settings.hpp"
 #include "prompts_to_pavement/nav/services.hpp"
 #include "prompts_to_pavement/planning/costmap.hpp"
 #include "prompts_to_pavement/planning/planner.hpp"
@@ -13,10 +14,19 @@
 
 namespace p2p::nav {
 
+/// The simulation at 40 Hz: whole steps per control period (20 Hz) and per tick (10 Hz).
+inline sim::SimulationConfig inProcessSimulationConfig() {
+  sim::SimulationConfig config;
+  config.dt_s = 0.025;
+  return config;
+}
+
 struct InProcessSettings {
   world::VehicleParams vehicle;
-  sim::SimulationConfig simulation;
+  sim::SimulationConfig simulation = inProcessSimulationConfig();
   planning::PlannerSettings planner;
+  /// The FollowPath controller; its `vehicle` is replaced by `vehicle` above.
+  control::MppiSettings mppi;
   /// How often the controller (MPPI, drive primitives) computes a command, sim time.
   double control_rate_hz = 20.0;
   /// Straight drives stop short of an obstacle by this much.
@@ -27,6 +37,10 @@ struct InProcessSettings {
   double corridor_margin_m = 0.3;
 };
 
+/// Settings with the car of `<config_dir>/vehicle.yaml` and the controller of
+/// `<config_dir>/mppi.yaml`; errors name the file, line and field.
+world::Result<InProcessSettings> loadInProcessSettings(const std::string& config_dir);
+
 /// Services over the simulator, the planner and the controller in one process. Nothing runs
 /// on its own: `step()` advances the simulation and runs the controller at its rate, so a
 /// caller interleaves ticks of the tree with steps of sim time; runs are deterministic and
@@ -34,6 +48,8 @@ struct InProcessSettings {
 /// from them, plus the road map (which a car has as its HD map); never the obstacle list.
 class InProcessServices : public Services {
  public:
+  /// Throws std::invalid_argument when `settings.mppi` is invalid (load it with
+  /// control::loadMppiSettings, which reports file and line).
   explicit InProcessServices(world::Scenario scenario, const InProcessSettings& settings = {});
   ~InProcessServices() override;
 
@@ -44,7 +60,9 @@ class InProcessServices : public Services {
 
   const sim::Simulation& simulation() const;
   sim::Simulation& simulation();
-  const planning::Costmap& costmap() const;
+  /// The planner's costmap (plan, isPathValid) and the controller's (FollowPath).
+  const planning::Costmap& globalCostmap() const;
+  const planning::Costmap& localCostmap() const;
   const InProcessSettings& settings() const;
   /// The path the controller follows, when a FollowPath motion is running.
   std::optional<Path> activePath() const;
@@ -58,6 +76,8 @@ class InProcessServices : public Services {
   void cancelMotion(MotionId id) override;
   void stop() override;
   void clearCostmap() override;
+  void clearGlobalCostmap() override;
+  void clearLocalCostmap() override;
   void setLanePolicy(LanePolicy policy) override;
   LanePolicy lanePolicy() const override;
   void setSpeedLimit(double speed_m_s) override;

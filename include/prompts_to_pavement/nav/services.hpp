@@ -132,8 +132,13 @@ class Services {
   /// Cancels any motion and brakes to a stop.
   virtual void stop() = 0;
 
-  /// Forgets the obstacles the sensors marked in the costmap (fresh scans re-mark them).
+  /// Forgets the obstacles the sensors marked in every costmap (fresh scans re-mark them).
   virtual void clearCostmap() = 0;
+  /// As Nav2, the planner and the controller may keep costmaps of their own: these clear
+  /// only the planner's (global) or the controller's (local) one. With a single costmap
+  /// both clear it.
+  virtual void clearGlobalCostmap() { clearCostmap(); }
+  virtual void clearLocalCostmap() { clearCostmap(); }
   virtual void setLanePolicy(LanePolicy policy) = 0;
   virtual LanePolicy lanePolicy() const = 0;
   /// Caps the controller's speed; a value <= 0 removes the cap.

@@ -78,12 +78,21 @@ class ClearEntireCostmap : public bt::SyncActionNode {
   static bt::PortsList providedPorts() {
     return {InputPort<std::string>(
         "service_name", "",
-        "Accepted for Nav2 trees; the car has one costmap, which is always cleared.")};
+        "Which costmap: a name containing global_costmap (the planner's) or local_costmap (the "
+        "controller's), as in Nav2 trees; empty clears both.")};
   }
 
  protected:
   NodeStatus tick() override {
-    services_->clearCostmap();
+    // Nav2's service names say which costmap: ".../clear_entirely_global_costmap" etc.
+    const std::string service = getInput<std::string>("service_name").valueOr("");
+    if (service.find("global_costmap") != std::string::npos) {
+      services_->clearGlobalCostmap();
+    } else if (service.find("local_costmap") != std::string::npos) {
+      services_->clearLocalCostmap();
+    } else {
+      services_->clearCostmap();
+    }
     return NodeStatus::SUCCESS;
   }
 
@@ -104,7 +113,8 @@ void registerPlanningLeaves(bt::BehaviorTreeFactory& factory, const ServicesPtr&
       services);
   factory.registerNodeType<ClearEntireCostmap>(
       "ClearEntireCostmap",
-      "Forgets the obstacles the sensors marked in the costmap; fresh scans mark them again.",
+      "Forgets the obstacles the sensors marked in the costmaps (service_name picks one); fresh "
+      "scans mark them again.",
       services);
 }
 
