@@ -20,14 +20,18 @@ const std::string kRoot = P2P_SOURCE_DIR;
 constexpr double kTruckRear_m = 55.0;
 constexpr double kTruckFront_m = 65.0;
 
-std::unique_ptr<Episode> makeEpisode(const std::string& scenario_name) {
+std::unique_ptr<Episode> makeEpisode(
+    const std::string& scenario_name,
+    const std::string& tree_path = kRoot + "/trees/navigate_to_pose_w_replanning_and_recovery.xml",
+    double time_limit_s = 0.0) {
   auto scenario = world::loadScenario(kRoot + "/config/scenarios/" + scenario_name + ".yaml");
   EXPECT_TRUE(scenario.ok()) << scenario.error();
   EpisodeSettings settings;
+  settings.time_limit_s = time_limit_s;
   auto services = loadInProcessSettings(kRoot + "/config");
   EXPECT_TRUE(services.ok()) << services.error();
   settings.services = services.value();
-  settings.tree_path = kRoot + "/trees/navigate_to_pose_w_replanning_and_recovery.xml";
+  settings.tree_path = tree_path;
   auto episode = Episode::create(scenario.value(), settings);
   EXPECT_TRUE(episode.ok()) << episode.error();
   return std::move(episode).value();
@@ -38,6 +42,14 @@ std::string readFile(const std::string& path) {
   std::stringstream text;
   text << in.rdbuf();
   return text.str();
+}
+
+/// Writes a one-tree document around `body` to a temporary file and returns its path.
+std::string writeTree(const std::string& name, const std::string& body) {
+  const std::string path = ::testing::TempDir() + name + ".xml";
+  std::ofstream(path) << "<root BTCPP_format=\"4\"><BehaviorTree ID=\"Main\">" << body
+                      << "</BehaviorTree></root>";
+  return path;
 }
 
 /// How often the node at `path` went from IDLE to RUNNING or straight to SUCCESS/FAILURE.
@@ -107,6 +119,36 @@ TEST(BaselineTree, APatchInTheSlotPassesTheTruckAndReachesTheGoal) {
   EXPECT_GT(maxFrontBumper(result, front_offset), kTruckFront_m);
   std::cout << "baseline FAILURE at " << result.failures.at(0).time_s << " s, goal reached at "
             << result.end_time_s << " s\n";
+}
+
+TEST(Episode, EndsWhenTheTreeRequestsTheOperator) {
+  auto episode = makeEpisode(
+      "open_road", writeTree("operator", R"(<RequestOperator message="road closed ahead"/>)"));
+  const EpisodeResult result = episode->run();
+  EXPECT_EQ(result.outcome, EpisodeOutcome::operator_requested) << toString(result.outcome);
+  EXPECT_EQ(result.operator_message, "road closed ahead");
+  EXPECT_EQ(result.trajectory.size(), 1u);
+}
+
+TEST(Episode, EndsAtTheTimeLimit) {
+  auto episode = makeEpisode("open_road", writeTree("wait", R"(<Wait wait_duration="100"/>)"), 2.0);
+  const EpisodeResult result = episode->run();
+  EXPECT_EQ(result.outcome, EpisodeOutcome::timeout) << toString(result.outcome);
+  EXPECT_NEAR(result.end_time_s, 2.0, 1e-6);
+  EXPECT_EQ(result.trajectory.size(), 21u);
+}
+
+TEST(Episode, ReportsATreeThatDoesNotLoad) {
+  auto scenario = world::loadScenario(kRoot + "/config/scenarios/open_road.yaml");
+  ASSERT_TRUE(scenario.ok()) << scenario.error();
+  EpisodeSettings settings;
+  settings.tree_path = writeTree("broken", R"(<FlyToGoal/>)");
+  auto episode = Episode::create(scenario.value(), settings);
+  ASSERT_FALSE(episode.ok());
+  EXPECT_NE(episode.error().find(settings.tree_path + ": the tree does not load"),
+            std::string::npos)
+      << episode.error();
+  EXPECT_NE(episode.error().find("FlyToGoal"), std::string::npos) << episode.error();
 }
 
 }  // namespace
