@@ -59,7 +59,7 @@ std::vector<Blob> mergeStackedBlobs(std::vector<Blob> blobs) {
         const cv::Rect& b = blobs[j].box;
         const int overlap_x = std::min(a.x + a.width, b.x + b.width) - std::max(a.x, b.x);
         const int gap_y = std::max(a.y, b.y) - std::min(a.y + a.height, b.y + b.height);
-        const int max_gap = std::max(3, std::max(a.height, b.height) / 3);
+        const int max_gap = std::max(3, 2 * std::max(a.height, b.height) / 3);
         if (overlap_x > std::min(a.width, b.width) / 2 && gap_y <= max_gap) {
           blobs[i].box = a | b;
           blobs[i].area += blobs[j].area;
@@ -128,7 +128,8 @@ double groundContactRow(const cv::Mat& hsv, const cv::Rect& box) {
   const int first_col = box.x + box.width / 4;
   const int last_col = std::max(first_col + 1, box.x + (3 * box.width) / 4);
   const int body_bottom = box.y + box.height - 1;
-  const int max_row = std::min(hsv.rows - 1, body_bottom + std::max(3, box.height / 2));
+  // Dark lower parts (a pedestrian's trousers, a bicycle) continue the blob down to the road.
+  const int max_row = std::min(hsv.rows - 1, body_bottom + 3 + 2 * box.height);
   int last_row = body_bottom;
   for (int row = body_bottom + 1; row <= max_row; ++row) {
     int dark = 0;
@@ -142,8 +143,10 @@ double groundContactRow(const cv::Mat& hsv, const cv::Rect& box) {
 }
 
 bool mostlyInside(const cv::Rect& inner, const cv::Rect& outer) {
-  const cv::Rect grown(outer.x - outer.width / 4, outer.y - outer.height / 2,
-                       outer.width + outer.width / 2, outer.height + outer.height);
+  // Parts sit on or above the body within its columns (stripes, roof lights); neighbours
+  // beside it, even half hidden behind it, are kept.
+  const cv::Rect grown(outer.x, outer.y - outer.height / 3, outer.width,
+                       outer.height + outer.height / 3);
   return (inner & grown).area() * 2 > inner.area();
 }
 
@@ -175,7 +178,7 @@ SceneGeometry analyseFrame(const cv::Mat& frame_bgr, const sim::CameraModel& cam
       obstacle.left_m = camera.pixelToGround(box.x, base_row)->y();
       obstacle.right_m = camera.pixelToGround(box.x + box.width, base_row)->y();
       obstacle.width_m = obstacle.left_m - obstacle.right_m;
-      obstacle.height_m = box.height * obstacle.distance_m / intrinsics.fy;
+      obstacle.height_m = (base_row - box.y) * obstacle.distance_m / intrinsics.fy;
       if (obstacle.height_m < settings.min_height_m) continue;
       obstacle.lane =
           laneAt(obstacle.lateral_m, scene.centre_line_lateral_m, settings.lane_width_m);

@@ -9,12 +9,17 @@ namespace p2p::offline::testing {
 
 cv::Mat renderScenarioFrame(const std::string& scenario_name, double distance_m, int width,
                             int height) {
-  const auto scenario = world::loadScenario(std::string(P2P_SOURCE_DIR) + "/config/scenarios/" +
-                                            scenario_name + ".yaml");
+  return renderScenarioFileFrame(
+      std::string(P2P_SOURCE_DIR) + "/config/scenarios/" + scenario_name + ".yaml", distance_m,
+      width, height);
+}
+
+cv::Mat renderScenarioFileFrame(const std::string& path, double distance_m, int width, int height) {
+  const auto scenario = world::loadScenario(path);
   if (!scenario.ok()) throw std::runtime_error(scenario.error());
   const world::Road& road = scenario->road;
   const auto ego_lane = road.laneAt({scenario->ego.x, scenario->ego.y});
-  if (!ego_lane) throw std::runtime_error(scenario_name + ": ego start is not on a lane");
+  if (!ego_lane) throw std::runtime_error(path + ": ego start is not on a lane");
   const auto camera = sim::CameraModel::withResolution(width, height);
   double camera_station =
       road.locate({scenario->ego.x, scenario->ego.y}).station_m + camera.mount().forward_m;

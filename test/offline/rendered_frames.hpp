@@ -12,4 +12,8 @@ namespace p2p::offline::testing {
 cv::Mat renderScenarioFrame(const std::string& scenario, double distance_m, int width = 640,
                             int height = 360);
 
+/// The same for a scenario file given by path.
+cv::Mat renderScenarioFileFrame(const std::string& path, double distance_m, int width = 640,
+                                int height = 360);
+
 }  // namespace p2p::offline::testing

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "prompts_to_pavement/offline/rules.hpp"
 #include "prompts_to_pavement/offline/scene_vision.hpp"
 #include "rendered_frames.hpp"
@@ -45,6 +47,36 @@ TEST(OfflineVision, OpenRoadHasNoObstacles) {
   const auto scene = analyse(renderScenarioFrame("open_road", 0.0));
   EXPECT_TRUE(scene.obstacles.empty());
   EXPECT_TRUE(scene.centre_line_seen);
+}
+
+TEST(OfflineVision, MixedTrafficIsMeasuredNearToFarWithLanes) {
+  const auto scene = analyse(testing::renderScenarioFileFrame(
+      std::string(P2P_SOURCE_DIR) + "/test/offline/data/mixed_traffic.yaml", 30.0));
+  ASSERT_EQ(scene.obstacles.size(), 4u);  // the cone stands below the field of view
+  EXPECT_EQ(scene.obstacles[0].type, "pedestrian");
+  EXPECT_NEAR(scene.obstacles[0].distance_m, 6.0, 0.8);
+  EXPECT_NEAR(scene.obstacles[0].lateral_m, -2.25, 0.3);
+  EXPECT_EQ(scene.obstacles[0].lane, "shoulder");
+  EXPECT_EQ(scene.obstacles[1].type, "car");
+  EXPECT_NEAR(scene.obstacles[1].distance_m, 18.75, 1.5);
+  EXPECT_EQ(scene.obstacles[1].lane, "oncoming");
+  EXPECT_EQ(scene.obstacles[2].type, "bus");
+  EXPECT_NEAR(scene.obstacles[2].distance_m, 30.0, 1.0);
+  EXPECT_EQ(scene.obstacles[2].lane, "ego");
+  EXPECT_EQ(scene.obstacles[3].type, "truck");
+  EXPECT_EQ(scene.obstacles[3].lane, "oncoming");
+}
+
+TEST(OfflineRules, OncomingTrafficWithinTheCheckRangeMakesThePlanWaitForIt) {
+  const auto answer = describeScene(analyse(testing::renderScenarioFileFrame(
+      std::string(P2P_SOURCE_DIR) + "/test/offline/data/mixed_traffic.yaml", 30.0)));
+  EXPECT_TRUE(answer["isCritical"].get<bool>());
+  std::vector<std::string> expressions;
+  for (const auto& relation : answer["relations"]) expressions.push_back(relation["expression"]);
+  EXPECT_NE(std::find(expressions.begin(), expressions.end(), "P1 ~ E"), expressions.end());
+  EXPECT_NE(std::find(expressions.begin(), expressions.end(), "B1 X E"), expressions.end());
+  const auto plan = planFromScene(answer, "");
+  EXPECT_EQ(plan["subgoals"][1], "Wait until the oncoming lane is clear for 82 m.");
 }
 
 TEST(OfflineRules, FireTruckSceneIsCriticalAndExplainsTheBlockage) {
