@@ -16,8 +16,14 @@ std::string_view toString(NodeStatus status);
 std::string_view toString(NodeType type);
 
 /// SUCCESS or FAILURE.
-inline bool isCompleted(NodeStatus status) {
+constexpr bool isCompleted(NodeStatus status) {
   return status == NodeStatus::SUCCESS || status == NodeStatus::FAILURE;
+}
+
+/// FAILURE for SUCCESS and SUCCESS for FAILURE: nodes that differ only by exchanging the
+/// two outcomes (Sequence and Fallback, Repeat and RetryUntilSuccessful) share one body.
+constexpr NodeStatus oppositeOutcome(NodeStatus outcome) {
+  return outcome == NodeStatus::SUCCESS ? NodeStatus::FAILURE : NodeStatus::SUCCESS;
 }
 
 /// Neither IDLE nor SKIPPED.
