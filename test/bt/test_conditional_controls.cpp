@@ -38,9 +38,7 @@ TEST(IfThenElse, DoesNotReCheckTheConditionWhileABranchRuns) {
   auto& condition = h.condition("If");
   h.action("Then", {kRunning, kRunning, kSuccess});
   Tree tree = h.load("<IfThenElse><If/><Then/></IfThenElse>");
-  EXPECT_EQ(tree.tickOnce(), kRunning);
-  EXPECT_EQ(tree.tickOnce(), kRunning);
-  EXPECT_EQ(tree.tickOnce(), kSuccess);
+  EXPECT_EQ(tickTimes(tree, 3), (Statuses{kRunning, kRunning, kSuccess}));
   EXPECT_EQ(condition.ticks, 1);
 }
 
@@ -50,9 +48,7 @@ TEST(WhileDoElse, HaltsTheDoBranchWhenTheConditionTurnsFalse) {
   auto& do_branch = h.action("Do", {kRunning});
   auto& else_branch = h.action("Else");
   Tree tree = h.load("<WhileDoElse><While/><Do/><Else/></WhileDoElse>");
-  EXPECT_EQ(tree.tickOnce(), kRunning);
-  EXPECT_EQ(tree.tickOnce(), kRunning);
-  EXPECT_EQ(tree.tickOnce(), kSuccess);
+  EXPECT_EQ(tickTimes(tree, 3), (Statuses{kRunning, kRunning, kSuccess}));
   EXPECT_EQ(condition.ticks, 3);
   EXPECT_EQ(do_branch.halts, 1);
   EXPECT_EQ(else_branch.ticks, 1);

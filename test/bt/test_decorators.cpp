@@ -7,17 +7,14 @@ TEST(Inverter, SwapsSuccessAndFailureAndPassesRunning) {
   Harness h;
   h.action("A", {kSuccess, kFailure, kRunning});
   Tree tree = h.load("<Inverter><A/></Inverter>");
-  EXPECT_EQ(tree.tickOnce(), kFailure);
-  EXPECT_EQ(tree.tickOnce(), kSuccess);
-  EXPECT_EQ(tree.tickOnce(), kRunning);
+  EXPECT_EQ(tickTimes(tree, 3), (Statuses{kFailure, kSuccess, kRunning}));
 }
 
 TEST(ForceSuccess, SucceedsWhenTheChildFails) {
   Harness h;
   h.action("A", {kFailure, kRunning});
   Tree tree = h.load("<ForceSuccess><A/></ForceSuccess>");
-  EXPECT_EQ(tree.tickOnce(), kSuccess);
-  EXPECT_EQ(tree.tickOnce(), kRunning);
+  EXPECT_EQ(tickTimes(tree, 2), (Statuses{kSuccess, kRunning}));
 }
 
 TEST(ForceFailure, FailsWhenTheChildSucceeds) {
@@ -49,9 +46,7 @@ TEST(RetryUntilSuccessful, UnlimitedAttemptsYieldOncePerFailure) {
   Harness h;
   auto& a = h.action("A", {kFailure, kFailure, kSuccess});
   Tree tree = h.load("<RetryUntilSuccessful num_attempts=\"-1\"><A/></RetryUntilSuccessful>");
-  EXPECT_EQ(tree.tickOnce(), kRunning);
-  EXPECT_EQ(tree.tickOnce(), kRunning);
-  EXPECT_EQ(tree.tickOnce(), kSuccess);
+  EXPECT_EQ(tickTimes(tree, 3), (Statuses{kRunning, kRunning, kSuccess}));
   EXPECT_EQ(a.ticks, 3);
 }
 
@@ -86,9 +81,7 @@ TEST(Repeat, CountsCyclesAcrossTicksWhileTheChildRuns) {
   Harness h;
   auto& a = h.action("A", {kRunning, kSuccess, kRunning, kSuccess});
   Tree tree = h.load("<Repeat num_cycles=\"2\"><A/></Repeat>");
-  EXPECT_EQ(tree.tickOnce(), kRunning);
-  EXPECT_EQ(tree.tickOnce(), kRunning);
-  EXPECT_EQ(tree.tickOnce(), kSuccess);
+  EXPECT_EQ(tickTimes(tree, 3), (Statuses{kRunning, kRunning, kSuccess}));
   EXPECT_EQ(a.starts, 2);
 }
 
@@ -96,9 +89,7 @@ TEST(KeepRunningUntilFailure, StaysRunningWhileTheChildSucceeds) {
   Harness h;
   auto& a = h.action("A", {kSuccess, kSuccess, kFailure});
   Tree tree = h.load("<KeepRunningUntilFailure><A/></KeepRunningUntilFailure>");
-  EXPECT_EQ(tree.tickOnce(), kRunning);
-  EXPECT_EQ(tree.tickOnce(), kRunning);
-  EXPECT_EQ(tree.tickOnce(), kFailure);
+  EXPECT_EQ(tickTimes(tree, 3), (Statuses{kRunning, kRunning, kFailure}));
   EXPECT_EQ(a.ticks, 3);
 }
 
@@ -106,9 +97,7 @@ TEST(RunOnce, SkipsAfterTheFirstCompletion) {
   Harness h;
   auto& a = h.action("A", {kRunning, kFailure});
   Tree tree = h.load("<Sequence><RunOnce><A/></RunOnce><AlwaysSuccess/></Sequence>");
-  EXPECT_EQ(tree.tickOnce(), kRunning);
-  EXPECT_EQ(tree.tickOnce(), kFailure);
-  EXPECT_EQ(tree.tickOnce(), kSuccess);
+  EXPECT_EQ(tickTimes(tree, 3), (Statuses{kRunning, kFailure, kSuccess}));
   EXPECT_EQ(a.ticks, 2);
 }
 
@@ -116,8 +105,7 @@ TEST(RunOnce, RepeatsTheFirstResultWhenThenSkipIsFalse) {
   Harness h;
   auto& a = h.action("A", {kFailure, kSuccess});
   Tree tree = h.load("<RunOnce then_skip=\"false\"><A/></RunOnce>");
-  EXPECT_EQ(tree.tickOnce(), kFailure);
-  EXPECT_EQ(tree.tickOnce(), kFailure);
+  EXPECT_EQ(tickTimes(tree, 2), (Statuses{kFailure, kFailure}));
   EXPECT_EQ(a.ticks, 1);
 }
 

@@ -29,8 +29,7 @@ TEST(Fallback, ResumesTheRunningChildWithoutReTickingEarlierOnes) {
   auto& a = h.action("A", {kFailure});
   auto& b = h.action("B", {kRunning, kSuccess});
   Tree tree = h.load("<Fallback><A/><B/></Fallback>");
-  EXPECT_EQ(tree.tickOnce(), kRunning);
-  EXPECT_EQ(tree.tickOnce(), kSuccess);
+  EXPECT_EQ(tickTimes(tree, 2), (Statuses{kRunning, kSuccess}));
   EXPECT_EQ(a.ticks, 1);
   EXPECT_EQ(b.ticks, 2);
 }
@@ -40,9 +39,7 @@ TEST(ReactiveFallback, HaltsTheRunningChildWhenAnEarlierChildSucceeds) {
   auto& goal_reached = h.condition("GoalReached", {kFailure, kFailure, kSuccess});
   auto& drive = h.action("Drive", {kRunning});
   Tree tree = h.load("<ReactiveFallback><GoalReached/><Drive/></ReactiveFallback>");
-  EXPECT_EQ(tree.tickOnce(), kRunning);
-  EXPECT_EQ(tree.tickOnce(), kRunning);
-  EXPECT_EQ(tree.tickOnce(), kSuccess);
+  EXPECT_EQ(tickTimes(tree, 3), (Statuses{kRunning, kRunning, kSuccess}));
   EXPECT_EQ(goal_reached.ticks, 3);
   EXPECT_EQ(drive.ticks, 2);
   EXPECT_EQ(drive.halts, 1);

@@ -8,8 +8,7 @@ TEST(PipelineSequence, KeepsTickingAnEarlierRunningChildWhileALaterOneRuns) {
   auto& first = h.action("First", {kSuccess, kRunning});
   auto& second = h.action("Second", {kRunning});
   Tree tree = h.load("<PipelineSequence><First/><Second/></PipelineSequence>");
-  EXPECT_EQ(tree.tickOnce(), kRunning);
-  EXPECT_EQ(tree.tickOnce(), kRunning);
+  EXPECT_EQ(tickTimes(tree, 2), (Statuses{kRunning, kRunning}));
   EXPECT_EQ(first.ticks, 2);
   EXPECT_EQ(second.ticks, 2);
 }
@@ -22,8 +21,7 @@ TEST(PipelineSequence, StopsAtARunningChildUntilItHasReachedALaterOne) {
   Tree tree = h.load("<PipelineSequence><First/><Second/><Third/></PipelineSequence>");
   EXPECT_EQ(tree.tickOnce(), kRunning);
   EXPECT_EQ(second.ticks, 0);
-  EXPECT_EQ(tree.tickOnce(), kRunning);
-  EXPECT_EQ(tree.tickOnce(), kSuccess);
+  EXPECT_EQ(tickTimes(tree, 2), (Statuses{kRunning, kSuccess}));
   EXPECT_EQ(first.ticks, 3);
   EXPECT_EQ(second.ticks, 2);
   EXPECT_EQ(third.ticks, 1);
@@ -34,8 +32,7 @@ TEST(PipelineSequence, AFailureHaltsEveryRunningChild) {
   h.action("First", {kSuccess, kFailure});
   auto& second = h.action("Second", {kRunning});
   Tree tree = h.load("<PipelineSequence><First/><Second/></PipelineSequence>");
-  EXPECT_EQ(tree.tickOnce(), kRunning);
-  EXPECT_EQ(tree.tickOnce(), kFailure);
+  EXPECT_EQ(tickTimes(tree, 2), (Statuses{kRunning, kFailure}));
   EXPECT_EQ(second.halts, 1);
 }
 
@@ -83,8 +80,7 @@ TEST(RecoveryNode, WaitsForARunningRecovery) {
   auto& work = h.action("Work", {kFailure, kSuccess});
   h.action("Recover", {kRunning, kSuccess});
   Tree tree = h.load("<RecoveryNode number_of_retries=\"1\"><Work/><Recover/></RecoveryNode>");
-  EXPECT_EQ(tree.tickOnce(), kRunning);
-  EXPECT_EQ(tree.tickOnce(), kSuccess);
+  EXPECT_EQ(tickTimes(tree, 2), (Statuses{kRunning, kSuccess}));
   EXPECT_EQ(work.ticks, 2);
 }
 

@@ -9,9 +9,7 @@ TEST(Parallel, ByDefaultNeedsEverySuccessAndDoesNotReTickCompletedChildren) {
   auto& b = h.action("B", {kRunning, kSuccess});
   auto& c = h.action("C", {kRunning, kRunning, kSuccess});
   Tree tree = h.load("<Parallel><A/><B/><C/></Parallel>");
-  EXPECT_EQ(tree.tickOnce(), kRunning);
-  EXPECT_EQ(tree.tickOnce(), kRunning);
-  EXPECT_EQ(tree.tickOnce(), kSuccess);
+  EXPECT_EQ(tickTimes(tree, 3), (Statuses{kRunning, kRunning, kSuccess}));
   EXPECT_EQ(a.ticks, 1);
   EXPECT_EQ(b.ticks, 2);
   EXPECT_EQ(c.ticks, 3);
@@ -70,8 +68,7 @@ TEST(Parallel, StartsFreshAfterCompleting) {
   auto& a = h.action("A");
   auto& b = h.action("B");
   Tree tree = h.load("<Parallel><A/><B/></Parallel>");
-  EXPECT_EQ(tree.tickOnce(), kSuccess);
-  EXPECT_EQ(tree.tickOnce(), kSuccess);
+  EXPECT_EQ(tickTimes(tree, 2), (Statuses{kSuccess, kSuccess}));
   EXPECT_EQ(a.ticks, 2);
   EXPECT_EQ(b.ticks, 2);
 }

@@ -124,8 +124,7 @@ TEST(PreConditions, WhileHaltsARunningNodeWhenItTurnsFalse) {
   auto& a = h.action("A", {kRunning});
   Tree tree = h.load("<Sequence><A _while=\"go\"/><AlwaysSuccess/></Sequence>");
   ASSERT_TRUE(tree.rootBlackboard()->set("go", true));
-  EXPECT_EQ(tree.tickOnce(), kRunning);
-  EXPECT_EQ(tree.tickOnce(), kRunning);
+  EXPECT_EQ(tickTimes(tree, 2), (Statuses{kRunning, kRunning}));
   ASSERT_TRUE(tree.rootBlackboard()->set("go", false));
   EXPECT_EQ(tree.tickOnce(), kSuccess) << "A is skipped, the Sequence goes on";
   EXPECT_EQ(a.halts, 1);

@@ -44,8 +44,7 @@ TEST(Sequence, RestartsFromFirstChildAfterAFailure) {
   auto& a = h.action("A");
   h.action("B", {kFailure, kSuccess});
   Tree tree = h.load("<Sequence><A/><B/></Sequence>");
-  EXPECT_EQ(tree.tickOnce(), kFailure);
-  EXPECT_EQ(tree.tickOnce(), kSuccess);
+  EXPECT_EQ(tickTimes(tree, 2), (Statuses{kFailure, kSuccess}));
   EXPECT_EQ(a.ticks, 2);
 }
 
@@ -89,8 +88,7 @@ TEST(SequenceWithMemory, SequenceStarIsAnAlias) {
   auto& a = h.action("A");
   h.action("B", {kFailure, kSuccess});
   Tree tree = h.load("<SequenceStar><A/><B/></SequenceStar>");
-  EXPECT_EQ(tree.tickOnce(), kFailure);
-  EXPECT_EQ(tree.tickOnce(), kSuccess);
+  EXPECT_EQ(tickTimes(tree, 2), (Statuses{kFailure, kSuccess}));
   EXPECT_EQ(a.ticks, 1);
 }
 
@@ -110,9 +108,7 @@ TEST(ReactiveSequence, HaltsTheRunningChildWhenAnEarlierChildFails) {
   h.condition("Ok", {kSuccess, kSuccess, kFailure});
   auto& action = h.action("Act", {kRunning});
   Tree tree = h.load("<ReactiveSequence><Ok/><Act/></ReactiveSequence>");
-  EXPECT_EQ(tree.tickOnce(), kRunning);
-  EXPECT_EQ(tree.tickOnce(), kRunning);
-  EXPECT_EQ(tree.tickOnce(), kFailure);
+  EXPECT_EQ(tickTimes(tree, 3), (Statuses{kRunning, kRunning, kFailure}));
   EXPECT_EQ(action.halts, 1);
   EXPECT_EQ(action.ticks, 2);
   EXPECT_EQ(h.transitionsOf("Act"), (std::vector<std::string>{"IDLE>RUNNING", "RUNNING>IDLE"}));
@@ -123,8 +119,7 @@ TEST(ReactiveSequence, HaltsALaterRunningChildWhenAnEarlierOneStartsRunning) {
   auto& first = h.action("First", {kSuccess, kRunning});
   auto& second = h.action("Second", {kRunning});
   Tree tree = h.load("<ReactiveSequence><First/><Second/></ReactiveSequence>");
-  EXPECT_EQ(tree.tickOnce(), kRunning);
-  EXPECT_EQ(tree.tickOnce(), kRunning);
+  EXPECT_EQ(tickTimes(tree, 2), (Statuses{kRunning, kRunning}));
   EXPECT_EQ(second.halts, 1);
   EXPECT_EQ(first.ticks, 2);
 }

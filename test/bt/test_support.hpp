@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <map>
 #include <memory>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,15 @@
 #include "prompts_to_pavement/bt/logger.hpp"
 #include "prompts_to_pavement/bt/node.hpp"
 #include "prompts_to_pavement/bt/tree.hpp"
+
+namespace p2p::bt {
+
+// Lets gtest print statuses by name in failed assertions.
+inline void PrintTo(NodeStatus status, std::ostream* os) {
+  *os << toString(status);
+}
+
+}  // namespace p2p::bt
 
 namespace p2p::bt::testing {
 
@@ -122,6 +132,15 @@ class Harness {
  private:
   std::map<std::string, LeafState> states_;
 };
+
+using Statuses = std::vector<NodeStatus>;
+
+/// Ticks `tree` `count` times and returns what each tick returned, in order.
+inline Statuses tickTimes(Tree& tree, int count) {
+  Statuses results;
+  for (int tick = 0; tick < count; ++tick) results.push_back(tree.tickOnce());
+  return results;
+}
 
 constexpr NodeStatus kIdle = NodeStatus::IDLE;
 constexpr NodeStatus kRunning = NodeStatus::RUNNING;

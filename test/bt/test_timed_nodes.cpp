@@ -95,9 +95,7 @@ TEST(RateController, KeepsTickingARunningChildEveryTick) {
   Harness h;
   auto& a = h.action("A", {kRunning, kRunning, kSuccess});
   Tree tree = h.load("<RateController hz=\"1\"><A/></RateController>");
-  EXPECT_EQ(tree.tickOnce(), kRunning);
-  EXPECT_EQ(tree.tickOnce(), kRunning);
-  EXPECT_EQ(tree.tickOnce(), kSuccess);
+  EXPECT_EQ(tickTimes(tree, 3), (Statuses{kRunning, kRunning, kSuccess}));
   EXPECT_EQ(a.ticks, 3);
 }
 
