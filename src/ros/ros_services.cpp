@@ -20,6 +20,8 @@ namespace {
 
 /// Spacing of the straight paths that carry DriveOnHeading and BackUp.
 constexpr double kDrivePathSpacing_m = 0.25;
+/// Straight drives whose heading is this close to the road's follow the road.
+constexpr double kRoadAlignedHeading_rad = 0.15;
 
 nav::PlanError planErrorOf(std::uint8_t code) {
   switch (code) {
@@ -224,13 +226,29 @@ nav::MotionId RosServices::drive(const nav::DriveRequest& request) {
     return id;
   }
   // The controller follows a straight path along the current heading, backwards for a
-  // negative speed, capped at the requested speed.
+  // negative speed, capped at the requested speed. A heading within a few degrees of the
+  // road is taken as the road's: the path then keeps the car's offset from the centerline,
+  // so the controller's blockage check does not see a path drifting off the lane.
   const double direction = request.speed_m_s > 0.0 ? 1.0 : -1.0;
+  const auto where = road_.locate(geometry::position(start));
+  const double road_sign =
+      std::cos(geometry::angleDifference(start.yaw, where.heading_rad)) > 0.0 ? 1.0 : -1.0;
+  const double road_heading = where.heading_rad + (road_sign > 0.0 ? 0.0 : geometry::kPi);
+  const bool along_road =
+      std::abs(geometry::angleDifference(start.yaw, road_heading)) < kRoadAlignedHeading_rad;
   nav::Path path;
   const int steps = static_cast<int>(std::ceil(request.distance_m / kDrivePathSpacing_m));
   for (int i = 0; i <= steps; ++i) {
-    const double along = std::min(request.distance_m, i * kDrivePathSpacing_m);
-    path.poses.push_back(geometry::offsetPose(start, direction * along));
+    const double along = direction * std::min(request.distance_m, i * kDrivePathSpacing_m);
+    if (!along_road) {
+      path.poses.push_back(geometry::offsetPose(start, along));
+      continue;
+    }
+    const double station = where.station_m + road_sign * along;
+    const Vec2 point = road_.centerline().offsetPoint(station, where.lateral_m);
+    path.poses.push_back({point.x(), point.y(),
+                          geometry::normalizeAngle(road_.centerline().headingAt(station) +
+                                                   (road_sign > 0.0 ? 0.0 : geometry::kPi))});
   }
   prompts_to_pavement::FollowPathGoal goal;
   goal.path = toPathMsg(path, ::ros::Time::now());
