@@ -17,7 +17,7 @@ class RepeatUntil : public DecoratorNode {
   using DecoratorNode::DecoratorNode;
 
  protected:
-  /// One tick with the run limit read from the node's port.
+  /// One tick allowing `max_runs` runs in all (the derived node reads it from its port).
   NodeStatus tickRepeating(int max_runs);
   void halt() override;
 
