@@ -4,11 +4,11 @@
 #include <algorithm>
 #include <fstream>
 #include <memory>
-#include <sstream>
 #include <string>
 
 #include <gtest/gtest.h>
 
+#include "package_files.hpp"
 #include "prompts_to_pavement/bt/logger.hpp"
 #include "prompts_to_pavement/nav/episode.hpp"
 #include "prompts_to_pavement/world/scenario.hpp"
@@ -35,13 +35,6 @@ std::unique_ptr<Episode> makeEpisode(
   auto episode = Episode::create(scenario.value(), settings);
   EXPECT_TRUE(episode.ok()) << episode.error();
   return std::move(episode).value();
-}
-
-std::string readFile(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
 }
 
 /// Writes a one-tree document around `body` to a temporary file and returns its path.
@@ -101,7 +94,7 @@ TEST(BaselineTree, StopsBeforeTheFireTruckRecoversAndFails) {
 
 TEST(BaselineTree, APatchInTheSlotPassesTheTruckAndReachesTheGoal) {
   auto episode = makeEpisode("fire_truck_blockage");
-  const std::string patch = readFile(kRoot + "/test/trees/patch_pass_fire_truck.xml");
+  const std::string patch = testing::readPackageFile("test/trees/patch_pass_fire_truck.xml");
   int swaps = 0;
   const EpisodeResult result = episode->run([&](Episode& e, const RootFailure&) {
     if (swaps++ > 0) return FailureResponse::end_episode;

@@ -1,25 +1,17 @@
 // trees/catalog.xml must be exactly what the registered nodes export.
-#include <fstream>
-#include <sstream>
 #include <string>
 
 #include <gtest/gtest.h>
 
+#include "package_files.hpp"
 #include "prompts_to_pavement/nav/catalog.hpp"
 
 namespace p2p::nav {
 namespace {
 
-std::string readFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 TEST(Catalog, CommittedCatalogMatchesTheRegisteredNodes) {
-  const std::string path = std::string(P2P_SOURCE_DIR) + "/trees/catalog.xml";
-  const std::string committed = readFile(path);
+  const std::string path = "trees/catalog.xml";
+  const std::string committed = testing::readPackageFile(path);
   ASSERT_FALSE(committed.empty()) << path << " is missing or empty";
   EXPECT_TRUE(committed == catalogXml())
       << path << " is stale: the registered node models changed. Regenerate it from the "

@@ -1,13 +1,12 @@
 // The navigation leaves against a scripted Services: port parsing, statuses, and that a
 // halted asynchronous leaf cancels its motion.
-#include <fstream>
 #include <memory>
-#include <sstream>
 #include <string>
 
 #include <gtest/gtest.h>
 
 #include "fake_services.hpp"
+#include "package_files.hpp"
 #include "prompts_to_pavement/bt/factory.hpp"
 #include "prompts_to_pavement/bt/node.hpp"
 #include "prompts_to_pavement/bt/validator.hpp"
@@ -347,17 +346,10 @@ TEST_F(LeafTest, EveryLeafIsRegisteredWithADescription) {
   }
 }
 
-std::string readTree(const std::string& relative_path) {
-  std::ifstream in(std::string(P2P_SOURCE_DIR) + "/" + relative_path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 TEST_F(LeafTest, TheBaselineTreeAndThePatchValidate) {
   for (const char* path : {"trees/navigate_to_pose_w_replanning_and_recovery.xml",
                            "test/trees/patch_pass_fire_truck.xml"}) {
-    const std::string xml = readTree(path);
+    const std::string xml = testing::readPackageFile(path);
     ASSERT_FALSE(xml.empty()) << path;
     EXPECT_EQ(bt::toString(bt::validate(factory_, xml)), "") << path;
   }
@@ -369,7 +361,7 @@ TEST_F(LeafTest, TheBaselineRunsThePatchSlotFirstAndKeepsToItsLane) {
   services_->plan_result.path = straightPath(10.0);
   services_->lane_policy = LanePolicy::allow_oncoming;
   auto tree = factory_.createTreeFromText(
-      readTree("trees/navigate_to_pose_w_replanning_and_recovery.xml"), blackboard);
+      testing::readPackageFile("trees/navigate_to_pose_w_replanning_and_recovery.xml"), blackboard);
   ASSERT_TRUE(tree.ok()) << tree.errorText();
   EXPECT_EQ(tree->tickOnce(), NodeStatus::RUNNING);
   EXPECT_EQ(services_->lane_policy, LanePolicy::keep_lane);

@@ -3,7 +3,6 @@
 #include <cstdint>
 #include <optional>
 #include <string>
-#include <vector>
 
 #include "prompts_to_pavement/geometry/pose2d.hpp"
 #include "prompts_to_pavement/planning/lane_policy.hpp"
@@ -77,10 +76,10 @@ struct MotionState {
 };
 
 /// A straight motion along the heading the car has when it starts: forward for speed > 0,
-/// backward for speed < 0. Fails when `time_allowance_s` runs out first; ends `blocked` when
-/// an obstacle is closer than the remaining distance plus a margin.
+/// backward for speed < 0. Fails when `time_allowance_s` runs out first; ends `blocked`, the
+/// car braking short of it, when an obstacle on the way comes within braking distance.
 struct DriveRequest {
-  double distance_m = 0.0;  ///< > 0, travelled along the path of the car
+  double distance_m = 0.0;  ///< > 0, measured along the starting heading
   double speed_m_s = 0.0;   ///< signed: < 0 backs up
   double time_allowance_s = 10.0;
 };
