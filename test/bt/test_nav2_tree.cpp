@@ -14,10 +14,9 @@ struct Path {
 };
 
 /// ComputePathToPose: reads the goal, writes a path, replies as scripted.
-class PlannerLeaf : public StatefulActionNode {
+class PlannerLeaf : public ScriptedAction {
  public:
-  PlannerLeaf(const std::string& name, const NodeConfig& config, LeafState* state)
-      : StatefulActionNode(name, config), state_(state) {}
+  using ScriptedAction::ScriptedAction;
   static PortsList providedPorts() {
     return {InputPort<geometry::Pose2D>("goal", "Destination to plan to"),
             OutputPort<Path>("path", "Path created by ComputePathToPose"),
@@ -26,34 +25,22 @@ class PlannerLeaf : public StatefulActionNode {
   NodeStatus onStart() override {
     auto goal = getInput<geometry::Pose2D>("goal");
     if (!goal || !setOutput("path", Path{*goal})) return NodeStatus::FAILURE;
-    return state_->next();
+    return state().next();
   }
-  NodeStatus onRunning() override { return state_->next(); }
-  void onHalted() override { ++state_->halts; }
-
- private:
-  LeafState* state_;
 };
 
 /// FollowPath: needs the planned path, replies as scripted.
-class ControllerLeaf : public StatefulActionNode {
+class ControllerLeaf : public ScriptedAction {
  public:
-  ControllerLeaf(const std::string& name, const NodeConfig& config, LeafState* state)
-      : StatefulActionNode(name, config), state_(state) {}
+  using ScriptedAction::ScriptedAction;
   static PortsList providedPorts() {
     return {InputPort<Path>("path", "Path to follow"),
             InputPort<std::string>("controller_id", "FollowPath", "Controller plugin")};
   }
   NodeStatus onStart() override {
     if (!getInput<Path>("path")) return NodeStatus::FAILURE;
-    ++state_->starts;
-    return state_->next();
+    return ScriptedAction::onStart();
   }
-  NodeStatus onRunning() override { return state_->next(); }
-  void onHalted() override { ++state_->halts; }
-
- private:
-  LeafState* state_;
 };
 
 template <typename Node>

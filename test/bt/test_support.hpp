@@ -55,6 +55,9 @@ class ScriptedAction : public StatefulActionNode {
   NodeStatus onRunning() override { return state_->next(); }
   void onHalted() override { ++state_->halts; }
 
+ protected:
+  LeafState& state() { return *state_; }
+
  private:
   LeafState* state_;
 };
