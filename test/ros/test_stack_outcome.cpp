@@ -121,6 +121,11 @@ TEST_F(StackOutcome, EndsAsTheScenarioExpects) {
       }
     }
     if (finished) break;
+    {
+      // An operator request ends every other expectation early (and fails it below).
+      std::lock_guard<std::mutex> lock(seen_.mutex);
+      if (expect != "operator" && seen_.operator_request) break;
+    }
     ros::WallDuration(0.05).sleep();
   }
   // Let late messages (a swap, a collision) arrive before judging.
