@@ -194,8 +194,11 @@ json planFromScene(const json& descriptor_answer, const std::string& operator_in
 
   const std::string type = spokenType(blocker->value("type", "obstacle"));
   const double distance = blocker->value("distance_m", 0.0);
-  const int pass_m = static_cast<int>(
-      std::lround(distance + typicalLength(blocker->value("type", "")) + settings.pass_margin_m));
+  const int backup_m = distance < settings.maneuver_room_m
+                           ? static_cast<int>(std::ceil(settings.maneuver_room_m - distance))
+                           : 0;
+  const int pass_m = static_cast<int>(std::lround(
+      distance + backup_m + typicalLength(blocker->value("type", "")) + settings.pass_margin_m));
   const int check_m = static_cast<int>(pass_m + settings.clear_check_extra_m);
   const bool use_shoulder = instruction.find("shoulder") != std::string::npos;
   const std::string policy = use_shoulder ? "allow_shoulder" : "allow_oncoming";
@@ -205,14 +208,22 @@ json planFromScene(const json& descriptor_answer, const std::string& operator_in
                                    [&](double d) { return d <= check_m; });
   const std::string check = (traffic_near ? "Wait until the " : "Check that the ") + target +
                             " is clear for " + std::to_string(check_m) + " m.";
-  return json{
-      {"reasoning", "The " + type + " blocks the ego lane " + fixed(distance) +
-                        " m ahead; pass it in the " + target + " once that is clear, then return."},
-      {"subgoals",
-       {"Set the lane policy to " + policy + ".", check,
-        "Change to the " + target + " and drive " + std::to_string(pass_m) + " m at " +
-            fixed(settings.pass_speed_mps, 0) + " m/s to pass the " + type + ".",
-        "Return to the ego lane.", "Restore the keep_lane lane policy."}}};
+  json subgoals = json::array();
+  std::string reasoning = "The " + type + " blocks the ego lane " + fixed(distance) + " m ahead; ";
+  if (backup_m > 0) {
+    subgoals.push_back("Back up " + std::to_string(backup_m) + " m at " +
+                       fixed(settings.backup_speed_mps) + " m/s to make room to steer around the " +
+                       type + ".");
+    reasoning += "it is too close to steer around, so back up first, then ";
+  }
+  subgoals.push_back("Set the lane policy to " + policy + ".");
+  subgoals.push_back(check);
+  subgoals.push_back("Change to the " + target + " and drive " + std::to_string(pass_m) + " m at " +
+                     fixed(settings.pass_speed_mps, 0) + " m/s to pass the " + type + ".");
+  subgoals.push_back("Return to the ego lane.");
+  subgoals.push_back("Restore the keep_lane lane policy.");
+  reasoning += "pass it in the " + target + " once that is clear, then return.";
+  return json{{"reasoning", reasoning}, {"subgoals", subgoals}};
 }
 
 namespace {

@@ -2,8 +2,6 @@
 
 #include <ostream>
 
-#include <httplib.h>
-
 namespace p2p::runner {
 namespace {
 
@@ -11,21 +9,12 @@ std::string offlineDefaultUrl(int port) {
   return "http://127.0.0.1:" + std::to_string(port) + "/v1";
 }
 
-bool answersModels(int port) {
-  httplib::Client client("127.0.0.1", port);
-  client.set_connection_timeout(0, 300'000);
-  client.set_read_timeout(1, 0);
-  const auto response = client.Get("/v1/models");
-  return response && response->status == 200;
-}
-
 }  // namespace
 
 world::Result<std::unique_ptr<Endpoint>> Endpoint::ensure(agents::AgentsConfig& config,
                                                           std::ostream& log) {
   auto endpoint = std::unique_ptr<Endpoint>(new Endpoint());
-  if (config.endpoint.base_url != offlineDefaultUrl(config.offline_port) ||
-      answersModels(config.offline_port)) {
+  if (config.endpoint.base_url != offlineDefaultUrl(config.offline_port)) {
     endpoint->base_url_ = config.endpoint.base_url;
     return endpoint;
   }

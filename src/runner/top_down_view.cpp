@@ -150,7 +150,9 @@ cv::Mat renderTopDown(const world::Scenario& scenario, const TopDownMarks& marks
     const geometry::Vec2 at(marks.failure_pose->x, marks.failure_pose->y);
     cv::circle(canvas.image, canvas.toPixel(at), canvas.pixels(1.2), cv::Scalar(0, 0, 255), 2,
                cv::LINE_AA);
-    label(canvas, at + geometry::Vec2(0.0, 2.5), "baseline FAILURE, swap", cv::Scalar(0, 0, 255));
+    label(canvas, at + geometry::Vec2(0.0, 2.5),
+          marks.swap_time_s ? "baseline FAILURE -> swap" : "baseline FAILURE",
+          cv::Scalar(0, 0, 255));
   }
   return canvas.image;
 }

@@ -17,6 +17,10 @@ struct RuleSettings {
   double pass_margin_m = 10.0;     ///< clearance beyond an obstacle before returning
   double clear_check_extra_m = 30.0;
   double pass_speed_mps = 4.0;
+  /// Free road a car needs ahead to steer around an obstacle from standstill; a closer
+  /// blocker makes the plan back up first.
+  double maneuver_room_m = 10.0;
+  double backup_speed_mps = 1.5;
   double lane_width_m = 3.5;
 };
 

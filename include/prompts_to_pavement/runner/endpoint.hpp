@@ -12,9 +12,9 @@ namespace p2p::runner {
 
 /// The chat-completions endpoint a headless run talks to. A configured server is used as
 /// it is. When the configuration names the offline backend's default address
-/// (http://127.0.0.1:<offline_port>/v1) and nothing answers there, the rule-based offline
-/// backend is started in this process on a free loopback port for the life of the Endpoint,
-/// so a fresh machine needs no server of its own.
+/// (http://127.0.0.1:<offline_port>/v1), the rule-based offline backend is started in this
+/// process on a free loopback port for the life of the Endpoint: a fresh machine needs no
+/// server of its own, and runs side by side never share one.
 class Endpoint {
  public:
   /// Points `config.endpoint.base_url` at the endpoint to use.
