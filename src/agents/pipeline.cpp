@@ -139,7 +139,8 @@ PipelineResult Pipeline::run(const PipelineInput& input) const {
   auto scene = parseSceneReport(described->content);
   if (!scene.ok()) return fail(scene.error().message);
   report.scene = described->content;
-  if (!scene->isCritical) {
+  // An operator's instruction is acted on whatever the Descriptor judged: the operator asked.
+  if (!scene->isCritical && input.operator_instruction.empty()) {
     return finish(std::move(report), PipelineOutcome::kNotCritical,
                   "Descriptor: not critical (confidence " + std::to_string(scene->confidence) +
                       "): " + scene->issueExplanation,

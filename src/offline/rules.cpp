@@ -184,6 +184,14 @@ json planFromScene(const json& descriptor_answer, const std::string& operator_in
   auto stop_plan = [](const std::string& why) {
     return json{{"reasoning", why}, {"subgoals", {"Stop the car.", "Request an operator: " + why}}};
   };
+  if (instruction.find("pull over") != std::string::npos) {
+    return json{{"reasoning",
+                 "the operator asked to pull over: leave the lane onto the shoulder "
+                 "and stop there."},
+                {"subgoals",
+                 {"Set the lane policy to allow_shoulder.", "Pull over onto the shoulder.",
+                  "Stop the car."}}};
+  }
   if (instruction.find("stop") != std::string::npos ||
       instruction.find("operator") != std::string::npos) {
     return stop_plan("the operator asked to stop.");

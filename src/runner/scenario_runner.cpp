@@ -131,6 +131,9 @@ world::Result<RunSummary> runScenario(const std::string& scenario_path,
 
   nav::EpisodeSettings episode_settings;
   episode_settings.tree_path = resolve(settings.package_root, kBaselineTree);
+  auto in_process = nav::loadInProcessSettings(resolve(settings.package_root, "config"));
+  if (!in_process) return world::Error{in_process.error()};
+  episode_settings.services = in_process.value();
   auto created = nav::Episode::create(scenario.value(), episode_settings);
   if (!created) return world::Error{created.error()};
   nav::Episode& episode = *created.value();

@@ -67,7 +67,8 @@ class PipelineTest : public ::testing::Test {
     config_.endpoint.max_retries = 0;
   }
 
-  PipelineResult run(const std::vector<ScriptedReply>& script) {
+  PipelineResult run(const std::vector<ScriptedReply>& script,
+                     const std::string& operator_instruction = "") {
     server_ = std::make_unique<FakeChatServer>(script);
     config_.endpoint.base_url = server_->baseUrl();
     auto pipeline = Pipeline::create(config_, prompts_, bt::exportNodeModels(factory_),
@@ -76,6 +77,7 @@ class PipelineTest : public ::testing::Test {
     PipelineInput input;
     input.frame_bgr = cv::Mat(36, 64, CV_8UC3, cv::Scalar(80, 80, 85));
     input.failure_context = {{"failed_node", "MainTree/NavigateRecovery/ComputePathToPose"}};
+    input.operator_instruction = operator_instruction;
     return pipeline->run(input);
   }
 
@@ -174,6 +176,17 @@ TEST_F(PipelineTest, NotCriticalStopsAfterTheDescriptor) {
   EXPECT_TRUE(result.report.calls[0].tokens_estimated);
   EXPECT_EQ(result.report.toJson()["agents"][0]["tokens"], "estimated");
   EXPECT_GT(result.report.calls[0].prompt_tokens, 85);
+}
+
+TEST_F(PipelineTest, OperatorInstructionIsPlannedEvenWhenTheSceneIsNotCritical) {
+  const auto result = run({{200, completionBody(sceneAnswer(false))},
+                           {200, completionBody(planAnswer())},
+                           {200, completionBody(xmlAnswer(kValidLeaf))}},
+                          "pull over and stop");
+  ASSERT_EQ(result.outcome, PipelineOutcome::kPatched) << result.reason;
+  const auto requests = server_->requests();
+  ASSERT_EQ(requests.size(), 3u);
+  EXPECT_NE(requests[1].dump().find("pull over and stop"), std::string::npos);
 }
 
 TEST_F(PipelineTest, AgentHttpErrorGivesFailSafeWithTheServerMessage) {

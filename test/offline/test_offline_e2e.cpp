@@ -142,5 +142,15 @@ TEST(OfflineGenerator, WaitUntilClearRetriesTheCheck) {
             "</BehaviorTree>");
 }
 
+TEST(OfflineGenerator, BackUpSubGoalBecomesABackUpWithItsDistanceAndSpeed) {
+  const auto catalog = agents::parseCatalogXml(nav::catalogXml());
+  ASSERT_TRUE(catalog.ok());
+  const auto answer = generateSubtree(
+      "Back up 8 m at 1.5 m/s to make room to steer around the fire truck.", catalog.value());
+  EXPECT_EQ(answer["xml"],
+            "<BehaviorTree ID=\"SubGoal\"><BackUp backup_dist=\"8.0\" backup_speed=\"1.5\"/>"
+            "</BehaviorTree>");
+}
+
 }  // namespace
 }  // namespace p2p::offline

@@ -118,5 +118,28 @@ TEST(OfflineRules, OperatorInstructionToUseTheShoulderIsFollowed) {
             "Change to the shoulder and drive 45 m at 4 m/s to pass the fire truck.");
 }
 
+TEST(OfflineRules, BlockerTooCloseToSteerAroundMakesThePlanBackUpFirst) {
+  const auto scene = describeScene(analyse(renderScenarioFrame("fire_truck_blockage", 25.0)));
+  auto close_scene = scene;
+  for (auto& object : close_scene["objects"]) {
+    if (object["symbol"] != "E") object["distance_m"] = 2.7;
+  }
+  const auto plan = planFromScene(close_scene, "");
+  ASSERT_EQ(plan["subgoals"].size(), 6u);
+  EXPECT_EQ(plan["subgoals"][0],
+            "Back up 8 m at 1.5 m/s to make room to steer around the fire truck.");
+  // The pass covers the backed-up stretch too: 2.7 + 8 + 10 (truck) + 10 (margin).
+  EXPECT_EQ(plan["subgoals"][3],
+            "Change to the oncoming lane and drive 31 m at 4 m/s to pass the fire truck.");
+}
+
+TEST(OfflineRules, OperatorInstructionToPullOverPlansTheShoulderAndAStop) {
+  const auto scene = describeScene(analyse(renderScenarioFrame("open_road", 0.0)));
+  const auto plan = planFromScene(scene, "pull over and stop");
+  const std::vector<std::string> expected = {"Set the lane policy to allow_shoulder.",
+                                             "Pull over onto the shoulder.", "Stop the car."};
+  EXPECT_EQ(plan["subgoals"].get<std::vector<std::string>>(), expected);
+}
+
 }  // namespace
 }  // namespace p2p::offline

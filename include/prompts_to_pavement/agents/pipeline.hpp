@@ -32,7 +32,8 @@ struct PipelineResult {
   RunReport report;
 };
 
-/// Descriptor -> Planner -> Generator (one request per sub-goal, each answer validated and
+/// Descriptor -> Planner (skipped when the scene is not critical and no operator
+/// instruction was given) -> Generator (one request per sub-goal, each answer validated and
 /// re-asked with the validator's messages up to max_reasks times) -> joined AgentPatch tree,
 /// validated once more. Never returns an unvalidated tree. Thread-safe for concurrent run()s.
 class Pipeline {
