@@ -12,9 +12,10 @@ target_link_libraries(p2p_offline
   PUBLIC p2p_agents p2p_sim PkgConfig::CPP_HTTPLIB
   PRIVATE opencv_imgproc opencv_imgcodecs)
 
-add_executable(offline_agents src/offline/offline_agents_main.cpp)
-target_link_libraries(offline_agents p2p_offline)
-install(TARGETS offline_agents RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+# The backend without ROS; the ROS node of the same backend is `offline_agents`.
+add_executable(p2p_offline_agents src/offline/offline_agents_main.cpp)
+target_link_libraries(p2p_offline_agents p2p_offline)
+install(TARGETS p2p_offline_agents RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 p2p_add_gtest(test_offline_vision
   SOURCES test/offline/test_vision.cpp test/offline/rendered_frames.cpp

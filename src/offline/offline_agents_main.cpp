@@ -1,4 +1,4 @@
-// offline_agents [--port N] [--config config/agents.yaml]
+// p2p_offline_agents [--port N] [--config config/agents.yaml]
 // Serves the rule-based reference backend (no neural model) as an OpenAI-compatible
 // chat-completions endpoint on 127.0.0.1 until SIGINT or SIGTERM.
 
@@ -12,7 +12,7 @@
 namespace {
 
 int usage() {
-  std::cerr << "usage: offline_agents [--port N] [--config config/agents.yaml]\n"
+  std::cerr << "usage: p2p_offline_agents [--port N] [--config config/agents.yaml]\n"
                "  Rule-based reference backend (classical vision and rules, no neural model)\n"
                "  answering POST /v1/chat/completions and GET /v1/models on 127.0.0.1.\n";
   return 2;
@@ -38,7 +38,7 @@ int main(int argc, char** argv) {
   if (!config_path.empty()) {
     const auto config = agents::loadAgentsConfig(config_path);
     if (!config.ok()) {
-      std::cerr << "offline_agents: " << config.error().describe() << "\n";
+      std::cerr << "p2p_offline_agents: " << config.error().describe() << "\n";
       return 1;
     }
     settings.port = config->offline_port;
@@ -56,12 +56,12 @@ int main(int argc, char** argv) {
   offline::OfflineServer server(settings);
   const auto started = server.start();
   if (!started.ok()) {
-    std::cerr << "offline_agents: " << started.error().describe() << "\n";
+    std::cerr << "p2p_offline_agents: " << started.error().describe() << "\n";
     return 1;
   }
   int received = 0;
   sigwait(&stop_signals, &received);
-  std::cerr << "offline_agents: stopping on signal " << received << std::endl;
+  std::cerr << "p2p_offline_agents: stopping on signal " << received << std::endl;
   server.stop();
   return 0;
 }
