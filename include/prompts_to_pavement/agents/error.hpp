@@ -1,8 +1,8 @@
 #pragma once
 
 #include <string>
-#include <utility>
-#include <variant>
+
+#include "prompts_to_pavement/result.hpp"
 
 namespace p2p::agents {
 
@@ -32,26 +32,8 @@ struct Error {
   std::string describe() const;
 };
 
-/// Either a value or an Error. Accessing the wrong alternative throws std::bad_variant_access.
+/// Either a value or an Error.
 template <typename T>
-class Result {
- public:
-  Result(T value) : data_(std::move(value)) {}
-  Result(Error error) : data_(std::move(error)) {}
-
-  bool ok() const { return std::holds_alternative<T>(data_); }
-  explicit operator bool() const { return ok(); }
-
-  const T& value() const& { return std::get<T>(data_); }
-  T& value() & { return std::get<T>(data_); }
-  T&& value() && { return std::get<T>(std::move(data_)); }
-  const T* operator->() const { return &value(); }
-  T* operator->() { return &value(); }
-
-  const Error& error() const { return std::get<Error>(data_); }
-
- private:
-  std::variant<T, Error> data_;
-};
+using Result = p2p::Result<T, Error>;
 
 }  // namespace p2p::agents

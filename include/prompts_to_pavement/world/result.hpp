@@ -1,8 +1,8 @@
 #pragma once
 
 #include <string>
-#include <utility>
-#include <variant>
+
+#include "prompts_to_pavement/result.hpp"
 
 namespace p2p::world {
 
@@ -11,27 +11,12 @@ struct Error {
   std::string message;
 };
 
-/// Either a value or an Error. Accessing the wrong alternative is a programming error
-/// (std::bad_variant_access).
+/// A value or an Error; `error()` gives the message.
 template <typename T>
-class Result {
+class Result : public p2p::Result<T, Error> {
  public:
-  Result(T value) : data_(std::move(value)) {}
-  Result(Error error) : data_(std::move(error)) {}
-
-  bool ok() const { return std::holds_alternative<T>(data_); }
-  explicit operator bool() const { return ok(); }
-
-  const T& value() const& { return std::get<T>(data_); }
-  T& value() & { return std::get<T>(data_); }
-  T&& value() && { return std::get<T>(std::move(data_)); }
-  const T* operator->() const { return &value(); }
-  T* operator->() { return &value(); }
-
-  const std::string& error() const { return std::get<Error>(data_).message; }
-
- private:
-  std::variant<T, Error> data_;
+  using p2p::Result<T, Error>::Result;
+  const std::string& error() const { return p2p::Result<T, Error>::error().message; }
 };
 
 }  // namespace p2p::world
