@@ -62,6 +62,10 @@ void writeText(const fs::path& path, const std::string& text) {
 
 std::optional<world::ExpectedOutcome> classify(const nav::EpisodeResult& result) {
   if (result.collision_count > 0) return std::nullopt;
+  // A root FAILURE after which the operator was called (no patch) ends as the operator case.
+  if (result.outcome == nav::EpisodeOutcome::root_failure && !result.operator_message.empty()) {
+    return world::ExpectedOutcome::operator_request;
+  }
   switch (result.outcome) {
     case nav::EpisodeOutcome::goal_reached:
       return world::ExpectedOutcome::success;

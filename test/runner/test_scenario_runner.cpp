@@ -80,6 +80,32 @@ TEST(ScenarioRunner, OpenRoadReachesTheGoalWithoutAskingTheAgents) {
   EXPECT_LE(run->episode.distance_to_goal_m, 1.0);
 }
 
+TEST(ScenarioRunner, UnreachableEndpointStopsTheCarAndRaisesTheOperatorWithoutASwap) {
+  // The shipped agents configuration with the endpoint moved to a closed port.
+  std::ifstream shipped(std::string(P2P_SOURCE_DIR) + "/config/agents.yaml");
+  std::string config((std::istreambuf_iterator<char>(shipped)), {});
+  const std::string default_url = "http://127.0.0.1:8765/v1";
+  ASSERT_NE(config.find(default_url), std::string::npos);
+  config.replace(config.find(default_url), default_url.size(), "http://127.0.0.1:9/v1");
+  const fs::path config_path = fs::temp_directory_path() / "p2p_closed_endpoint_agents.yaml";
+  std::ofstream(config_path) << config;
+
+  RunnerSettings settings = settingsFor("closed_endpoint", true);
+  settings.agents_config = config_path.string();
+  std::ostringstream log;
+  const auto run = runScenario(scenarioPath("fire_truck_blockage"), settings, log);
+  ASSERT_TRUE(run.ok()) << run.error();
+  EXPECT_EQ(run->outcome, world::ExpectedOutcome::operator_request) << log.str();
+  EXPECT_EQ(run->swaps, 0);
+  EXPECT_EQ(run->pipeline_runs, 1);
+  EXPECT_EQ(run->episode.collision_count, 0);
+  EXPECT_NE(run->episode.operator_message.find("cannot reach http://127.0.0.1:9/v1"),
+            std::string::npos)
+      << run->episode.operator_message;
+  ASSERT_FALSE(run->episode.trajectory.empty());
+  EXPECT_NEAR(run->episode.trajectory.back().speed_m_s, 0.0, 0.1);
+}
+
 TEST(ScenarioRunner, BrokenScenarioFileIsReportedWithItsLoaderMessage) {
   const fs::path broken = fs::temp_directory_path() / "p2p_broken_scenario.yaml";
   std::ofstream(broken) << "name: broken\nroad: [1, 2\n";
