@@ -65,8 +65,17 @@ void PlannerServer::onGoal(const prompts_to_pavement::ComputePathToPoseGoalConst
     return;
   }
   const geometry::Pose2D target = fromPoseMsg(goal->goal.pose);
-  const planning::PlanResult plan = costmap_.withCostmap(
-      [&](const planning::Costmap& costmap) { return planner_->plan(*start, target, costmap); });
+  // The navigator sets the lane policy parameter before it asks for a path under that policy;
+  // the latched /lane_policy message may still be on its way (a ChangeLane right after its
+  // SetLanePolicy), so the parameter decides.
+  std::string policy_name;
+  const auto policy = nh_.getParam(kLanePolicyParam, policy_name)
+                          ? planning::parseLanePolicy(policy_name)
+                          : std::nullopt;
+  const planning::PlanResult plan = costmap_.withCostmap([&](planning::Costmap& costmap) {
+    if (policy) costmap.setLanePolicy(*policy);
+    return planner_->plan(*start, target, costmap);
+  });
   if (!plan.ok()) {
     result.error_code = errorCodeOf(plan.failure().kind);
     result.error_msg = plan.failure().message;

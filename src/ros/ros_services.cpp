@@ -22,6 +22,14 @@ namespace {
 constexpr double kDrivePathSpacing_m = 0.25;
 /// Straight drives whose heading is this close to the road's follow the road.
 constexpr double kRoadAlignedHeading_rad = 0.15;
+/// A straight drive is complete this close to its end. The controller's own goal check
+/// would also wait for the car to stand still within its tolerance, which a drive that
+/// hands over to the next action does not need.
+constexpr double kDriveEndTolerance_m = 0.1;
+/// The path of a straight drive runs on this many seconds (at the drive's speed) past its
+/// end: the controller slows down towards a path's end, and the drive ends by distance
+/// (above) rather than there, so it keeps its speed all the way.
+constexpr double kDriveRunOut_s = 3.0;
 
 nav::PlanError planErrorOf(std::uint8_t code) {
   switch (code) {
@@ -188,9 +196,17 @@ void RosServices::refreshCurrent() const {
     return;
   }
   motion.state = motionStateOf(follow_client_.getState(), follow_client_.getResult());
-  if (motion.kind == Motion::Kind::drive && motion.state.status == MotionStatus::running &&
-      t > motion.deadline_s) {
-    motion.state = {MotionStatus::failed, "time allowance exceeded"};
+  if (motion.kind != Motion::Kind::drive || motion.state.status != MotionStatus::running) return;
+  const Vec2 moved = geometry::position(pose()) - geometry::position(motion.start);
+  const double direction = motion.signed_distance_m > 0.0 ? 1.0 : -1.0;
+  const double travelled_m = direction * moved.dot(geometry::headingVector(motion.start.yaw));
+  const double remaining_m = std::abs(motion.signed_distance_m) - travelled_m;
+  if (remaining_m <= kDriveEndTolerance_m) {
+    motion.state = {MotionStatus::succeeded, "drove " + std::to_string(travelled_m) + " m"};
+    const_cast<FollowClient&>(follow_client_).cancelGoal();
+  } else if (t > motion.deadline_s) {
+    motion.state = {MotionStatus::failed,
+                    "time allowance exceeded with " + std::to_string(remaining_m) + " m to go"};
     const_cast<FollowClient&>(follow_client_).cancelGoal();
   }
 }
@@ -219,6 +235,8 @@ nav::MotionId RosServices::drive(const nav::DriveRequest& request) {
   Motion motion;
   motion.kind = Motion::Kind::drive;
   motion.deadline_s = now() + request.time_allowance_s;
+  motion.start = start;
+  motion.signed_distance_m = request.speed_m_s > 0.0 ? request.distance_m : -request.distance_m;
   const nav::MotionId id = startMotion(motion);
   if (request.distance_m <= 0.0 || request.speed_m_s == 0.0) {
     motions_[id].state = {MotionStatus::failed,
@@ -236,15 +254,18 @@ nav::MotionId RosServices::drive(const nav::DriveRequest& request) {
   const double road_heading = where.heading_rad + (road_sign > 0.0 ? 0.0 : geometry::kPi);
   const bool along_road =
       std::abs(geometry::angleDifference(start.yaw, road_heading)) < kRoadAlignedHeading_rad;
+  const double path_m = request.distance_m + std::abs(request.speed_m_s) * kDriveRunOut_s;
   nav::Path path;
-  const int steps = static_cast<int>(std::ceil(request.distance_m / kDrivePathSpacing_m));
+  const int steps = static_cast<int>(std::ceil(path_m / kDrivePathSpacing_m));
   for (int i = 0; i <= steps; ++i) {
-    const double along = direction * std::min(request.distance_m, i * kDrivePathSpacing_m);
+    const double along = direction * std::min(path_m, i * kDrivePathSpacing_m);
     if (!along_road) {
       path.poses.push_back(geometry::offsetPose(start, along));
       continue;
     }
     const double station = where.station_m + road_sign * along;
+    // The run-out stops at the road's ends.
+    if (station < 0.0 || station > road_.length()) break;
     const Vec2 point = road_.centerline().offsetPoint(station, where.lateral_m);
     path.poses.push_back({point.x(), point.y(),
                           geometry::normalizeAngle(road_.centerline().headingAt(station) +
@@ -308,6 +329,7 @@ void RosServices::setLanePolicy(nav::LanePolicy policy) {
   costmap_.withCostmap([&](planning::Costmap& costmap) { costmap.setLanePolicy(policy); });
   std_msgs::String msg;
   msg.data = std::string(planning::toString(policy));
+  nh_.setParam(kLanePolicyParam, msg.data);
   policy_pub_.publish(msg);
 }
 

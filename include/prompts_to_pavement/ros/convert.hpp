@@ -37,6 +37,9 @@ inline constexpr char kOdomFrame[] = "odom";
 inline constexpr char kBaseFrame[] = "base_link";
 inline constexpr char kLaserFrame[] = "laser";
 inline constexpr char kCameraFrame[] = "camera";
+/// Parameter holding the lane policy the navigator set last (as /lane_policy, but read
+/// synchronously by the planner server).
+inline constexpr char kLanePolicyParam[] = "lane_policy";
 
 /// Yaw of a quaternion about z (roll and pitch are ignored: the world is planar).
 double yawOf(const geometry_msgs::Quaternion& q);

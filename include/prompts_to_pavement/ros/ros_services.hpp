@@ -91,6 +91,9 @@ class RosServices : public nav::Services {
     Kind kind = Kind::wait;
     nav::MotionState state{nav::MotionStatus::running, ""};
     double deadline_s = 0.0;
+    /// Straight drives: where they started and how far they go (negative: backwards).
+    nav::Pose2D start;
+    double signed_distance_m = 0.0;
   };
 
   /// Keeps the returns on the carriageway (not the curb) for the perception queries.
