@@ -122,9 +122,11 @@ TEST_F(StackOutcome, EndsAsTheScenarioExpects) {
     }
     if (finished) break;
     {
-      // An operator request ends every other expectation early (and fails it below).
+      // An operator request or a reached goal ends every other expectation early (and
+      // fails it below).
       std::lock_guard<std::mutex> lock(seen_.mutex);
       if (expect != "operator" && seen_.operator_request) break;
+      if (expect != "goal_reached" && seen_.status.rfind("GOAL REACHED", 0) == 0) break;
     }
     ros::WallDuration(0.05).sleep();
   }
@@ -132,11 +134,12 @@ TEST_F(StackOutcome, EndsAsTheScenarioExpects) {
   ros::WallDuration(1.0).sleep();
 
   std::lock_guard<std::mutex> lock(seen_.mutex);
-  EXPECT_TRUE(finished) << "did not end as '" << expect << "' within " << limit_s
-                        << " s of sim time; last status: " << seen_.status;
-  EXPECT_EQ(seen_.collisions, 0);
   ASSERT_TRUE(seen_.odom.has_value());
   const auto& position = seen_.odom->pose.pose.position;
+  EXPECT_TRUE(finished) << "did not end as '" << expect << "' within " << limit_s
+                        << " s of sim time; last status: " << seen_.status << "; car at ("
+                        << position.x << ", " << position.y << ")";
+  EXPECT_EQ(seen_.collisions, 0);
   if (expect == "goal_reached") {
     EXPECT_LE(std::hypot(position.x - scenario->goal.x, position.y - scenario->goal.y), 1.0);
   }
