@@ -6,6 +6,8 @@ function(p2p_add_gtest name)
     return()
   endif()
   catkin_add_gtest(${name} ${ARG_SOURCES} WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  # Test files each define their own fixtures in anonymous namespaces: never merge them.
+  set_target_properties(${name} PROPERTIES UNITY_BUILD OFF)
   target_link_libraries(${name} ${ARG_LIBS} Threads::Threads)
   target_compile_definitions(${name} PRIVATE P2P_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 endfunction()

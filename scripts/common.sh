@@ -39,8 +39,10 @@ p2p_build() {
   ln -sfn "$P2P_ROOT" "$P2P_WS/src/prompts_to_pavement"
   [[ -e $P2P_WS/src/CMakeLists.txt ]] || ln -s /usr/share/catkin/cmake/toplevel.cmake "$P2P_WS/src/CMakeLists.txt"
   p2p_log "building in $P2P_WS"
+  # Unity builds merge each library's sources into a few translation units: a fresh build
+  # parses the heavy headers (ROS, Eigen, OpenCV, OMPL) far fewer times.
   (cd "$P2P_WS" && catkin_make -j"$P2P_JOBS" -DPYTHON_EXECUTABLE=/usr/bin/python3 \
-    -DCMAKE_BUILD_TYPE=Release "$@")
+    -DCMAKE_BUILD_TYPE=Release -DCMAKE_UNITY_BUILD=ON -DCMAKE_UNITY_BUILD_BATCH_SIZE=16 "$@")
 }
 
 p2p_source_workspace() {

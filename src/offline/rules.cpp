@@ -174,12 +174,10 @@ json planFromScene(const json& descriptor_answer, const std::string& operator_in
   const std::string instruction = lower(operator_instruction);
   const json objects = descriptor_answer.value("objects", json::array());
   std::optional<json> blocker;
-  std::vector<double> oncoming_distances;
   for (const auto& object : objects) {
     if (!object.is_object() || object.value("symbol", "") == "E") continue;
     const std::string lane = object.value("lane", "");
     if (lane == "ego" && !blocker) blocker = object;
-    if (lane == "oncoming") oncoming_distances.push_back(object.value("distance_m", 0.0));
   }
   auto stop_plan = [](const std::string& why) {
     return json{{"reasoning", why}, {"subgoals", {"Stop the car.", "Request an operator: " + why}}};
@@ -211,11 +209,10 @@ json planFromScene(const json& descriptor_answer, const std::string& operator_in
   const bool use_shoulder = instruction.find("shoulder") != std::string::npos;
   const std::string policy = use_shoulder ? "allow_shoulder" : "allow_oncoming";
   const std::string target = use_shoulder ? "shoulder" : "oncoming lane";
-  const bool traffic_near =
-      !use_shoulder && std::any_of(oncoming_distances.begin(), oncoming_distances.end(),
-                                   [&](double d) { return d <= check_m; });
-  const std::string check = (traffic_near ? "Wait until the " : "Check that the ") + target +
-                            " is clear for " + std::to_string(check_m) + " m.";
+  // One forward frame cannot tell what comes from behind or beyond the view: always wait
+  // for the target lane to be clear instead of failing on the first look.
+  const std::string check =
+      "Wait until the " + target + " is clear for " + std::to_string(check_m) + " m.";
   json subgoals = json::array();
   std::string reasoning = "The " + type + " blocks the ego lane " + fixed(distance) + " m ahead; ";
   if (backup_m > 0) {

@@ -100,11 +100,11 @@ TEST(OfflineRules, OpenRoadIsNotCritical) {
   EXPECT_EQ(answer["objects"].size(), 1u);
 }
 
-TEST(OfflineRules, PlanPassesInTheOncomingLaneAfterCheckingItIsClear) {
+TEST(OfflineRules, PlanPassesInTheOncomingLaneOnceItIsClear) {
   const auto scene = describeScene(analyse(renderScenarioFrame("fire_truck_blockage", 25.0)));
   const auto plan = planFromScene(scene, "");
   const std::vector<std::string> expected = {
-      "Set the lane policy to allow_oncoming.", "Check that the oncoming lane is clear for 75 m.",
+      "Set the lane policy to allow_oncoming.", "Wait until the oncoming lane is clear for 75 m.",
       "Change to the oncoming lane and drive 45 m at 4 m/s to pass the fire truck.",
       "Return to the ego lane.", "Restore the keep_lane lane policy."};
   EXPECT_EQ(plan["subgoals"].get<std::vector<std::string>>(), expected);
