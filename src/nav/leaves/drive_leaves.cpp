@@ -27,10 +27,29 @@ class Wait : public MotionAction {
   }
 };
 
-/// Reverses backup_dist metres straight back at backup_speed.
-class BackUp : public MotionAction {
+/// A straight drive whose distance and speed come from the named ports; `direction` is +1
+/// forward, -1 backward, whatever sign the speed port holds.
+class StraightDrive : public MotionAction {
  public:
   using MotionAction::MotionAction;
+
+ protected:
+  Expected<MotionId> startStraightDrive(const char* distance_port, const char* speed_port,
+                                        double direction) {
+    auto distance = getInput<double>(distance_port);
+    auto speed = getInput<double>(speed_port);
+    auto allowance = getInput<double>("time_allowance");
+    if (!distance) return Expected<MotionId>::failure(distance.error());
+    if (!speed) return Expected<MotionId>::failure(speed.error());
+    if (!allowance) return Expected<MotionId>::failure(allowance.error());
+    return services().drive({*distance, direction * std::abs(*speed), *allowance});
+  }
+};
+
+/// Reverses backup_dist metres straight back at backup_speed.
+class BackUp : public StraightDrive {
+ public:
+  using StraightDrive::StraightDrive;
 
   static bt::PortsList providedPorts() {
     return {InputPort<double>("backup_dist", 0.5, "Distance to reverse, metres.").range(0.05, 20.0),
@@ -41,20 +60,14 @@ class BackUp : public MotionAction {
 
  protected:
   Expected<MotionId> startMotion() override {
-    auto distance = getInput<double>("backup_dist");
-    auto speed = getInput<double>("backup_speed");
-    auto allowance = getInput<double>("time_allowance");
-    if (!distance) return Expected<MotionId>::failure(distance.error());
-    if (!speed) return Expected<MotionId>::failure(speed.error());
-    if (!allowance) return Expected<MotionId>::failure(allowance.error());
-    return services().drive({*distance, -std::abs(*speed), *allowance});
+    return startStraightDrive("backup_dist", "backup_speed", -1.0);
   }
 };
 
 /// Drives dist_to_travel metres along the heading the car has when it starts.
-class DriveOnHeading : public MotionAction {
+class DriveOnHeading : public StraightDrive {
  public:
-  using MotionAction::MotionAction;
+  using StraightDrive::StraightDrive;
 
   static bt::PortsList providedPorts() {
     return {
@@ -66,13 +79,7 @@ class DriveOnHeading : public MotionAction {
 
  protected:
   Expected<MotionId> startMotion() override {
-    auto distance = getInput<double>("dist_to_travel");
-    auto speed = getInput<double>("speed");
-    auto allowance = getInput<double>("time_allowance");
-    if (!distance) return Expected<MotionId>::failure(distance.error());
-    if (!speed) return Expected<MotionId>::failure(speed.error());
-    if (!allowance) return Expected<MotionId>::failure(allowance.error());
-    return services().drive({*distance, std::abs(*speed), *allowance});
+    return startStraightDrive("dist_to_travel", "speed", 1.0);
   }
 };
 
