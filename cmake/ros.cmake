@@ -60,8 +60,9 @@ if(CATKIN_ENABLE_TESTING AND P2P_STACK_COMPLETE)
                         Threads::Threads)
   add_dependencies(test_stack_outcome ${PROJECT_NAME}_generate_messages_cpp)
   add_dependencies(tests test_stack_outcome)
-  # fire_truck_blockage and replan_pull_over do not yet pass reliably on a loaded 2-core
-  # machine; they run by hand: `rostest prompts_to_pavement <name>.test`.
+  # Run by hand (`rostest prompts_to_pavement <name>.test`): fire_truck_blockage, whose
+  # baseline-failure time still varies with machine load, and replan_pull_over, which does not
+  # pass yet (the car stops short of the shoulder).
   foreach(test open_road closed_endpoint)
     add_rostest(test/ros/${test}.test DEPENDENCIES test_stack_outcome)
   endforeach()
