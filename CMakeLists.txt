@@ -12,16 +12,10 @@ add_compile_options(-Wall -Wextra)
 
 # Modules of the ROS-free core, in dependency order. Each one lives in cmake/<module>.cmake,
 # which declares its library, its gtest suites and its benchmarks.
-set(P2P_CORE_MODULES bt geometry world sim planning control agents offline nav runner)
+set(P2P_CORE_MODULES bt geometry world sim planning control nav agents offline runner)
 
 # ROS message/service/action generation must precede catkin_package().
-set(P2P_CATKIN_COMPONENTS)
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cmake/ros_interfaces.cmake)
-  include(cmake/ros_interfaces.cmake)
-else()
-  find_package(catkin REQUIRED)
-  catkin_package(INCLUDE_DIRS include)
-endif()
+include(cmake/ros_interfaces.cmake)
 
 find_package(Eigen3 REQUIRED)
 find_package(PkgConfig REQUIRED)
@@ -35,9 +29,7 @@ find_package(benchmark QUIET)
 include(cmake/p2p_helpers.cmake)
 
 foreach(module ${P2P_CORE_MODULES} ros)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cmake/${module}.cmake)
-    include(cmake/${module}.cmake)
-  endif()
+  include(cmake/${module}.cmake)
 endforeach()
 
 install(DIRECTORY launch config prompts trees DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

@@ -30,25 +30,17 @@ p2p_add_gtest(test_agents_units
   SOURCES test/agents/test_agents_units.cpp
   LIBS p2p_agents gtest_main)
 
-# The validator adapter over the behavior-tree engine, and what needs it.
-if(TARGET p2p_bt)
-  add_library(p2p_agents_bt STATIC src/agents/bt_validator.cpp)
-  target_link_libraries(p2p_agents_bt PUBLIC p2p_agents p2p_bt)
+# The validator adapter over the behavior-tree engine.
+add_library(p2p_agents_bt STATIC src/agents/bt_validator.cpp)
+target_link_libraries(p2p_agents_bt PUBLIC p2p_agents p2p_bt)
 
-  p2p_add_gtest(test_agents_pipeline
-    SOURCES test/agents/test_pipeline.cpp test/agents/fake_server.cpp
-    LIBS p2p_agents_bt PkgConfig::CPP_HTTPLIB gtest_main)
-endif()
+p2p_add_gtest(test_agents_pipeline
+  SOURCES test/agents/test_pipeline.cpp test/agents/fake_server.cpp
+  LIBS p2p_agents_bt PkgConfig::CPP_HTTPLIB gtest_main)
 
-# `p2p_agents` validates against the navigation leaves, whose target is declared after this
-# file; the executable target has its own name because the library is p2p_agents.
-function(p2p_agents_add_command)
-  if(NOT TARGET p2p_nav OR NOT TARGET p2p_agents_bt)
-    return()
-  endif()
-  add_executable(p2p_agents_command src/agents/p2p_agents_main.cpp)
-  set_target_properties(p2p_agents_command PROPERTIES OUTPUT_NAME p2p_agents)
-  target_link_libraries(p2p_agents_command p2p_agents_bt p2p_nav opencv_imgcodecs)
-  install(TARGETS p2p_agents_command RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-endfunction()
-cmake_language(DEFER CALL p2p_agents_add_command)
+# `p2p_agents` validates against the navigation leaves; the executable target has its own
+# name because the library is p2p_agents.
+add_executable(p2p_agents_command src/agents/p2p_agents_main.cpp)
+set_target_properties(p2p_agents_command PROPERTIES OUTPUT_NAME p2p_agents)
+target_link_libraries(p2p_agents_command p2p_agents_bt p2p_nav opencv_imgcodecs)
+install(TARGETS p2p_agents_command RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

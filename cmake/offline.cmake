@@ -1,8 +1,5 @@
 # offline: the rule-based reference backend (classical vision + rules, no neural model)
-# behind an OpenAI-compatible server, and the `offline_agents` command.
-if(NOT TARGET p2p_agents OR NOT TARGET p2p_sim)
-  return()
-endif()
+# behind an OpenAI-compatible server, and the `p2p_offline_agents` command.
 
 add_library(p2p_offline STATIC
   src/offline/backend.cpp
@@ -21,17 +18,9 @@ p2p_add_gtest(test_offline_vision
   SOURCES test/offline/test_vision.cpp test/offline/rendered_frames.cpp
   LIBS p2p_offline gtest_main)
 
-# The end-to-end test and the agents benchmarks validate against the navigation catalog,
-# whose target is declared after this file.
-function(p2p_offline_add_nav_parts)
-  if(NOT TARGET p2p_nav OR NOT TARGET p2p_agents_bt)
-    return()
-  endif()
-  p2p_add_gtest(test_offline_e2e
-    SOURCES test/offline/test_offline_e2e.cpp test/offline/rendered_frames.cpp
-    LIBS p2p_offline p2p_agents_bt p2p_nav gtest_main)
-  p2p_add_benchmark(bench_agents
-    SOURCES bench/agents/bench_agents.cpp test/offline/rendered_frames.cpp
-    LIBS p2p_offline p2p_agents_bt p2p_nav)
-endfunction()
-cmake_language(DEFER CALL p2p_offline_add_nav_parts)
+p2p_add_gtest(test_offline_e2e
+  SOURCES test/offline/test_offline_e2e.cpp test/offline/rendered_frames.cpp
+  LIBS p2p_offline p2p_agents_bt p2p_nav gtest_main)
+p2p_add_benchmark(bench_agents
+  SOURCES bench/agents/bench_agents.cpp test/offline/rendered_frames.cpp
+  LIBS p2p_offline p2p_agents_bt p2p_nav)

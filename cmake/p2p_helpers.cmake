@@ -14,9 +14,7 @@ endfunction()
 
 # p2p_add_benchmark(<name> SOURCES <files...> LIBS <targets...>)
 # A Google Benchmark binary, built only by the `p2p_benchmarks` target (scripts/bench).
-if(NOT TARGET p2p_benchmarks)
-  add_custom_target(p2p_benchmarks)
-endif()
+add_custom_target(p2p_benchmarks)
 function(p2p_add_benchmark name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   if(NOT benchmark_FOUND)

@@ -1,6 +1,5 @@
 # The ROS layer: node classes under src/ros/ (one library per node, so each node links only
-# the core modules it wraps), their mains under src/nodes/, and the rostests. Each node is
-# built once the modules it stands on exist.
+# the core modules it wraps), their mains under src/nodes/, and the rostests.
 find_package(std_srvs REQUIRED)
 find_package(rosgraph_msgs REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
@@ -17,42 +16,26 @@ function(p2p_add_ros_node node)
   install(TARGETS ${node}_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 endfunction()
 
-if(TARGET p2p_sim AND TARGET p2p_planning)
-  # Conversions and the helpers every node shares.
-  add_library(p2p_ros
-    src/ros/convert.cpp
-    src/ros/node_support.cpp
-    src/ros/scan_costmap.cpp)
-  target_include_directories(p2p_ros SYSTEM PUBLIC ${catkin_INCLUDE_DIRS})
-  target_link_libraries(p2p_ros PUBLIC p2p_sim p2p_planning ${catkin_LIBRARIES} Threads::Threads)
-  add_dependencies(p2p_ros ${PROJECT_NAME}_generate_messages_cpp)
+# Conversions and the helpers every node shares.
+add_library(p2p_ros
+  src/ros/convert.cpp
+  src/ros/node_support.cpp
+  src/ros/scan_costmap.cpp)
+target_include_directories(p2p_ros SYSTEM PUBLIC ${catkin_INCLUDE_DIRS})
+target_link_libraries(p2p_ros PUBLIC p2p_sim p2p_planning ${catkin_LIBRARIES} Threads::Threads)
+add_dependencies(p2p_ros ${PROJECT_NAME}_generate_messages_cpp)
 
-  p2p_add_ros_node(sim SOURCES src/ros/sim_node.cpp)
-  p2p_add_ros_node(planner_server SOURCES src/ros/planner_server.cpp)
-  if(TARGET p2p_control)
-    p2p_add_ros_node(controller_server SOURCES src/ros/controller_server.cpp LIBS p2p_control)
-  endif()
-  if(TARGET p2p_nav)
-    p2p_add_ros_node(bt_navigator
-      SOURCES src/ros/ros_services.cpp src/ros/bt_navigator.cpp
-      LIBS p2p_nav nlohmann_json::nlohmann_json)
-  endif()
-  if(TARGET p2p_nav AND TARGET p2p_runner)
-    p2p_add_ros_node(trigger SOURCES src/ros/trigger.cpp LIBS p2p_nav p2p_runner p2p_agents)
-  endif()
-  if(TARGET p2p_offline)
-    p2p_add_ros_node(offline_agents SOURCES src/ros/offline_agents_node.cpp LIBS p2p_offline)
-  endif()
-endif()
+p2p_add_ros_node(sim SOURCES src/ros/sim_node.cpp)
+p2p_add_ros_node(planner_server SOURCES src/ros/planner_server.cpp)
+p2p_add_ros_node(controller_server SOURCES src/ros/controller_server.cpp LIBS p2p_control)
+p2p_add_ros_node(bt_navigator
+  SOURCES src/ros/ros_services.cpp src/ros/bt_navigator.cpp
+  LIBS p2p_nav nlohmann_json::nlohmann_json)
+p2p_add_ros_node(trigger SOURCES src/ros/trigger.cpp LIBS p2p_nav p2p_runner p2p_agents)
+p2p_add_ros_node(offline_agents SOURCES src/ros/offline_agents_node.cpp LIBS p2p_offline)
 
 # rostests of the full stack; their test executable is built by `make tests`.
-set(P2P_STACK_COMPLETE TRUE)
-foreach(node sim planner_server controller_server bt_navigator trigger offline_agents)
-  if(NOT TARGET ${node}_node)
-    set(P2P_STACK_COMPLETE FALSE)
-  endif()
-endforeach()
-if(CATKIN_ENABLE_TESTING AND P2P_STACK_COMPLETE)
+if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   add_executable(test_stack_outcome EXCLUDE_FROM_ALL test/ros/test_stack_outcome.cpp)
   target_include_directories(test_stack_outcome SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})

@@ -1,18 +1,16 @@
 # runner: the headless scenario runner (p2p_run_scenario): in-process navigation, the agent
 # pipeline over HTTP, the run folder.
-if(TARGET p2p_nav_in_process AND TARGET p2p_agents_bt AND TARGET p2p_offline)
-  add_library(p2p_runner STATIC
-    src/runner/endpoint.cpp
-    src/runner/scenario_runner.cpp
-    src/runner/top_down_view.cpp)
-  target_link_libraries(p2p_runner PUBLIC p2p_nav_in_process p2p_agents_bt p2p_offline
-                        PRIVATE opencv_imgcodecs opencv_imgproc)
+add_library(p2p_runner STATIC
+  src/runner/endpoint.cpp
+  src/runner/scenario_runner.cpp
+  src/runner/top_down_view.cpp)
+target_link_libraries(p2p_runner PUBLIC p2p_nav_in_process p2p_agents_bt p2p_offline
+                      PRIVATE opencv_imgcodecs opencv_imgproc)
 
-  add_executable(p2p_run_scenario src/tools/run_scenario_main.cpp)
-  target_compile_definitions(p2p_run_scenario PRIVATE
-                             P2P_PACKAGE_ROOT="${CMAKE_CURRENT_SOURCE_DIR}")
-  target_link_libraries(p2p_run_scenario p2p_runner)
-  install(TARGETS p2p_run_scenario RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+add_executable(p2p_run_scenario src/tools/run_scenario_main.cpp)
+target_compile_definitions(p2p_run_scenario PRIVATE
+                           P2P_PACKAGE_ROOT="${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(p2p_run_scenario p2p_runner)
+install(TARGETS p2p_run_scenario RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
-  p2p_add_gtest(test_runner SOURCES test/runner/test_scenario_runner.cpp LIBS p2p_runner gtest_main)
-endif()
+p2p_add_gtest(test_runner SOURCES test/runner/test_scenario_runner.cpp LIBS p2p_runner gtest_main)
