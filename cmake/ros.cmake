@@ -43,10 +43,7 @@ if(CATKIN_ENABLE_TESTING)
                         Threads::Threads)
   add_dependencies(test_stack_outcome ${PROJECT_NAME}_generate_messages_cpp)
   add_dependencies(tests test_stack_outcome)
-  # Run by hand (`rostest prompts_to_pavement <name>.test`): fire_truck_blockage, whose
-  # baseline-failure time still varies with machine load, and replan_pull_over, which does not
-  # pass yet (the car stops short of the shoulder).
-  foreach(test open_road closed_endpoint)
+  foreach(test fire_truck_blockage open_road replan_pull_over closed_endpoint)
     add_rostest(test/ros/${test}.test DEPENDENCIES test_stack_outcome)
   endforeach()
 endif()

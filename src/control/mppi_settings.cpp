@@ -127,11 +127,12 @@ MppiSettings parse(const YAML::Node& root) {
     r->nonNegative("weight", s.goal_angle.weight);
     r->positive("activation_distance", s.goal_angle.activation_distance_m);
   }
-  if (auto r = top.section("obstacle",
-                           {"weight", "collision_cost", "repulsion_distance", "step_stride"})) {
+  if (auto r = top.section("obstacle", {"weight", "collision_cost", "repulsion_distance",
+                                        "near_goal_distance", "step_stride"})) {
     r->nonNegative("weight", s.obstacle.weight);
     r->nonNegative("collision_cost", s.obstacle.collision_cost);
     r->nonNegative("repulsion_distance", s.obstacle.repulsion_distance_m);
+    r->nonNegative("near_goal_distance", s.obstacle.near_goal_distance_m);
     r->positiveInteger("step_stride", s.obstacle.step_stride);
   }
   if (auto r = top.section("constraint",

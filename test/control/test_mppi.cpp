@@ -51,6 +51,7 @@ TEST(MppiSettings, LoadsTheShippedFile) {
   EXPECT_DOUBLE_EQ(settings->model_dt, 0.05);
   EXPECT_EQ(settings->critics.size(), 7u);
   EXPECT_GE(settings->checks.stop_clearance_m, 1.0);
+  EXPECT_DOUBLE_EQ(settings->obstacle.near_goal_distance_m, 8.0);
 }
 
 TEST(MppiSettings, UnknownKeyIsAnErrorNamingFileLineAndField) {
@@ -167,6 +168,46 @@ TEST(ObstacleCritic, GivesTheCollisionCostOnlyToTheSampleDrivingIntoTheBox) {
   critic.score(data);
   EXPECT_GE(costs[0], settings.obstacle.collision_cost);
   EXPECT_LT(costs[1], settings.obstacle.collision_cost);
+}
+
+/// The obstacle cost of one sample standing still at `pose` while the car follows `path`.
+float standingObstacleCost(const MppiSettings& settings, const planning::Costmap& costmap,
+                           const Pose2D& pose, const planning::Path& path) {
+  ControlSamples controls;
+  controls.resize(1, 40);
+  controls.v.setZero();
+  controls.w.setZero();
+  Trajectories trajectories;
+  trajectories.resize(1, 40);
+  BicycleMotionModel(settings.vehicle).rollout(controls, pose, 0.05, trajectories);
+  PathTracker tracker(path);
+  Eigen::ArrayXf costs = Eigen::ArrayXf::Zero(1);
+  CriticData data{controls, trajectories,     pose, 0.0,  costmap,
+                  tracker,  tracker.length(), 8.0,  0.05, costs};
+  ObstacleCritic critic;
+  critic.initialize(settings);
+  critic.score(data);
+  return costs[0];
+}
+
+TEST(ObstacleCritic, RepelsFromTheLaneEdgeExceptNearThePathsEnd) {
+  const world::Road road = makeTwoLaneRoad();
+  const planning::Costmap costmap =
+      planning::makeRoadCostmap(road, 0.2, planning::footprintOf(world::VehicleParams{}));
+  MppiSettings settings = smallSettings();
+  settings.obstacle.near_goal_distance_m = 5.0;
+  // 0.55 m off the lane centre, towards the lethal shoulder: free, but inside the repulsion.
+  const Pose2D pose{20.0, -2.3, 0.0};
+  const float far_from_goal =
+      standingObstacleCost(settings, costmap, pose, straightPath(10.0, 90.0, -2.3));
+  EXPECT_GT(far_from_goal, 0.0f);
+  EXPECT_LT(far_from_goal, settings.obstacle.collision_cost);
+  EXPECT_EQ(standingObstacleCost(settings, costmap, pose, straightPath(10.0, 24.0, -2.3)), 0.0f)
+      << "4 m from the path's end";
+  settings.obstacle.near_goal_distance_m = 3.0;
+  EXPECT_EQ(standingObstacleCost(settings, costmap, pose, straightPath(10.0, 24.0, -2.3)),
+            far_from_goal)
+      << "outside a 3 m near-goal distance the repulsion is back";
 }
 
 TEST(PreferForwardCritic, PenalisesOnlyReverseSpeed) {

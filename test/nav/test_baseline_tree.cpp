@@ -114,6 +114,29 @@ TEST(BaselineTree, APatchInTheSlotPassesTheTruckAndReachesTheGoal) {
             << result.end_time_s << " s\n";
 }
 
+TEST(Episode, PullOverStopsTheCarOnTheShoulder) {
+  // Under way at cruise speed, then "pull over and stop": the car ends standing right of its
+  // lane, partly on the 1 m shoulder, parallel to the road.
+  auto episode = makeEpisode("open_road", writeTree("pull_over", R"(<Sequence>
+                                  <DriveOnHeading dist_to_travel="15" speed="6" time_allowance="20"/>
+                                  <PullOver distance="25"/>
+                                  <Stop/>
+                                </Sequence>)"),
+                             60.0);
+  const EpisodeResult result = episode->run();
+  EXPECT_EQ(result.outcome, EpisodeOutcome::finished_off_goal) << toString(result.outcome);
+  EXPECT_EQ(result.collision_count, 0);
+  const Pose2D end = episode->services().pose();
+  const double half_width = 0.5 * episode->services().settings().vehicle.width_m;
+  std::cout << "stopped at (" << end.x << ", " << end.y << "), yaw " << end.yaw << " after "
+            << result.end_time_s << " s\n";
+  EXPECT_LT(end.y - half_width, -3.5) << "the right side stands over the lane edge";
+  EXPECT_GT(end.y - half_width, -4.5) << "and inside the road edge";
+  EXPECT_NEAR(end.yaw, 0.0, 0.1);
+  EXPECT_NEAR(episode->services().velocity().speed_m_s, 0.0, 0.05);
+  EXPECT_EQ(episode->services().lanePolicy(), LanePolicy::allow_shoulder);
+}
+
 TEST(Episode, EndsWhenTheTreeRequestsTheOperator) {
   auto episode = makeEpisode(
       "open_road", writeTree("operator", R"(<RequestOperator message="road closed ahead"/>)"));

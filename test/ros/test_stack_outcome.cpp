@@ -8,7 +8,9 @@
 //   ~min_pipeline_runs    lower bound on /agents/report messages
 //   ~replan_instruction   published on /agents/replan once the car drives faster than
 //                         ~replan_at_speed m/s; with ~expect stopped_on_shoulder the car
-//                         must then stop right of its lane after a swap
+//                         must then stop after a swap with its right side over the edge of
+//                         the lane it started in (the test scenarios run along +x)
+//   ~vehicle              vehicle file (the car's width), for stopped_on_shoulder
 #include <cmath>
 #include <mutex>
 #include <optional>
@@ -22,11 +24,9 @@
 
 #include "prompts_to_pavement/BtFailure.h"
 #include "prompts_to_pavement/world/scenario.hpp"
+#include "prompts_to_pavement/world/vehicle.hpp"
 
 namespace {
-
-/// A pulled-over car stands at least this far right of the lane centre it started in.
-constexpr double kPullOverShift_m = 0.8;
 
 struct Observed {
   std::mutex mutex;
@@ -95,6 +95,18 @@ TEST_F(StackOutcome, EndsAsTheScenarioExpects) {
   const int min_runs = private_nh.param("min_pipeline_runs", 0);
   const std::string instruction = private_nh.param<std::string>("replan_instruction", "");
   const double replan_at_speed = private_nh.param("replan_at_speed", 3.0);
+  // Where a pulled-over car's centre must end: right of the start lane's edge by more than
+  // half the car's width.
+  double shoulder_line_y = -1e9;
+  if (expect == "stopped_on_shoulder") {
+    std::string vehicle_path;
+    ASSERT_TRUE(private_nh.getParam("vehicle", vehicle_path));
+    const auto vehicle = p2p::world::loadVehicleParams(vehicle_path);
+    ASSERT_TRUE(vehicle.ok()) << vehicle.error();
+    const auto lane = scenario->road.laneAt({scenario->ego.x, scenario->ego.y});
+    ASSERT_TRUE(lane.has_value());
+    shoulder_line_y = lane->lane->rightEdge() + 0.5 * vehicle->width_m;
+  }
 
   while (ros::ok() && ros::Time::now().isZero()) ros::WallDuration(0.05).sleep();
   const double start_s = ros::Time::now().toSec();
@@ -116,7 +128,7 @@ TEST_F(StackOutcome, EndsAsTheScenarioExpects) {
       if (expect == "operator" && seen_.operator_request && stopped) finished = true;
       if (expect == "stopped_on_shoulder" && instructed && seen_.trees >= 2 && stopped &&
           seen_.status.rfind("GOAL REACHED", 0) != 0 && seen_.odom &&
-          seen_.odom->pose.pose.position.y < scenario->ego.y - kPullOverShift_m) {
+          seen_.odom->pose.pose.position.y < shoulder_line_y) {
         finished = true;
       }
     }
@@ -136,6 +148,8 @@ TEST_F(StackOutcome, EndsAsTheScenarioExpects) {
   std::lock_guard<std::mutex> lock(seen_.mutex);
   ASSERT_TRUE(seen_.odom.has_value());
   const auto& position = seen_.odom->pose.pose.position;
+  ROS_INFO("ended after %.1f s of sim time with the car at (%.2f, %.2f); last status: %s",
+           ros::Time::now().toSec() - start_s, position.x, position.y, seen_.status.c_str());
   EXPECT_TRUE(finished) << "did not end as '" << expect << "' within " << limit_s
                         << " s of sim time; last status: " << seen_.status << "; car at ("
                         << position.x << ", " << position.y << ")";

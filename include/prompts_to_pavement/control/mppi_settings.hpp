@@ -36,6 +36,10 @@ struct ObstacleSettings {
   double collision_cost = 1.0e4;
   /// Footprint margins below this distance are penalised linearly.
   double repulsion_distance_m = 0.6;
+  /// Within this distance of the path's end only collisions count, not the repulsion (as
+  /// Nav2's near_goal_distance): a goal close to an edge, such as a stop on the shoulder,
+  /// is then reached rather than held off by the repulsion.
+  double near_goal_distance_m = 0.5;
   /// Score every n-th state. 2 steps at 12 m/s are 1.2 m, far less than the car's length,
   /// so consecutive scored footprints still overlap and nothing slips between them.
   int step_stride = 2;

@@ -1,6 +1,7 @@
 #include "prompts_to_pavement/control/critics/obstacle_critic.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "grid_lookup.hpp"
@@ -40,8 +41,13 @@ void ObstacleCritic::score(CriticData& data) {
     }
   }
   const float collision_cost = static_cast<float>(settings_.collision_cost);
+  data.costs += (min_margin_ <= 0.0f).cast<float>() * collision_cost;
+  const geometry::Pose2D& goal = data.path.goal();
+  if (std::hypot(goal.x - data.pose.x, goal.y - data.pose.y) < settings_.near_goal_distance_m) {
+    return;
+  }
   const float per_step = static_cast<float>(settings_.weight) / std::max(1, scored);
-  data.costs += (min_margin_ <= 0.0f).cast<float>() * collision_cost + per_step * repulsion_;
+  data.costs += per_step * repulsion_;
 }
 
 }  // namespace p2p::control
