@@ -12,7 +12,8 @@ add_library(p2p_nav STATIC
   src/nav/leaves/car_leaves.cpp
   src/nav/leaves/goal_conditions.cpp
   src/nav/leaves/perception_conditions.cpp
-  src/nav/leaves/lane_leaves.cpp)
+  src/nav/leaves/lane_leaves.cpp
+  src/nav/road_perception.cpp)
 target_link_libraries(p2p_nav PUBLIC p2p_bt p2p_planning)
 
 # Writes trees/catalog.xml: `rosrun prompts_to_pavement p2p_catalog trees/catalog.xml`.
@@ -22,6 +23,8 @@ install(TARGETS p2p_catalog RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION
 
 p2p_add_gtest(test_nav_leaves SOURCES test/nav/test_leaves.cpp LIBS p2p_nav gtest_main)
 p2p_add_gtest(test_nav_catalog SOURCES test/nav/test_catalog.cpp LIBS p2p_nav gtest_main)
+p2p_add_gtest(test_nav_road_perception SOURCES test/nav/test_road_perception.cpp
+  LIBS p2p_nav gtest_main)
 
 add_library(p2p_nav_in_process STATIC
   src/nav/in_process_services.cpp

@@ -1,33 +1,12 @@
 #include "prompts_to_pavement/nav/episode.hpp"
 
-#include <chrono>
-#include <cmath>
 #include <stdexcept>
 
 #include "prompts_to_pavement/nav/port_types.hpp"
 #include "prompts_to_pavement/nav/register_nodes.hpp"
+#include "prompts_to_pavement/nav/services_clock.hpp"
 
 namespace p2p::nav {
-
-namespace {
-
-/// The tree's clock reads sim time, so RateController and Timeout follow the simulation.
-class SimClock : public bt::Clock {
- public:
-  explicit SimClock(const InProcessServices& services) : services_(services) {}
-  bt::Duration now() const override {
-    return std::chrono::duration_cast<bt::Duration>(std::chrono::duration<double>(services_.now()));
-  }
-
- private:
-  const InProcessServices& services_;
-};
-
-double distanceBetween(const Pose2D& a, const Pose2D& b) {
-  return std::hypot(a.x - b.x, a.y - b.y);
-}
-
-}  // namespace
 
 const char* toString(EpisodeOutcome outcome) {
   switch (outcome) {
@@ -67,7 +46,7 @@ world::Result<std::unique_ptr<Episode>> Episode::create(world::Scenario scenario
     return world::Error{error.what()};
   }
   state->services->setGoal(state->scenario.goal);
-  state->factory.setClock(std::make_shared<SimClock>(*state->services));
+  state->factory.setClock(std::make_shared<ServicesClock>(*state->services));
   registerNodes(state->factory, state->services);
 
   auto blackboard = bt::Blackboard::create();
@@ -89,7 +68,7 @@ EpisodeResult Episode::run(const FailureHandler& on_failure) {
   auto finish = [&](EpisodeOutcome outcome) {
     result.outcome = outcome;
     result.end_time_s = s.services->now();
-    result.distance_to_goal_m = distanceBetween(s.services->pose(), s.scenario.goal);
+    result.distance_to_goal_m = geometry::planarDistance(s.services->pose(), s.scenario.goal);
     result.collision_count = s.services->simulation().collisionCount();
     if (const auto request = s.services->operatorRequest()) {
       result.operator_message = request->message;
@@ -103,8 +82,8 @@ EpisodeResult Episode::run(const FailureHandler& on_failure) {
         {s.services->now(), s.services->pose(), s.services->velocity().speed_m_s});
     if (s.services->operatorRequest()) return finish(EpisodeOutcome::operator_requested);
     if (status == bt::NodeStatus::SUCCESS) {
-      const bool at_goal =
-          distanceBetween(s.services->pose(), s.scenario.goal) <= s.settings.goal_tolerance_m;
+      const bool at_goal = geometry::planarDistance(s.services->pose(), s.scenario.goal) <=
+                           s.settings.goal_tolerance_m;
       return finish(at_goal ? EpisodeOutcome::goal_reached : EpisodeOutcome::finished_off_goal);
     }
     if (status == bt::NodeStatus::FAILURE) {

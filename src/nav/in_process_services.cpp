@@ -60,11 +60,6 @@ bool isSameRoute(const Path& path, const Path& replacement) {
   });
 }
 
-world::LaneDirection ownDirectionOf(const world::Scenario& scenario) {
-  const auto lane = scenario.road.laneAt(geometry::position(scenario.ego));
-  return lane ? lane->direction : world::LaneDirection::forward;
-}
-
 planning::Costmap makeCostmap(const world::Scenario& scenario, const world::VehicleParams& vehicle,
                               world::LaneDirection own_direction) {
   return planning::makeRoadCostmap(scenario.road, scenario.grid_resolution_m,
@@ -113,16 +108,16 @@ struct Motion {
 struct InProcessServices::Impl {
   Impl(world::Scenario scenario, const InProcessSettings& s)
       : settings(s),
-        own_direction(ownDirectionOf(scenario)),
         sim(std::move(scenario), s.vehicle, s.simulation),
-        global_costmap(makeCostmap(sim.scenario(), s.vehicle, own_direction)),
+        global_costmap(
+            makeCostmap(sim.scenario(), s.vehicle, world::egoLaneDirection(sim.scenario()))),
         local_costmap(global_costmap),
         planner(s.planner, &sim.scenario().road),
-        controller(makeController(s)) {}
+        controller(makeController(s)),
+        perception(sim.scenario().road, world::egoLaneDirection(sim.scenario()), s.vehicle,
+                   shoulderInset(global_costmap), s.perception) {}
 
-  const world::Road& road() const { return sim.scenario().road; }
   Pose2D pose() const { return sim.vehicle().pose; }
-  double travelSign() const { return own_direction == world::LaneDirection::forward ? 1.0 : -1.0; }
 
   MotionId start(Motion motion) {
     if (current && current->state.status == MotionStatus::running) {
@@ -146,8 +141,8 @@ struct InProcessServices::Impl {
     scans_applied = sim.scanCount();
     const sim::LidarScan& scan = *sim.latestScan();
     std::vector<Vec2> beam_ends;
+    std::vector<Vec2> hits;
     beam_ends.reserve(scan.ranges.size());
-    obstacle_points.clear();
     const Vec2 origin = geometry::position(scan.sensor_pose);
     for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
       const double angle = scan.sensor_pose.yaw + scan.angle_min_rad +
@@ -156,32 +151,11 @@ struct InProcessServices::Impl {
       const double range = hit ? static_cast<double>(scan.ranges[i]) : scan.range_max_m;
       const Vec2 end = origin + range * geometry::headingVector(angle);
       beam_ends.push_back(end);
-      if (hit && isOnCarriageway(end)) obstacle_points.push_back(end);
+      if (hit) hits.push_back(end);
     }
+    perception.setScanHits(hits);
     global_costmap.updateObstacles(origin, beam_ends, scan.range_max_m);
     local_costmap.updateObstacles(origin, beam_ends, scan.range_max_m);
-  }
-
-  /// True for a point on the road surface away from the curb (a return there is an object).
-  bool isOnCarriageway(const Vec2& point) const {
-    const auto where = road().locate(point);
-    if (where.station_m <= 0.0 || where.station_m >= road().length()) return false;
-    return where.lateral_m > road().edgeRight() + settings.curb_margin_m &&
-           where.lateral_m < road().edgeLeft() - settings.curb_margin_m;
-  }
-
-  /// True when an obstacle return lies in the corridor of the footprint from its front (or,
-  /// backing up, its rear) to `distance_m` beyond it.
-  bool isCorridorBlocked(double distance_m, bool backwards) const {
-    const geometry::BoxFootprint footprint = settings.vehicle.footprint();
-    const double half_width = 0.5 * settings.vehicle.width_m + settings.corridor_margin_m;
-    for (const Vec2& point : obstacle_points) {
-      const Vec2 local = geometry::toLocal(pose(), point);
-      const double beyond =
-          backwards ? -local.x() - footprint.rearOffset() : local.x() - footprint.frontOffset();
-      if (beyond >= 0.0 && beyond <= distance_m && std::abs(local.y()) <= half_width) return true;
-    }
-    return false;
   }
 
   double speedCap() const {
@@ -211,7 +185,8 @@ struct InProcessServices::Impl {
     const double speed_now = std::abs(sim.vehicle().speed_m_s);
     const double braking_m = speed_now * speed_now / (2.0 * settings.vehicle.max_decel_m_s2) +
                              speed_now / settings.control_rate_hz + kBrakingMargin_m;
-    if (isCorridorBlocked(std::min(remaining, braking_m) + settings.drive_clearance_m, backwards)) {
+    if (perception.isCorridorBlocked(
+            pose(), std::min(remaining, braking_m) + settings.drive_clearance_m, backwards)) {
       finish(MotionStatus::blocked, std::string("obstacle ") + (backwards ? "behind" : "ahead") +
                                         " within " + std::to_string(remaining) + " m");
       return {};
@@ -261,37 +236,7 @@ struct InProcessServices::Impl {
     sim.setCommand(command);
   }
 
-  /// The lane a lane query starts from: the one the car is in, else the nearest by offset.
-  const world::Lane* referenceLane() const {
-    const Vec2 position = geometry::position(pose());
-    if (const auto match = road().laneAt(position)) return match->lane;
-    const double lateral = road().locate(position).lateral_m;
-    const world::Lane* nearest = nullptr;
-    for (const world::Lane& lane : road().lanes()) {
-      if (!nearest || std::abs(lane.offset - lateral) < std::abs(nearest->offset - lateral)) {
-        nearest = &lane;
-      }
-    }
-    return nearest;
-  }
-
-  const world::Lane* laneNamed(const std::string& name) const {
-    if (const world::Lane* lane = road().findLane(name)) return lane;
-    if (name != "left" && name != "right") return nullptr;
-    const world::Lane* from = referenceLane();
-    if (!from) return nullptr;
-    // Left of our direction of travel is towards larger offsets when we drive forward.
-    const double side = (name == "left" ? 1.0 : -1.0) * travelSign();
-    const world::Lane* beside = nullptr;
-    for (const world::Lane& lane : road().lanes()) {
-      const double step = (lane.offset - from->offset) * side;
-      if (step > 0.0 && (!beside || step < (beside->offset - from->offset) * side)) beside = &lane;
-    }
-    return beside;
-  }
-
   InProcessSettings settings;
-  world::LaneDirection own_direction;
   sim::Simulation sim;
   // The planner's and the controller's costmaps, as Nav2 keeps them: the tree clears the
   // planner's to replan without stale marks while the controller keeps seeing the obstacle.
@@ -299,13 +244,13 @@ struct InProcessServices::Impl {
   planning::Costmap local_costmap;
   planning::Planner planner;
   std::unique_ptr<control::Controller> controller;
+  RoadPerception perception;
 
   std::optional<Motion> current;
   std::map<MotionId, MotionState> history;
   MotionId next_id = 1;
   std::uint64_t scans_applied = 0;
   double next_control_time_s = 0.0;
-  std::vector<Vec2> obstacle_points;
   std::optional<Pose2D> goal;
   std::optional<double> speed_limit;
   std::optional<OperatorRequest> operator_request;
@@ -480,58 +425,25 @@ std::optional<double> InProcessServices::speedLimit() const {
 }
 
 std::optional<LaneInfo> InProcessServices::currentLane() const {
-  const Pose2D pose = impl_->pose();
-  const auto match = impl_->road().laneAt(geometry::position(pose));
-  if (!match) return std::nullopt;
-  return LaneInfo{match->lane->id, match->direction != impl_->own_direction,
-                  match->offset_from_center_m, match->travel_heading_rad};
+  return impl_->perception.currentLane(impl_->pose());
 }
 
 std::optional<std::string> InProcessServices::resolveLane(const std::string& lane) const {
-  const world::Lane* found = impl_->laneNamed(lane);
-  if (!found) return std::nullopt;
-  return found->id;
+  return impl_->perception.resolveLane(lane, impl_->pose());
 }
 
 std::optional<bool> InProcessServices::isLaneClear(const std::string& lane, double ahead_m,
                                                    double behind_m) const {
-  const world::Lane* target = impl_->road().findLane(lane);
-  if (!target) return std::nullopt;
-  const double car_station = impl_->road().locate(geometry::position(impl_->pose())).station_m;
-  const double sign = impl_->travelSign();
-  for (const Vec2& point : impl_->obstacle_points) {
-    const auto match = impl_->road().laneAt(point);
-    if (!match || match->lane != target) continue;
-    const double along = (match->station_m - car_station) * sign;
-    if (along <= ahead_m && along >= -behind_m) return false;
-  }
-  return true;
+  return impl_->perception.isLaneClear(lane, ahead_m, behind_m, impl_->pose());
 }
 
 bool InProcessServices::isObstacleAhead(double distance_m) const {
-  return impl_->isCorridorBlocked(distance_m, false);
+  return impl_->perception.isCorridorBlocked(impl_->pose(), distance_m, false);
 }
 
 std::optional<Pose2D> InProcessServices::lanePoseAhead(const std::string& lane,
                                                        double ahead_m) const {
-  const world::Road& road = impl_->road();
-  const double sign = impl_->travelSign();
-  double lateral = 0.0;
-  if (lane == "shoulder") {
-    // As far right as the footprint cover still clears the road edge, with one cell spare.
-    const double inset = impl_->global_costmap.footprintCover().radius_m +
-                         2.0 * impl_->global_costmap.geometry().resolution;
-    lateral = sign > 0.0 ? road.edgeRight() + inset : road.edgeLeft() - inset;
-  } else if (const world::Lane* target = impl_->laneNamed(lane)) {
-    lateral = target->offset;
-  } else {
-    return std::nullopt;
-  }
-  const double station = road.locate(geometry::position(impl_->pose())).station_m + sign * ahead_m;
-  if (station < 0.0 || station > road.length()) return std::nullopt;
-  const Vec2 point = road.centerline().offsetPoint(station, lateral);
-  const double heading = road.centerline().headingAt(station) + (sign > 0.0 ? 0.0 : geometry::kPi);
-  return Pose2D{point.x(), point.y(), geometry::normalizeAngle(heading)};
+  return impl_->perception.lanePoseAhead(lane, ahead_m, impl_->pose());
 }
 
 Pose2D InProcessServices::pose() const {

@@ -1,7 +1,5 @@
 #include "prompts_to_pavement/ros/bt_navigator.hpp"
 
-#include <chrono>
-#include <cmath>
 #include <stdexcept>
 
 #include <visualization_msgs/MarkerArray.h>
@@ -10,6 +8,7 @@
 #include "prompts_to_pavement/BtFailure.h"
 #include "prompts_to_pavement/nav/port_types.hpp"
 #include "prompts_to_pavement/nav/register_nodes.hpp"
+#include "prompts_to_pavement/nav/services_clock.hpp"
 #include "prompts_to_pavement/ros/convert.hpp"
 #include "prompts_to_pavement/ros/node_support.hpp"
 
@@ -19,22 +18,6 @@ namespace {
 
 /// The slot of the baseline tree that generated subtrees replace.
 constexpr char kDefaultSlot[] = "AgentPatch";
-
-/// The tree's clock reads the services' clock (ROS time, so sim time under /use_sim_time).
-class ServicesClock : public bt::Clock {
- public:
-  explicit ServicesClock(const nav::Services& services) : services_(services) {}
-  bt::Duration now() const override {
-    return std::chrono::duration_cast<bt::Duration>(std::chrono::duration<double>(services_.now()));
-  }
-
- private:
-  const nav::Services& services_;
-};
-
-double distanceBetween(const geometry::Pose2D& a, const geometry::Pose2D& b) {
-  return std::hypot(a.x - b.x, a.y - b.y);
-}
 
 }  // namespace
 
@@ -69,7 +52,7 @@ BtNavigator::BtNavigator(::ros::NodeHandle nh, ::ros::NodeHandle private_nh)
       settings_(BtNavigatorSettings::fromParams(private_nh)),
       scenario_(loadScenarioParam(private_nh)) {
   services_ = std::make_shared<RosServices>(nh_, scenario_, loadVehicleParam(private_nh));
-  factory_.setClock(std::make_shared<ServicesClock>(*services_));
+  factory_.setClock(std::make_shared<nav::ServicesClock>(*services_));
   nav::registerNodes(factory_, services_);
   auto tree = factory_.createTreeFromFile(settings_.tree_path, bt::Blackboard::create());
   if (!tree) {
@@ -154,7 +137,7 @@ void BtNavigator::tick() {
   }
   if (status == bt::NodeStatus::SUCCESS) {
     services_->stop();
-    const double distance = distanceBetween(services_->pose(), *goal_);
+    const double distance = geometry::planarDistance(services_->pose(), *goal_);
     if (distance <= settings_.goal_tolerance_m) {
       setState(NavigatorState::goal_reached, "");
     } else {

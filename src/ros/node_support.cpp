@@ -26,11 +26,6 @@ world::VehicleParams loadVehicleParam(const ::ros::NodeHandle& private_nh) {
   return vehicle.value();
 }
 
-world::LaneDirection ownDirectionOf(const world::Scenario& scenario) {
-  const auto lane = scenario.road.laneAt(geometry::position(scenario.ego));
-  return lane ? lane->direction : world::LaneDirection::forward;
-}
-
 std::optional<geometry::Pose2D> lookupPose(const tf2_ros::Buffer& buffer, const std::string& frame,
                                            const ::ros::Time& stamp,
                                            const ::ros::Duration& timeout) {

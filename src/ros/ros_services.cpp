@@ -77,15 +77,15 @@ nav::MotionState motionStateOf(const actionlib::SimpleClientGoalState& state,
 RosServices::RosServices(::ros::NodeHandle nh, const world::Scenario& scenario,
                          const world::VehicleParams& vehicle, const RosServicesSettings& settings)
     : nh_(nh),
-      road_(scenario.road),
-      vehicle_(vehicle),
       settings_(settings),
-      own_direction_(ownDirectionOf(scenario)),
       tf_listener_(tf_buffer_),
       plan_client_(nh, "compute_path_to_pose", /*spin_thread=*/false),
       follow_client_(nh, "follow_path", /*spin_thread=*/false),
-      costmap_(nh, road_, vehicle, scenario.grid_resolution_m, own_direction_, tf_buffer_,
-               [this](const geometry::Pose2D&, const std::vector<Vec2>& hits) { onScan(hits); }) {
+      costmap_(nh, scenario.road, vehicle, scenario.grid_resolution_m,
+               world::egoLaneDirection(scenario), tf_buffer_,
+               [this](const geometry::Pose2D&, const std::vector<Vec2>& hits) { onScan(hits); }),
+      perception_(scenario.road, world::egoLaneDirection(scenario), vehicle,
+                  costmap_.withCostmap(nav::shoulderInset), settings.perception) {
   policy_pub_ = nh_.advertise<std_msgs::String>("lane_policy", 1, /*latch=*/true);
   speed_pub_ = nh_.advertise<std_msgs::Float64>("speed_limit", 1, /*latch=*/true);
   clear_pub_ = nh_.advertise<std_msgs::Empty>("costmap/clear", 1);
@@ -119,12 +119,8 @@ void RosServices::clearOperatorRequest() {
 }
 
 void RosServices::onScan(const std::vector<Vec2>& hits) {
-  std::vector<Vec2> obstacles;
-  for (const Vec2& point : hits) {
-    if (isOnCarriageway(point)) obstacles.push_back(point);
-  }
   std::lock_guard<std::mutex> lock(mutex_);
-  obstacle_points_ = std::move(obstacles);
+  perception_.setScanHits(hits);
 }
 
 void RosServices::onOdom(const nav_msgs::Odometry& odom) {
@@ -248,7 +244,8 @@ nav::MotionId RosServices::drive(const nav::DriveRequest& request) {
   // road is taken as the road's: the path then keeps the car's offset from the centerline,
   // so the controller's blockage check does not see a path drifting off the lane.
   const double direction = request.speed_m_s > 0.0 ? 1.0 : -1.0;
-  const auto where = road_.locate(geometry::position(start));
+  const world::Road& road = perception_.road();
+  const auto where = road.locate(geometry::position(start));
   const double road_sign =
       std::cos(geometry::angleDifference(start.yaw, where.heading_rad)) > 0.0 ? 1.0 : -1.0;
   const double road_heading = where.heading_rad + (road_sign > 0.0 ? 0.0 : geometry::kPi);
@@ -265,10 +262,10 @@ nav::MotionId RosServices::drive(const nav::DriveRequest& request) {
     }
     const double station = where.station_m + road_sign * along;
     // The run-out stops at the road's ends.
-    if (station < 0.0 || station > road_.length()) break;
-    const Vec2 point = road_.centerline().offsetPoint(station, where.lateral_m);
+    if (station < 0.0 || station > road.length()) break;
+    const Vec2 point = road.centerline().offsetPoint(station, where.lateral_m);
     path.poses.push_back({point.x(), point.y(),
-                          geometry::normalizeAngle(road_.centerline().headingAt(station) +
+                          geometry::normalizeAngle(road.centerline().headingAt(station) +
                                                    (road_sign > 0.0 ? 0.0 : geometry::kPi))});
   }
   prompts_to_pavement::FollowPathGoal goal;
@@ -351,104 +348,36 @@ std::optional<double> RosServices::speedLimit() const {
   return speed_limit_;
 }
 
-double RosServices::travelSign() const {
-  return own_direction_ == world::LaneDirection::forward ? 1.0 : -1.0;
-}
-
-bool RosServices::isOnCarriageway(const Vec2& point) const {
-  const auto where = road_.locate(point);
-  if (where.station_m <= 0.0 || where.station_m >= road_.length()) return false;
-  return where.lateral_m > road_.edgeRight() + settings_.curb_margin_m &&
-         where.lateral_m < road_.edgeLeft() - settings_.curb_margin_m;
-}
-
-const world::Lane* RosServices::referenceLane() const {
-  const Vec2 position = geometry::position(pose());
-  if (const auto match = road_.laneAt(position)) return match->lane;
-  const double lateral = road_.locate(position).lateral_m;
-  const world::Lane* nearest = nullptr;
-  for (const world::Lane& lane : road_.lanes()) {
-    if (!nearest || std::abs(lane.offset - lateral) < std::abs(nearest->offset - lateral)) {
-      nearest = &lane;
-    }
-  }
-  return nearest;
-}
-
-const world::Lane* RosServices::laneNamed(const std::string& name) const {
-  if (const world::Lane* lane = road_.findLane(name)) return lane;
-  if (name != "left" && name != "right") return nullptr;
-  const world::Lane* from = referenceLane();
-  if (!from) return nullptr;
-  const double side = (name == "left" ? 1.0 : -1.0) * travelSign();
-  const world::Lane* beside = nullptr;
-  for (const world::Lane& lane : road_.lanes()) {
-    const double step = (lane.offset - from->offset) * side;
-    if (step > 0.0 && (!beside || step < (beside->offset - from->offset) * side)) beside = &lane;
-  }
-  return beside;
-}
-
 std::optional<nav::LaneInfo> RosServices::currentLane() const {
-  const auto match = road_.laneAt(geometry::position(pose()));
-  if (!match) return std::nullopt;
-  return nav::LaneInfo{match->lane->id, match->direction != own_direction_,
-                       match->offset_from_center_m, match->travel_heading_rad};
+  const nav::Pose2D car = pose();
+  std::lock_guard<std::mutex> lock(mutex_);
+  return perception_.currentLane(car);
 }
 
 std::optional<std::string> RosServices::resolveLane(const std::string& lane) const {
-  const world::Lane* found = laneNamed(lane);
-  if (!found) return std::nullopt;
-  return found->id;
+  const nav::Pose2D car = pose();
+  std::lock_guard<std::mutex> lock(mutex_);
+  return perception_.resolveLane(lane, car);
 }
 
 std::optional<bool> RosServices::isLaneClear(const std::string& lane, double ahead_m,
                                              double behind_m) const {
-  const world::Lane* target = road_.findLane(lane);
-  if (!target) return std::nullopt;
-  const double car_station = road_.locate(geometry::position(pose())).station_m;
+  const nav::Pose2D car = pose();
   std::lock_guard<std::mutex> lock(mutex_);
-  for (const Vec2& point : obstacle_points_) {
-    const auto match = road_.laneAt(point);
-    if (!match || match->lane != target) continue;
-    const double along = (match->station_m - car_station) * travelSign();
-    if (along <= ahead_m && along >= -behind_m) return false;
-  }
-  return true;
+  return perception_.isLaneClear(lane, ahead_m, behind_m, car);
 }
 
 bool RosServices::isObstacleAhead(double distance_m) const {
   const nav::Pose2D car = pose();
-  const geometry::BoxFootprint footprint = vehicle_.footprint();
-  const double half_width = 0.5 * vehicle_.width_m + settings_.corridor_margin_m;
   std::lock_guard<std::mutex> lock(mutex_);
-  for (const Vec2& point : obstacle_points_) {
-    const Vec2 local = geometry::toLocal(car, point);
-    const double beyond = local.x() - footprint.frontOffset();
-    if (beyond >= 0.0 && beyond <= distance_m && std::abs(local.y()) <= half_width) return true;
-  }
-  return false;
+  return perception_.isCorridorBlocked(car, distance_m, false);
 }
 
 std::optional<nav::Pose2D> RosServices::lanePoseAhead(const std::string& lane,
                                                       double ahead_m) const {
-  const double sign = travelSign();
-  double lateral = 0.0;
-  if (lane == "shoulder") {
-    const double inset = costmap_.withCostmap([](const planning::Costmap& costmap) {
-      return costmap.footprintCover().radius_m + 2.0 * costmap.geometry().resolution;
-    });
-    lateral = sign > 0.0 ? road_.edgeRight() + inset : road_.edgeLeft() - inset;
-  } else if (const world::Lane* target = laneNamed(lane)) {
-    lateral = target->offset;
-  } else {
-    return std::nullopt;
-  }
-  const double station = road_.locate(geometry::position(pose())).station_m + sign * ahead_m;
-  if (station < 0.0 || station > road_.length()) return std::nullopt;
-  const Vec2 point = road_.centerline().offsetPoint(station, lateral);
-  const double heading = road_.centerline().headingAt(station) + (sign > 0.0 ? 0.0 : geometry::kPi);
-  return nav::Pose2D{point.x(), point.y(), geometry::normalizeAngle(heading)};
+  const nav::Pose2D car = pose();
+  std::lock_guard<std::mutex> lock(mutex_);
+  return perception_.lanePoseAhead(lane, ahead_m, car);
 }
 
 nav::Pose2D RosServices::pose() const {

@@ -217,4 +217,9 @@ Result<Scenario> loadScenario(const std::string& path) {
   return parseScenario(*text, path);
 }
 
+LaneDirection egoLaneDirection(const Scenario& scenario) {
+  const auto lane = scenario.road.laneAt(geometry::position(scenario.ego));
+  return lane ? lane->direction : LaneDirection::forward;
+}
+
 }  // namespace p2p::world

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <cmath>
+
 namespace p2p::geometry {
 
 /// A planar pose in metres and radians (yaw counter-clockwise from +x). The behavior-tree
@@ -9,5 +11,10 @@ struct Pose2D {
   double y = 0.0;
   double yaw = 0.0;
 };
+
+/// The distance between the positions of two poses, metres.
+inline double planarDistance(const Pose2D& a, const Pose2D& b) {
+  return std::hypot(a.x - b.x, a.y - b.y);
+}
 
 }  // namespace p2p::geometry

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "prompts_to_pavement/control/mppi_settings.hpp"
+#include "prompts_to_pavement/nav/road_perception.hpp"
 #include "prompts_to_pavement/nav/services.hpp"
 #include "prompts_to_pavement/planning/costmap.hpp"
 #include "prompts_to_pavement/planning/planner.hpp"
@@ -31,10 +32,7 @@ struct InProcessSettings {
   double control_rate_hz = 20.0;
   /// Straight drives stop short of an obstacle by this much.
   double drive_clearance_m = 0.5;
-  /// Perception ignores LiDAR returns closer than this to the road edge (the curb).
-  double curb_margin_m = 0.3;
-  /// Half-width margin of the corridor IsObstacleAhead looks along.
-  double corridor_margin_m = 0.3;
+  PerceptionSettings perception;
 };
 
 /// Settings with the car of `<config_dir>/vehicle.yaml` and the controller of

@@ -24,10 +24,6 @@ std::string requiredParam(const ::ros::NodeHandle& nh, const std::string& name);
 world::Scenario loadScenarioParam(const ::ros::NodeHandle& private_nh);
 world::VehicleParams loadVehicleParam(const ::ros::NodeHandle& private_nh);
 
-/// The direction of the lane the scenario's car starts in (its own lanes); forward when it
-/// starts outside every lane.
-world::LaneDirection ownDirectionOf(const world::Scenario& scenario);
-
 /// The pose of `frame` in the map frame at `stamp` (the latest one when stamp is zero), or
 /// nullopt with a throttled warning when tf cannot answer within `timeout`.
 std::optional<geometry::Pose2D> lookupPose(const tf2_ros::Buffer& buffer, const std::string& frame,

@@ -15,6 +15,7 @@
 
 #include "prompts_to_pavement/ComputePathToPoseAction.h"
 #include "prompts_to_pavement/FollowPathAction.h"
+#include "prompts_to_pavement/nav/road_perception.hpp"
 #include "prompts_to_pavement/nav/services.hpp"
 #include "prompts_to_pavement/ros/scan_costmap.hpp"
 #include "prompts_to_pavement/world/road.hpp"
@@ -24,17 +25,17 @@
 namespace p2p::ros {
 
 struct RosServicesSettings {
-  double plan_timeout_s = 5.0;     ///< sim seconds to wait for compute_path_to_pose
-  double server_wait_s = 30.0;     ///< wall seconds to wait for the action servers at start
-  double curb_margin_m = 0.3;      ///< LiDAR returns this close to the road edge are the curb
-  double corridor_margin_m = 0.3;  ///< half-width margin of the IsObstacleAhead corridor
+  double plan_timeout_s = 5.0;  ///< sim seconds to wait for compute_path_to_pose
+  double server_wait_s = 30.0;  ///< wall seconds to wait for the action servers at start
+  nav::PerceptionSettings perception;
 };
 
 /// nav::Services over the ROS graph: planning and path following through the
 /// `compute_path_to_pose` and `follow_path` actions, the lane policy on latched /lane_policy
 /// (std_msgs/String) and the speed cap on latched /speed_limit (std_msgs/Float64), both
 /// consumed by the planner and controller servers; /costmap/clear (std_msgs/Empty) empties
-/// their obstacle layers. Perception queries use /scan and the road of the HD map; the pose
+/// their obstacle layers. Perception queries (nav::RoadPerception) use /scan and the road of
+/// the HD map; the pose
 /// comes from tf (map -> base_link) and the velocity from /odom. Straight drives are
 /// follow_path goals along a straight path. RequestOperator is published latched on
 /// /operator_request (std_msgs/String).
@@ -96,7 +97,6 @@ class RosServices : public nav::Services {
     double signed_distance_m = 0.0;
   };
 
-  /// Keeps the returns on the carriageway (not the curb) for the perception queries.
   void onScan(const std::vector<geometry::Vec2>& hits);
   void onOdom(const nav_msgs::Odometry& odom);
   /// Starts a new motion, preempting the current one (caller holds mutex_).
@@ -106,16 +106,9 @@ class RosServices : public nav::Services {
   /// Updates the current motion from the action state and the clock (caller holds mutex_).
   void refreshCurrent() const;
   void publishZeroCommand();
-  const world::Lane* referenceLane() const;
-  const world::Lane* laneNamed(const std::string& name) const;
-  bool isOnCarriageway(const geometry::Vec2& point) const;
-  double travelSign() const;
 
   ::ros::NodeHandle nh_;
-  world::Road road_;
-  world::VehicleParams vehicle_;
   RosServicesSettings settings_;
-  world::LaneDirection own_direction_;
   tf2_ros::Buffer tf_buffer_;
   tf2_ros::TransformListener tf_listener_;
   PlanClient plan_client_;
@@ -125,7 +118,8 @@ class RosServices : public nav::Services {
 
   ScanCostmap costmap_;
   mutable std::mutex mutex_;
-  std::vector<geometry::Vec2> obstacle_points_;
+  /// Guarded by mutex_.
+  nav::RoadPerception perception_;
   nav::Velocity velocity_;
   /// Mutable: motionState() records a follow_path goal's end when it first sees it.
   mutable std::map<nav::MotionId, Motion> motions_;

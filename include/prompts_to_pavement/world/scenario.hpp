@@ -44,4 +44,8 @@ Result<Scenario> loadScenario(const std::string& path);
 /// The same from YAML text; `source_name` stands in for the file name in messages.
 Result<Scenario> parseScenario(const std::string& yaml_text, const std::string& source_name);
 
+/// The direction of the lane the car starts in, which makes the lanes of that direction its
+/// own; forward when it starts outside every lane.
+LaneDirection egoLaneDirection(const Scenario& scenario);
+
 }  // namespace p2p::world

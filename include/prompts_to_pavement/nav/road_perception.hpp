@@ -1,0 +1,70 @@
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "prompts_to_pavement/nav/services.hpp"
+#include "prompts_to_pavement/planning/costmap.hpp"
+#include "prompts_to_pavement/world/road.hpp"
+#include "prompts_to_pavement/world/vehicle.hpp"
+
+namespace p2p::nav {
+
+struct PerceptionSettings {
+  /// LiDAR returns closer than this to the road edge are the curb, not an object.
+  double curb_margin_m = 0.3;
+  /// Half-width margin of the corridor IsObstacleAhead looks along.
+  double corridor_margin_m = 0.3;
+};
+
+/// How far inside the road edge a car on the shoulder keeps its reference point: the
+/// costmap's footprint-cover radius plus two cells, so the whole cover stays on free cells.
+double shoulderInset(const planning::Costmap& costmap);
+
+/// The lane and obstacle queries of nav::Services, answered from the road of the HD map and
+/// the object returns of the latest LiDAR scan, never from an obstacle list. Both Services
+/// implementations (in process and over ROS) answer through it, so a tree sees the same road
+/// in both. Not thread-safe: the owner guards it.
+class RoadPerception {
+ public:
+  /// `own_direction`: the direction of the car's own lanes (world::egoLaneDirection).
+  RoadPerception(world::Road road, world::LaneDirection own_direction, world::VehicleParams vehicle,
+                 double shoulder_inset_m, const PerceptionSettings& settings = {});
+
+  const world::Road& road() const { return road_; }
+  world::LaneDirection ownDirection() const { return own_direction_; }
+  /// +1 when the car's own lanes run along the centerline, -1 against it.
+  double travelSign() const;
+
+  /// Keeps, of a scan's beam ends that hit something, those on the carriageway (objects,
+  /// not the curb or the verge); they replace the previous scan's.
+  void setScanHits(const std::vector<geometry::Vec2>& hits);
+  const std::vector<geometry::Vec2>& obstaclePoints() const { return obstacle_points_; }
+
+  std::optional<LaneInfo> currentLane(const Pose2D& car) const;
+  std::optional<std::string> resolveLane(const std::string& lane, const Pose2D& car) const;
+  std::optional<bool> isLaneClear(const std::string& lane, double ahead_m, double behind_m,
+                                  const Pose2D& car) const;
+  /// True when an obstacle return lies in the corridor of the footprint from its front (or,
+  /// `backwards`, its rear) to `distance_m` beyond it.
+  bool isCorridorBlocked(const Pose2D& car, double distance_m, bool backwards) const;
+  std::optional<Pose2D> lanePoseAhead(const std::string& lane, double ahead_m,
+                                      const Pose2D& car) const;
+
+ private:
+  /// The lane a lane query starts from: the one the car is in, else the nearest by offset.
+  const world::Lane* referenceLane(const Pose2D& car) const;
+  /// A lane id, or "left" / "right" of the reference lane in our direction of travel.
+  const world::Lane* laneNamed(const std::string& name, const Pose2D& car) const;
+  bool isOnCarriageway(const geometry::Vec2& point) const;
+
+  world::Road road_;
+  world::LaneDirection own_direction_;
+  world::VehicleParams vehicle_;
+  double shoulder_inset_m_;
+  PerceptionSettings settings_;
+  std::vector<geometry::Vec2> obstacle_points_;
+};
+
+}  // namespace p2p::nav

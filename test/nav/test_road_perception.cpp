@@ -1,0 +1,99 @@
+// RoadPerception on its own: which LiDAR returns count as objects, lane names relative to the
+// car in either direction of travel, the corridor ahead and behind, and the shoulder pose.
+#include <gtest/gtest.h>
+
+#include "../planning/two_lane_road.hpp"
+#include "prompts_to_pavement/geometry/angles.hpp"
+#include "prompts_to_pavement/nav/road_perception.hpp"
+
+namespace p2p::nav {
+namespace {
+
+using geometry::Vec2;
+
+constexpr double kShoulderInset_m = 1.5;
+
+RoadPerception perceptionFor(world::LaneDirection own_direction) {
+  return RoadPerception(planning::test::makeTwoLaneRoad(100.0), own_direction,
+                        world::VehicleParams{}, kShoulderInset_m);
+}
+
+TEST(RoadPerception, KeepsReturnsOnTheCarriagewayOnly) {
+  RoadPerception perception = perceptionFor(world::LaneDirection::forward);
+  // The road edges lie at y = -4.5 and 4.5; the curb margin is 0.3 m.
+  perception.setScanHits({{40.0, -1.75}, {40.0, -4.4}, {40.0, 4.3}, {40.0, 6.0}, {40.0, 4.1}});
+  ASSERT_EQ(perception.obstaclePoints().size(), 2u);
+  EXPECT_DOUBLE_EQ(perception.obstaclePoints()[0].y(), -1.75);
+  EXPECT_DOUBLE_EQ(perception.obstaclePoints()[1].y(), 4.1);
+  perception.setScanHits({});
+  EXPECT_TRUE(perception.obstaclePoints().empty()) << "a new scan replaces the old returns";
+}
+
+TEST(RoadPerception, NamesLanesFromTheCarsDirectionOfTravel) {
+  const Pose2D forward_car{20.0, -1.75, 0.0};
+  const RoadPerception forward = perceptionFor(world::LaneDirection::forward);
+  EXPECT_EQ(forward.resolveLane("left", forward_car), std::optional<std::string>("oncoming"));
+  EXPECT_EQ(forward.resolveLane("right", forward_car), std::nullopt);
+  EXPECT_FALSE(forward.currentLane(forward_car)->is_oncoming);
+
+  // Driving the other way in the other lane, "left" is the lane at negative offsets.
+  const Pose2D backward_car{80.0, 1.75, geometry::kPi};
+  const RoadPerception backward = perceptionFor(world::LaneDirection::backward);
+  EXPECT_EQ(backward.resolveLane("left", backward_car), std::optional<std::string>("ego"));
+  EXPECT_EQ(backward.resolveLane("right", backward_car), std::nullopt);
+  EXPECT_EQ(backward.currentLane(backward_car)->id, "oncoming");
+  EXPECT_FALSE(backward.currentLane(backward_car)->is_oncoming);
+  EXPECT_EQ(backward.resolveLane("bus_lane", backward_car), std::nullopt);
+}
+
+TEST(RoadPerception, ShoulderPoseLiesInsideTheEdgeOnTheRightOfTravel) {
+  const auto ahead = perceptionFor(world::LaneDirection::forward)
+                         .lanePoseAhead("shoulder", 20.0, {20.0, -1.75, 0.0});
+  ASSERT_TRUE(ahead.has_value());
+  EXPECT_NEAR(ahead->x, 40.0, 1e-9);
+  EXPECT_NEAR(ahead->y, -4.5 + kShoulderInset_m, 1e-9);
+  EXPECT_NEAR(ahead->yaw, 0.0, 1e-9);
+
+  const auto back = perceptionFor(world::LaneDirection::backward)
+                        .lanePoseAhead("shoulder", 20.0, {80.0, 1.75, geometry::kPi});
+  ASSERT_TRUE(back.has_value());
+  EXPECT_NEAR(back->x, 60.0, 1e-9);
+  EXPECT_NEAR(back->y, 4.5 - kShoulderInset_m, 1e-9);
+  EXPECT_NEAR(std::abs(back->yaw), geometry::kPi, 1e-9);
+  EXPECT_EQ(perceptionFor(world::LaneDirection::backward)
+                .lanePoseAhead("shoulder", 90.0, {80.0, 1.75, geometry::kPi}),
+            std::nullopt)
+      << "beyond the road's start";
+}
+
+TEST(RoadPerception, CorridorLooksAheadOfTheFrontOrBehindTheRear) {
+  RoadPerception perception = perceptionFor(world::LaneDirection::forward);
+  const Pose2D car{20.0, -1.75, 0.0};
+  // Default car: rear axle to front bumper 3.8 m, to rear bumper 0.9 m; half width 0.95 m
+  // plus the 0.3 m corridor margin.
+  perception.setScanHits({{30.0, -1.75}});
+  EXPECT_TRUE(perception.isCorridorBlocked(car, 6.5, false));
+  EXPECT_FALSE(perception.isCorridorBlocked(car, 6.0, false));
+  EXPECT_FALSE(perception.isCorridorBlocked(car, 50.0, true));
+  perception.setScanHits({{15.0, -1.75}});
+  EXPECT_TRUE(perception.isCorridorBlocked(car, 4.5, true));
+  EXPECT_FALSE(perception.isCorridorBlocked(car, 4.0, true));
+  perception.setScanHits({{30.0, -1.75 + 1.3}});
+  EXPECT_FALSE(perception.isCorridorBlocked(car, 50.0, false)) << "beside the corridor";
+  EXPECT_EQ(perception.isLaneClear("ego", 50.0, 5.0, car), std::optional<bool>(false));
+}
+
+TEST(RoadPerception, LaneIsClearUnlessAReturnLiesInItWithinTheStations) {
+  RoadPerception perception = perceptionFor(world::LaneDirection::forward);
+  const Pose2D car{20.0, -1.75, 0.0};
+  perception.setScanHits({{30.0, 1.75}});
+  EXPECT_EQ(perception.isLaneClear("ego", 50.0, 5.0, car), std::optional<bool>(true));
+  EXPECT_EQ(perception.isLaneClear("oncoming", 50.0, 5.0, car), std::optional<bool>(false));
+  EXPECT_EQ(perception.isLaneClear("oncoming", 5.0, 5.0, car), std::optional<bool>(true));
+  EXPECT_EQ(perception.isLaneClear("oncoming", 5.0, 12.0, car), std::optional<bool>(true))
+      << "ahead of the car, not behind it";
+  EXPECT_EQ(perception.isLaneClear("bus_lane", 50.0, 5.0, car), std::nullopt);
+}
+
+}  // namespace
+}  // namespace p2p::nav
