@@ -1,6 +1,5 @@
 # control: MPPI path-following controller for the kinematic bicycle, its critics, progress
 # and goal checks.
-find_package(yaml-cpp REQUIRED)
 
 add_library(p2p_control
   src/control/controller.cpp
@@ -19,7 +18,7 @@ add_library(p2p_control
   src/control/path_tracker.cpp
   src/control/progress_checker.cpp
 )
-target_link_libraries(p2p_control PUBLIC p2p_planning p2p_world Eigen3::Eigen PRIVATE yaml-cpp)
+target_link_libraries(p2p_control PUBLIC p2p_planning p2p_world Eigen3::Eigen)
 
 p2p_add_benchmark(bench_mppi
   SOURCES bench/control/bench_mppi.cpp

@@ -8,7 +8,7 @@ add_library(p2p_world STATIC
   src/world/collision.cpp
   src/world/scenario.cpp
   src/world/vehicle.cpp)
-target_link_libraries(p2p_world PUBLIC p2p_geometry PRIVATE yaml-cpp)
+target_link_libraries(p2p_world PUBLIC p2p_geometry yaml-cpp)
 
 p2p_add_gtest(test_world_scenario SOURCES test/world/test_scenario_loader.cpp
   LIBS p2p_world gtest_main)

@@ -3,7 +3,7 @@
 #include <set>
 #include <stdexcept>
 
-#include "yaml_reader.hpp"
+#include "prompts_to_pavement/world/yaml_reader.hpp"
 
 namespace p2p::world {
 

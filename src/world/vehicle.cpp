@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "yaml_reader.hpp"
+#include "prompts_to_pavement/world/yaml_reader.hpp"
 
 namespace p2p::world {
 

@@ -1,4 +1,4 @@
-#include "yaml_reader.hpp"
+#include "prompts_to_pavement/world/yaml_reader.hpp"
 
 #include <cmath>
 #include <fstream>
@@ -94,6 +94,43 @@ double MapReader::nonNegativeNumber(const std::string& key, double default_value
   const double value = number(key, default_value);
   if (value < 0.0) fail(key, "expected a non-negative number");
   return value;
+}
+
+double MapReader::numberWithin(const std::string& key, double default_value, double low,
+                               double high, const std::string& expectation) const {
+  const double value = number(key, default_value);
+  if (value < low || value > high) fail(key, expectation);
+  return value;
+}
+
+int MapReader::positiveInteger(const std::string& key, int default_value) const {
+  if (!has(key)) return default_value;
+  int value = 0;
+  const YAML::Node node = node_[key];
+  if (!node.IsScalar() || !YAML::convert<int>::decode(node, value) || value <= 0) {
+    fail(key, "expected a positive integer");
+  }
+  return value;
+}
+
+std::vector<std::string> MapReader::strings(const std::string& key,
+                                            const std::vector<std::string>& default_value) const {
+  if (!has(key)) return default_value;
+  std::vector<std::string> values;
+  for (const YAML::Node& item : toSequence(node_[key], fieldOf(key), line_)) {
+    if (!item.IsScalar()) {
+      throw FieldError{yaml_reader::lineOf(item, lineOf(key)), fieldOf(key),
+                       "expected a list of strings"};
+    }
+    values.push_back(item.Scalar());
+  }
+  return values;
+}
+
+std::optional<MapReader> MapReader::section(const std::string& key,
+                                            std::initializer_list<const char*> allowed_keys) const {
+  if (!has(key)) return std::nullopt;
+  return MapReader(node_[key], fieldOf(key), lineOf(key), allowed_keys);
 }
 
 std::string MapReader::string(const std::string& key) const {

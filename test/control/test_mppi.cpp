@@ -59,7 +59,10 @@ TEST(MppiSettings, UnknownKeyIsAnErrorNamingFileLineAndField) {
       writeTempYaml("mppi_unknown.yaml", "batch_size: 100\ngoal:\n  weight: 2\n  wieght: 3\n");
   const world::Result<MppiSettings> settings = loadMppiSettings(path);
   ASSERT_FALSE(settings.ok());
-  EXPECT_EQ(settings.error(), path + ":4: goal.wieght: unknown key");
+  EXPECT_EQ(settings.error(),
+            path +
+                ":4: goal.wieght: unknown key (expected one of: weight, overshoot_weight, "
+                "activation_distance)");
 }
 
 TEST(MppiSettings, StopClearanceBelowOneMetreIsRejected) {

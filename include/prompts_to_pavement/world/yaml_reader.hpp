@@ -1,7 +1,7 @@
 #pragma once
 
-// Strict reading of YAML maps for the world's config loaders: every failure names the line
-// and the field path, and keys nobody asked for are errors.
+// Strict reading of YAML maps for the config loaders (scenario, vehicle, MPPI settings):
+// every failure names the line and the field path, and keys nobody asked for are errors.
 
 #include <initializer_list>
 #include <optional>
@@ -54,6 +54,15 @@ class MapReader {
   double positiveNumber(const std::string& key) const;
   double positiveNumber(const std::string& key, double default_value) const;
   double nonNegativeNumber(const std::string& key, double default_value) const;
+  /// A number within [low, high]; `expectation` is the message for one outside.
+  double numberWithin(const std::string& key, double default_value, double low, double high,
+                      const std::string& expectation) const;
+  int positiveInteger(const std::string& key, int default_value) const;
+  std::vector<std::string> strings(const std::string& key,
+                                   const std::vector<std::string>& default_value) const;
+  /// The map under `key`, read with its own allowed keys; nullopt when the key is absent.
+  std::optional<MapReader> section(const std::string& key,
+                                   std::initializer_list<const char*> allowed_keys) const;
   std::string string(const std::string& key) const;
   std::string string(const std::string& key, const std::string& default_value) const;
 
