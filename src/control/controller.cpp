@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <limits>
 
+#include "prompts_to_pavement/geometry/angles.hpp"
+
 namespace p2p::control {
 namespace {
 
@@ -58,6 +60,20 @@ void Controller::setPath(planning::Path path) {
   is_blocked_ = false;
   stopped_at_blockage_since_s_.reset();
   needs_progress_reset_ = true;
+}
+
+void Controller::updatePath(planning::Path path) {
+  const ControllerCheckSettings& checks = settings().checks;
+  const bool same_goal =
+      !tracker_.empty() && !path.poses.empty() &&
+      geometry::planarDistance(tracker_.goal(), path.poses.back()) <= checks.goal_xy_tolerance_m &&
+      std::abs(geometry::angleDifference(tracker_.goal().yaw, path.poses.back().yaw)) <=
+          checks.goal_yaw_tolerance_rad;
+  if (!same_goal) {
+    setPath(std::move(path));
+    return;
+  }
+  tracker_ = PathTracker(std::move(path));
 }
 
 void Controller::clearPath() {

@@ -23,9 +23,6 @@ constexpr const char* kControllerId = "FollowPath";
 constexpr double kHeadingGain = 1.5;
 /// A straight drive is complete within this distance of its end.
 constexpr double kDriveTolerance_m = 0.02;
-/// Paths closer than this (poses, goal position) follow the same route.
-constexpr double kSameRouteTolerance_m = 0.35;
-constexpr double kSameGoalYaw_rad = 0.1;
 /// Extra look-ahead of the straight drives beyond their braking distance.
 constexpr double kBrakingMargin_m = 0.5;
 
@@ -41,23 +38,6 @@ PlanError toPlanError(planning::PlanFailureKind kind) {
       return PlanError::no_path_within_budget;
   }
   return PlanError::no_path_within_budget;
-}
-
-/// True when `replacement` ends where `path` ends and none of its poses strays more than
-/// kSameRouteTolerance_m from `path`.
-bool isSameRoute(const Path& path, const Path& replacement) {
-  if (path.empty() || replacement.empty()) return false;
-  const Pose2D& goal = path.poses.back();
-  const Pose2D& new_goal = replacement.poses.back();
-  if (std::hypot(goal.x - new_goal.x, goal.y - new_goal.y) > kSameRouteTolerance_m ||
-      std::abs(geometry::angleDifference(goal.yaw, new_goal.yaw)) > kSameGoalYaw_rad) {
-    return false;
-  }
-  return std::all_of(replacement.poses.begin(), replacement.poses.end(), [&](const Pose2D& p) {
-    return std::any_of(path.poses.begin(), path.poses.end(), [&](const Pose2D& q) {
-      return std::hypot(p.x - q.x, p.y - q.y) <= kSameRouteTolerance_m;
-    });
-  });
 }
 
 planning::Costmap makeCostmap(const world::Scenario& scenario, const world::VehicleParams& vehicle,
@@ -334,23 +314,23 @@ bool InProcessServices::isPathValid(const Path& path) {
 }
 
 MotionId InProcessServices::follow(const Path& path, const std::string& controller_id) {
-  // A replanned path along the same route (the tree replans every second) leaves the
-  // controller on its current path: restarting it would also restart its blockage and
-  // progress timers, so a car held up by an obstacle would never be reported blocked.
+  // A path sent while a follow is running is a replan (the tree replans every second): the
+  // controller takes it as an update, which keeps its timers when the goal is the same.
   const auto& current = impl_->current;
-  const bool continues_route = current && current->kind == Motion::Kind::follow &&
-                               current->state.status == MotionStatus::running &&
-                               isSameRoute(current->path, path);
+  const bool is_replan = current && current->kind == Motion::Kind::follow &&
+                         current->state.status == MotionStatus::running;
   Motion motion;
   motion.kind = Motion::Kind::follow;
-  motion.path = continues_route ? current->path : path;
+  motion.path = path;
   const MotionId id = impl_->start(std::move(motion));
   if (!controller_id.empty() && controller_id != kControllerId) {
     impl_->finish(MotionStatus::failed, "controller_id '" + controller_id +
                                             "' is unknown; use '' or '" + kControllerId + "'");
   } else if (path.empty()) {
     impl_->finish(MotionStatus::failed, "the path is empty");
-  } else if (!continues_route) {
+  } else if (is_replan) {
+    impl_->controller->updatePath(path);
+  } else {
     impl_->controller->setPath(path);
   }
   return id;

@@ -94,11 +94,25 @@ void ControllerServer::onGoal(const prompts_to_pavement::FollowPathGoalConstPtr&
   }
   const planning::Path path = fromPathMsg(goal->path);
   const double reference = controller_->settings().reference_speed_m_s;
-  controller_->setPath(path);
+  if (replan_pending_) {
+    controller_->updatePath(path);
+  } else {
+    controller_->setPath(path);
+  }
+  replan_pending_ = false;
   ::ros::Rate rate(control_rate_hz_);
   while (::ros::ok()) {
     if (server_.isPreemptRequested()) {
-      finish(kCancelled, "follow_path: cancelled", false);
+      if (server_.isNewGoalAvailable()) {
+        // A new path while driving is a replan: hand over to it without stopping the car.
+        replan_pending_ = true;
+        prompts_to_pavement::FollowPathResult result;
+        result.result_code = kCancelled;
+        result.message = "follow_path: replaced by a new path";
+        server_.setPreempted(result, result.message);
+      } else {
+        finish(kCancelled, "follow_path: cancelled", false);
+      }
       return;
     }
     const auto pose = lookupPose(tf_buffer_, kBaseFrame, ::ros::Time(0));

@@ -295,5 +295,34 @@ TEST(Controller, StandingBeforeABlockedPathReportsBlockedAfterTheBlockedTime) {
       << "a new path starts a new blockage timer";
 }
 
+TEST(Controller, ReplannedPathsToTheSameGoalKeepTheBlockageTimer) {
+  auto controller = Controller::create(smallSettings());
+  ASSERT_TRUE(controller.ok());
+  const world::Road road = makeTwoLaneRoad();
+  planning::Costmap costmap =
+      planning::makeRoadCostmap(road, 0.2, planning::footprintOf(world::VehicleParams{}));
+  costmap.markBoxes({{{26.8, -1.75}, 0.0, 2.0, 2.0}});
+  const Pose2D pose{20.0, -1.75, 0.0};
+  controller.value()->setPath(straightPath(20.0, 90.0, -1.75));
+  // The tree replans every 0.3 s: the same goal, a path starting a little further on.
+  ControllerOutput output;
+  for (double t = 0.0; t <= 0.95; t += 0.05) {
+    if (std::fmod(t + 1e-9, 0.3) < 0.05) {
+      controller.value()->updatePath(straightPath(20.0 + t, 90.0, -1.75));
+    }
+    output = controller.value()->computeCommand(pose, 0.0, costmap, t);
+    EXPECT_NE(output.status, ControllerStatus::blocked) << "at t = " << t;
+  }
+  output = controller.value()->computeCommand(pose, 0.0, costmap, 1.05);
+  EXPECT_EQ(output.status, ControllerStatus::blocked) << output.message;
+
+  // An update toward another goal is a new path: a new timer.
+  controller.value()->updatePath(straightPath(20.0, 80.0, -1.75));
+  EXPECT_NE(controller.value()->computeCommand(pose, 0.0, costmap, 1.1).status,
+            ControllerStatus::blocked);
+  EXPECT_EQ(controller.value()->computeCommand(pose, 0.0, costmap, 2.15).status,
+            ControllerStatus::blocked);
+}
+
 }  // namespace
 }  // namespace p2p::control

@@ -47,7 +47,7 @@ struct ControllerOutput {
 /// footprint would touch a lethal cell there, so the car never drives into an obstacle to
 /// follow the path. A blockage on the path ahead moves MPPI's target to a stopping point the
 /// stop clearance before it; once the car stands there for blocked_time_s the status is
-/// `blocked` and stays so until the next setPath().
+/// `blocked` and stays so until the next setPath() or updatePath().
 class Controller {
  public:
   static world::Result<std::unique_ptr<Controller>> create(const MppiSettings& settings);
@@ -57,6 +57,12 @@ class Controller {
   /// Starts following `path` (resets the progress and blockage timers; keeps the warm start
   /// when a path is replaced while driving).
   void setPath(planning::Path path);
+  /// Replaces the path being followed by a replanned one. When it ends at the same goal
+  /// (within the goal tolerances) the progress and blockage timers keep running, as Nav2's
+  /// controller server keeps its progress checker on a path update: however often the tree
+  /// replans, a car held up before an obstacle is still reported blocked and one that goes
+  /// nowhere still fails its progress check. Toward another goal it is setPath().
+  void updatePath(planning::Path path);
   void clearPath();
   bool hasPath() const { return !tracker_.empty(); }
   const planning::Path& path() const { return tracker_.path(); }

@@ -45,6 +45,8 @@ class ControllerServer {
   std::unique_ptr<control::Controller> controller_;
   double control_rate_hz_ = 20.0;
   int candidate_count_ = 20;
+  /// The next goal replaces one preempted while driving (set and read on the action thread).
+  bool replan_pending_ = false;
 
   std::mutex state_mutex_;  ///< guards the fields below (odom and speed callbacks)
   double speed_m_s_ = 0.0;
