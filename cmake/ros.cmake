@@ -34,6 +34,8 @@ p2p_add_ros_node(bt_navigator
 p2p_add_ros_node(trigger SOURCES src/ros/trigger.cpp LIBS p2p_nav p2p_runner p2p_agents)
 p2p_add_ros_node(offline_agents SOURCES src/ros/offline_agents_node.cpp LIBS p2p_offline)
 
+p2p_add_gtest(test_ros_convert SOURCES test/ros/test_convert.cpp LIBS p2p_ros gtest_main)
+
 # rostests of the full stack; their test executable is built by `make tests`.
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)

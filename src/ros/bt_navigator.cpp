@@ -98,8 +98,14 @@ void BtNavigator::spin() {
   }
 }
 
-void BtNavigator::onGoal(const geometry_msgs::PoseStamped& goal) {
-  startGoal(fromPoseMsg(goal.pose));
+void BtNavigator::onGoal(const geometry_msgs::PoseStamped& msg) {
+  const auto goal = goalFromMsg(msg, scenario_.road);
+  if (!goal) {
+    ROS_ERROR("bt_navigator: goal ignored, the car keeps its current task: %s",
+              goal.error().c_str());
+    return;
+  }
+  startGoal(goal.value());
 }
 
 void BtNavigator::startGoal(const geometry::Pose2D& goal) {

@@ -1,6 +1,8 @@
 #include "prompts_to_pavement/ros/convert.hpp"
 
 #include <cmath>
+#include <cstdio>
+
 #include "prompts_to_pavement/sim/renderer.hpp"
 
 namespace p2p::ros {
@@ -26,6 +28,40 @@ geometry_msgs::Pose toPoseMsg(const Pose2D& pose) {
 
 Pose2D fromPoseMsg(const geometry_msgs::Pose& pose) {
   return {pose.position.x, pose.position.y, yawOf(pose.orientation)};
+}
+
+p2p::Result<Pose2D, std::string> goalFromMsg(const geometry_msgs::PoseStamped& goal,
+                                             const world::Road& road) {
+  const std::string& frame = goal.header.frame_id;
+  if (!frame.empty() && frame != kMapFrame && frame != kOdomFrame) {
+    return "goal frame '" + frame + "' is neither '" + kMapFrame + "' nor '" + kOdomFrame +
+           "'; send goals in the map frame (rviz: Fixed Frame map)";
+  }
+  const geometry_msgs::Point& p = goal.pose.position;
+  const geometry_msgs::Quaternion& q = goal.pose.orientation;
+  for (const double value : {p.x, p.y, p.z, q.x, q.y, q.z, q.w}) {
+    if (!std::isfinite(value)) return std::string("goal has a coordinate that is not finite");
+  }
+  const double norm = std::sqrt(q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w);
+  if (norm < 1e-6) {
+    return std::string(
+        "goal orientation is a zero quaternion, which is no rotation; e.g. orientation: {w: 1} "
+        "for heading along +x");
+  }
+  geometry_msgs::Quaternion unit = q;
+  unit.x /= norm;
+  unit.y /= norm;
+  unit.z /= norm;
+  unit.w /= norm;
+  const Pose2D pose{p.x, p.y, yawOf(unit)};
+  if (!road.isDrivable(geometry::position(pose), /*include_shoulder=*/true)) {
+    char text[160];
+    std::snprintf(text, sizeof(text),
+                  "goal (%.2f, %.2f) is off the road (expected a point on a lane or shoulder)",
+                  pose.x, pose.y);
+    return std::string(text);
+  }
+  return pose;
 }
 
 geometry_msgs::PoseStamped toPoseStamped(const Pose2D& pose, const ::ros::Time& stamp,

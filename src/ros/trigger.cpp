@@ -109,6 +109,12 @@ void Trigger::onFailure(const prompts_to_pavement::BtFailure& failure) {
 }
 
 void Trigger::onReplan(const std_msgs::String& instruction) {
+  if (instruction.data.find_first_not_of(" \t\r\n") == std::string::npos) {
+    ROS_WARN(
+        "trigger: empty instruction on /agents/replan ignored; send e.g. "
+        "'data: \"pull over and stop\"'");
+    return;
+  }
   nlohmann::json context;
   {
     std::lock_guard<std::mutex> lock(mutex_);

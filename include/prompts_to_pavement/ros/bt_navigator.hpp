@@ -50,7 +50,7 @@ class BtNavigator {
   void spin();
 
  private:
-  void onGoal(const geometry_msgs::PoseStamped& goal);
+  void onGoal(const geometry_msgs::PoseStamped& msg);
   void onRequestOperator(const std_msgs::String& message);
   bool onLoadSubtree(prompts_to_pavement::LoadSubtree::Request& request,
                      prompts_to_pavement::LoadSubtree::Response& response);

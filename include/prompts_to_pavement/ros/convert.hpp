@@ -23,10 +23,12 @@
 #include "prompts_to_pavement/geometry/vec2.hpp"
 #include "prompts_to_pavement/planning/costmap.hpp"
 #include "prompts_to_pavement/planning/path.hpp"
+#include "prompts_to_pavement/result.hpp"
 #include "prompts_to_pavement/sim/bicycle_model.hpp"
 #include "prompts_to_pavement/sim/lidar.hpp"
 #include "prompts_to_pavement/world/obstacle.hpp"
 #include "prompts_to_pavement/world/occupancy_grid.hpp"
+#include "prompts_to_pavement/world/road.hpp"
 
 namespace p2p::ros {
 
@@ -47,6 +49,12 @@ geometry_msgs::Quaternion quaternionFromYaw(double yaw_rad);
 
 geometry_msgs::Pose toPoseMsg(const Pose2D& pose);
 Pose2D fromPoseMsg(const geometry_msgs::Pose& pose);
+/// The goal a /move_base_simple/goal message asks for, or why it cannot be one: a frame other
+/// than map or odom (empty counts as map), a coordinate that is not finite, an orientation
+/// that is no rotation (a zero quaternion), or a position off the road's lanes and shoulders.
+/// A quaternion of another length is normalised.
+p2p::Result<Pose2D, std::string> goalFromMsg(const geometry_msgs::PoseStamped& goal,
+                                             const world::Road& road);
 geometry_msgs::PoseStamped toPoseStamped(const Pose2D& pose, const ::ros::Time& stamp,
                                          const std::string& frame = kMapFrame);
 geometry_msgs::Pose2D toPose2DMsg(const Pose2D& pose);
