@@ -24,3 +24,13 @@ p2p_add_gtest(test_offline_e2e
 p2p_add_benchmark(bench_agents
   SOURCES bench/agents/bench_agents.cpp test/offline/rendered_frames.cpp
   LIBS p2p_offline p2p_agents_bt p2p_nav)
+
+# The commands themselves, as separate processes over loopback HTTP.
+p2p_add_gtest(test_offline_commands SOURCES test/offline/test_offline_commands.cpp
+  LIBS nlohmann_json::nlohmann_json gtest_main)
+if(TARGET test_offline_commands)
+  target_compile_definitions(test_offline_commands PRIVATE
+    P2P_OFFLINE_AGENTS_BIN="$<TARGET_FILE:p2p_offline_agents>"
+    P2P_AGENTS_BIN="$<TARGET_FILE:p2p_agents_command>")
+  add_dependencies(test_offline_commands p2p_offline_agents p2p_agents_command)
+endif()

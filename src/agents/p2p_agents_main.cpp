@@ -1,8 +1,10 @@
 // p2p_agents --image FRAME --context FAILURE.json [--config config/agents.yaml]
-//            [--instruction TEXT] [--out DIR]
+//            [--base-url URL] [--model NAME] [--instruction TEXT] [--out DIR]
 // Runs Descriptor -> Planner -> Generator on one camera frame and failure report against the
-// configured OpenAI-compatible endpoint (by default the offline reference backend), prints the
-// report summary and writes DIR/agent_report.json and, when patched, DIR/agent_patch.xml.
+// configured OpenAI-compatible endpoint (by default the offline reference backend; --base-url
+// and --model override the config), prints the report summary and writes
+// DIR/agent_report.json and, when patched, DIR/agent_patch.xml. Exit code 0 with a patch, 3
+// when the pipeline ended fail-safe (no patch), 1 on bad input, 2 on bad arguments.
 // Relative prompt and catalog paths of the config are resolved against the folder above the
 // config's folder (the package root for config/agents.yaml).
 
@@ -25,7 +27,7 @@ namespace fs = std::filesystem;
 int usage() {
   std::cerr
       << "usage: p2p_agents --image FRAME --context FAILURE.json [--config config/agents.yaml]"
-         " [--instruction TEXT] [--out DIR]\n";
+         " [--base-url URL] [--model NAME] [--instruction TEXT] [--out DIR]\n";
   return 2;
 }
 
@@ -46,7 +48,7 @@ fs::path resolve(const fs::path& root, const std::string& path) {
 
 int main(int argc, char** argv) {
   using namespace p2p;
-  std::string image_path, context_path, instruction;
+  std::string image_path, context_path, instruction, base_url, model;
   std::string config_path = "config/agents.yaml";
   fs::path out_dir = ".";
   for (int i = 1; i + 1 < argc; i += 2) {
@@ -57,6 +59,10 @@ int main(int argc, char** argv) {
       context_path = argv[i + 1];
     else if (flag == "--config")
       config_path = argv[i + 1];
+    else if (flag == "--base-url")
+      base_url = argv[i + 1];
+    else if (flag == "--model")
+      model = argv[i + 1];
     else if (flag == "--instruction")
       instruction = argv[i + 1];
     else if (flag == "--out")
@@ -66,11 +72,13 @@ int main(int argc, char** argv) {
   }
   if (argc % 2 == 0 || image_path.empty() || context_path.empty()) return usage();
 
-  const auto config = agents::loadAgentsConfig(config_path);
+  auto config = agents::loadAgentsConfig(config_path);
   if (!config.ok()) {
     std::cerr << "p2p_agents: " << config.error().describe() << "\n";
     return 1;
   }
+  if (!base_url.empty()) config->endpoint.base_url = base_url;
+  if (!model.empty()) config->endpoint.model = model;
   const fs::path root = fs::absolute(config_path).parent_path().parent_path();
   const auto prompts =
       agents::PromptLibrary::load(resolve(root, config->pipeline.prompts_dir).string());

@@ -244,6 +244,12 @@ OfflineServer::OfflineServer(OfflineSettings settings)
   // Answers go out as two writes (headers, body); without TCP_NODELAY, Nagle's algorithm and
   // delayed ACKs can hold the second one back by tens of milliseconds.
   server_->set_tcp_nodelay(true);
+  // SO_REUSEADDR alone: httplib's default, SO_REUSEPORT, lets a second server bind the same
+  // port and silently take a share of the requests instead of reporting the port as taken.
+  server_->set_socket_options([](socket_t socket) {
+    int yes = 1;
+    setsockopt(socket, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof(yes));
+  });
   server_->Get("/v1/models", [](const httplib::Request&, httplib::Response& response) {
     response.set_content(OfflineBackend::models().dump(), "application/json");
   });
