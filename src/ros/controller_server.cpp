@@ -75,6 +75,10 @@ void ControllerServer::publishStop() {
 void ControllerServer::finish(std::uint8_t code, const std::string& message, bool succeeded) {
   controller_->clearPath();
   publishStop();
+  endGoal(code, message, succeeded);
+}
+
+void ControllerServer::endGoal(std::uint8_t code, const std::string& message, bool succeeded) {
   prompts_to_pavement::FollowPathResult result;
   result.result_code = code;
   result.message = message;
@@ -106,10 +110,7 @@ void ControllerServer::onGoal(const prompts_to_pavement::FollowPathGoalConstPtr&
       if (server_.isNewGoalAvailable()) {
         // A new path while driving is a replan: hand over to it without stopping the car.
         replan_pending_ = true;
-        prompts_to_pavement::FollowPathResult result;
-        result.result_code = kCancelled;
-        result.message = "follow_path: replaced by a new path";
-        server_.setPreempted(result, result.message);
+        endGoal(kCancelled, "follow_path: replaced by a new path", false);
       } else {
         finish(kCancelled, "follow_path: cancelled", false);
       }

@@ -33,9 +33,6 @@ class RoadPerception {
                  double shoulder_inset_m, const PerceptionSettings& settings = {});
 
   const world::Road& road() const { return road_; }
-  world::LaneDirection ownDirection() const { return own_direction_; }
-  /// +1 when the car's own lanes run along the centerline, -1 against it.
-  double travelSign() const;
 
   /// Keeps, of a scan's beam ends that hit something, those on the carriageway (objects,
   /// not the curb or the verge); they replace the previous scan's.
@@ -53,6 +50,8 @@ class RoadPerception {
                                       const Pose2D& car) const;
 
  private:
+  /// +1 when the car's own lanes run along the centerline, -1 against it.
+  double travelSign() const;
   /// The lane a lane query starts from: the one the car is in, else the nearest by offset.
   const world::Lane* referenceLane(const Pose2D& car) const;
   /// A lane id, or "left" / "right" of the reference lane in our direction of travel.

@@ -34,6 +34,8 @@ class ControllerServer {
   void onSpeedLimit(const std_msgs::Float64& limit);
   /// Ends the goal with `code` and stops the car.
   void finish(std::uint8_t code, const std::string& message, bool succeeded);
+  /// Ends the goal with `code` (succeeded, preempted for kCancelled, else aborted) only.
+  void endGoal(std::uint8_t code, const std::string& message, bool succeeded);
   void publishTrajectories();
   void publishStop();
 
