@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "../planning/two_lane_road.hpp"
 #include "prompts_to_pavement/control/controller.hpp"
 #include "prompts_to_pavement/control/critics/obstacle_critic.hpp"
 #include "prompts_to_pavement/control/critics/prefer_forward_critic.hpp"
@@ -20,13 +21,6 @@ std::string writeTempYaml(const std::string& name, const std::string& text) {
   const std::string path = ::testing::TempDir() + name;
   std::ofstream(path) << text;
   return path;
-}
-
-world::Road makeTwoLaneRoad() {
-  return world::Road(geometry::Polyline({{0.0, 0.0}, {100.0, 0.0}}),
-                     {{"ego", -1.75, 3.5, world::LaneDirection::forward},
-                      {"oncoming", 1.75, 3.5, world::LaneDirection::backward}},
-                     1.0);
 }
 
 planning::Path straightPath(double from_x, double to_x, double y) {
@@ -92,9 +86,8 @@ TEST(Optimizer, UnknownCriticNameIsAnError) {
 TEST(Optimizer, ShiftDropsTheFirstStepsAndRepeatsTheLast) {
   auto optimizer = Optimizer::create(smallSettings());
   ASSERT_TRUE(optimizer.ok());
-  const world::Road road = makeTwoLaneRoad();
-  const planning::Costmap costmap =
-      planning::makeRoadCostmap(road, 0.2, planning::footprintOf(world::VehicleParams{}));
+  const world::Road road = planning::test::makeTwoLaneRoad(100.0);
+  const planning::Costmap costmap = planning::test::makeTwoLaneCostmap(road);
   PathTracker tracker(straightPath(10.0, 90.0, -1.75));
   OptimizerInput input{{20.0, -1.75, 0.0}, 5.0, &costmap, &tracker, tracker.length(), 8.0};
   const ControlSequence before = optimizer.value()->optimize(input);
@@ -135,9 +128,8 @@ TEST(BicycleMotionModel, StraightRolloutCoversSpeedTimesTime) {
 }
 
 TEST(ObstacleCritic, GivesTheCollisionCostOnlyToTheSampleDrivingIntoTheBox) {
-  const world::Road road = makeTwoLaneRoad();
-  planning::Costmap costmap =
-      planning::makeRoadCostmap(road, 0.2, planning::footprintOf(world::VehicleParams{}));
+  const world::Road road = planning::test::makeTwoLaneRoad(100.0);
+  planning::Costmap costmap = planning::test::makeTwoLaneCostmap(road);
   costmap.setLanePolicy(planning::LanePolicy::allow_oncoming);
   costmap.markBoxes({{{30.0, -1.75}, 0.0, 2.0, 2.0}});
   MppiSettings settings = smallSettings();
@@ -194,9 +186,8 @@ float standingObstacleCost(const MppiSettings& settings, const planning::Costmap
 }
 
 TEST(ObstacleCritic, RepelsFromTheLaneEdgeExceptNearThePathsEnd) {
-  const world::Road road = makeTwoLaneRoad();
-  const planning::Costmap costmap =
-      planning::makeRoadCostmap(road, 0.2, planning::footprintOf(world::VehicleParams{}));
+  const world::Road road = planning::test::makeTwoLaneRoad(100.0);
+  const planning::Costmap costmap = planning::test::makeTwoLaneCostmap(road);
   MppiSettings settings = smallSettings();
   settings.obstacle.near_goal_distance_m = 5.0;
   // 0.55 m off the lane centre, towards the lethal shoulder: free, but inside the repulsion.
@@ -222,9 +213,8 @@ TEST(PreferForwardCritic, PenalisesOnlyReverseSpeed) {
   controls.w.setZero();
   Trajectories trajectories;
   trajectories.resize(2, 10);
-  const world::Road road = makeTwoLaneRoad();
-  const planning::Costmap costmap =
-      planning::makeRoadCostmap(road, 0.2, planning::footprintOf(world::VehicleParams{}));
+  const world::Road road = planning::test::makeTwoLaneRoad(100.0);
+  const planning::Costmap costmap = planning::test::makeTwoLaneCostmap(road);
   PathTracker tracker(straightPath(10.0, 90.0, -1.75));
   Eigen::ArrayXf costs = Eigen::ArrayXf::Zero(2);
   const Pose2D pose{15.0, -1.75, 0.0};
@@ -259,9 +249,8 @@ TEST(GoalChecker, NeedsPositionHeadingAndStandstill) {
 TEST(Controller, WithoutAPathReportsNoPathAndCommandsStop) {
   auto controller = Controller::create(smallSettings());
   ASSERT_TRUE(controller.ok());
-  const world::Road road = makeTwoLaneRoad();
-  const planning::Costmap costmap =
-      planning::makeRoadCostmap(road, 0.2, planning::footprintOf(world::VehicleParams{}));
+  const world::Road road = planning::test::makeTwoLaneRoad(100.0);
+  const planning::Costmap costmap = planning::test::makeTwoLaneCostmap(road);
   const ControllerOutput output =
       controller.value()->computeCommand({10.0, -1.75, 0.0}, 0.0, costmap, 0.0);
   EXPECT_EQ(output.status, ControllerStatus::no_path);
@@ -272,9 +261,8 @@ TEST(Controller, WithoutAPathReportsNoPathAndCommandsStop) {
 TEST(Controller, StandingBeforeABlockedPathReportsBlockedAfterTheBlockedTime) {
   auto controller = Controller::create(smallSettings());
   ASSERT_TRUE(controller.ok());
-  const world::Road road = makeTwoLaneRoad();
-  planning::Costmap costmap =
-      planning::makeRoadCostmap(road, 0.2, planning::footprintOf(world::VehicleParams{}));
+  const world::Road road = planning::test::makeTwoLaneRoad(100.0);
+  planning::Costmap costmap = planning::test::makeTwoLaneCostmap(road);
   // Box 2 m ahead of the bumper (rear axle at 20, bumper at 23.8).
   costmap.markBoxes({{{26.8, -1.75}, 0.0, 2.0, 2.0}});
   controller.value()->setPath(straightPath(20.0, 90.0, -1.75));
@@ -298,9 +286,8 @@ TEST(Controller, StandingBeforeABlockedPathReportsBlockedAfterTheBlockedTime) {
 TEST(Controller, ReplannedPathsToTheSameGoalKeepTheBlockageTimer) {
   auto controller = Controller::create(smallSettings());
   ASSERT_TRUE(controller.ok());
-  const world::Road road = makeTwoLaneRoad();
-  planning::Costmap costmap =
-      planning::makeRoadCostmap(road, 0.2, planning::footprintOf(world::VehicleParams{}));
+  const world::Road road = planning::test::makeTwoLaneRoad(100.0);
+  planning::Costmap costmap = planning::test::makeTwoLaneCostmap(road);
   costmap.markBoxes({{{26.8, -1.75}, 0.0, 2.0, 2.0}});
   const Pose2D pose{20.0, -1.75, 0.0};
   controller.value()->setPath(straightPath(20.0, 90.0, -1.75));

@@ -5,18 +5,12 @@
 
 #include <gtest/gtest.h>
 
+#include "../planning/two_lane_road.hpp"
 #include "prompts_to_pavement/geometry/angles.hpp"
 #include "prompts_to_pavement/ros/convert.hpp"
 
 namespace p2p::ros {
 namespace {
-
-world::Road twoLaneRoad() {
-  return world::Road(geometry::Polyline({{0.0, 0.0}, {200.0, 0.0}}),
-                     {{"ego", -1.75, 3.5, world::LaneDirection::forward},
-                      {"oncoming", 1.75, 3.5, world::LaneDirection::backward}},
-                     1.0);
-}
 
 geometry_msgs::PoseStamped goalMsg(const std::string& frame, double x, double y,
                                    const geometry_msgs::Quaternion& orientation) {
@@ -29,30 +23,33 @@ geometry_msgs::PoseStamped goalMsg(const std::string& frame, double x, double y,
 }
 
 TEST(GoalFromMsg, AcceptsAGoalOnTheRoadInTheMapFrame) {
-  const auto goal =
-      goalFromMsg(goalMsg("map", 120.0, -1.75, quaternionFromYaw(0.3)), twoLaneRoad());
+  const auto goal = goalFromMsg(goalMsg("map", 120.0, -1.75, quaternionFromYaw(0.3)),
+                                planning::test::makeTwoLaneRoad(200.0));
   ASSERT_TRUE(goal.ok()) << goal.error();
   EXPECT_DOUBLE_EQ(goal->x, 120.0);
   EXPECT_DOUBLE_EQ(goal->y, -1.75);
   EXPECT_NEAR(goal->yaw, 0.3, 1e-12);
-  EXPECT_TRUE(goalFromMsg(goalMsg("", 50.0, -4.2, quaternionFromYaw(0.0)), twoLaneRoad()).ok())
+  EXPECT_TRUE(goalFromMsg(goalMsg("", 50.0, -4.2, quaternionFromYaw(0.0)),
+                          planning::test::makeTwoLaneRoad(200.0))
+                  .ok())
       << "no frame counts as map; the shoulder is on the road";
-  EXPECT_TRUE(
-      goalFromMsg(goalMsg("odom", 50.0, 1.75, quaternionFromYaw(geometry::kPi)), twoLaneRoad())
-          .ok());
+  EXPECT_TRUE(goalFromMsg(goalMsg("odom", 50.0, 1.75, quaternionFromYaw(geometry::kPi)),
+                          planning::test::makeTwoLaneRoad(200.0))
+                  .ok());
 }
 
 TEST(GoalFromMsg, NormalisesAQuaternionOfAnotherLength) {
   geometry_msgs::Quaternion doubled = quaternionFromYaw(1.0);
   doubled.z *= 2.0;
   doubled.w *= 2.0;
-  const auto goal = goalFromMsg(goalMsg("map", 100.0, -1.75, doubled), twoLaneRoad());
+  const auto goal =
+      goalFromMsg(goalMsg("map", 100.0, -1.75, doubled), planning::test::makeTwoLaneRoad(200.0));
   ASSERT_TRUE(goal.ok()) << goal.error();
   EXPECT_NEAR(goal->yaw, 1.0, 1e-12);
 }
 
 TEST(GoalFromMsg, RefusesWithTheReason) {
-  const world::Road road = twoLaneRoad();
+  const world::Road road = planning::test::makeTwoLaneRoad(200.0);
   EXPECT_EQ(goalFromMsg(goalMsg("base_link", 120.0, -1.75, quaternionFromYaw(0.0)), road).error(),
             "goal frame 'base_link' is neither 'map' nor 'odom'; send goals in the map frame "
             "(rviz: Fixed Frame map)");
