@@ -76,7 +76,8 @@
             <input_port name="return_gap" type="double" default="20" min="8" max="60">Road length beyond the blockage's far end at which the car is back in its own lane, m.</input_port>
             <input_port name="assumed_length" type="double" default="12" min="0" max="40">Length assumed for the blockage beyond its first return until its far end is seen, m.</input_port>
             <input_port name="look_ahead" type="double" default="60" min="5" max="150">How far ahead the blockage may begin, m.</input_port>
-            <input_port name="wait_timeout" type="double" default="60" min="0" max="600">Seconds to wait, stopped in the own lane, for the pass lane to clear before failing.</input_port>
+            <input_port name="wait_timeout" type="double" default="60" min="0" max="600">Seconds to wait, stopped, for the pass lane to clear and come into view before failing.</input_port>
+            <input_port name="unseen_speed" type="double" default="10" min="0" max="30">Speed assumed for traffic in the pass lane beyond what the sensors see, m/s: the car goes beside the blockage only once it sees the pass lane free as far as such traffic comes during the pass; 0 trusts what is not seen.</input_port>
         </Action>
         <Control ID="PipelineSequence" description="Nav2 pipeline: re-ticks earlier running children while later ones run; succeeds when the last child succeeds."/>
         <Decorator ID="Precondition" description="Ticks the child when the script `if` holds, else returns `else`.">

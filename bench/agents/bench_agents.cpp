@@ -14,6 +14,7 @@
 #include "prompts_to_pavement/nav/grounded_context.hpp"
 #include "prompts_to_pavement/nav/register_nodes.hpp"
 #include "prompts_to_pavement/offline/backend.hpp"
+#include "prompts_to_pavement/sim/lidar.hpp"
 
 // Last: <httplib.h> brings <resolv.h>, whose `_res` macro breaks Eigen headers after it.
 #include <httplib.h>
@@ -69,7 +70,8 @@ struct Fixture {
         std::string(P2P_SOURCE_DIR) + "/config/scenarios/fire_truck_blockage.yaml", 25.0,
         sim::CameraModel::withResolution(640, 360));
     nav::RoadPerception perception(sensed.road, sensed.own_direction, world::VehicleParams{}, 0.0);
-    perception.setScanHits(sensed.scan_hits);
+    perception.setScanHits(geometry::position(sensed.vehicle_pose), sensed.scan_hits, 0.0,
+                           sim::LidarConfig{}.max_range_m);
     const std::string reason = "no path to the goal within the lane policy keep_lane";
     input.frame_bgr = sensed.frame;
     input.failure_context = {

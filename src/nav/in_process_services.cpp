@@ -130,7 +130,7 @@ struct InProcessServices::Impl {
       beam_ends.push_back(end);
       if (hit) hits.push_back(end);
     }
-    perception.setScanHits(origin, hits, scan.stamp_s);
+    perception.setScanHits(origin, hits, scan.stamp_s, scan.range_max_m);
     scan_points = std::move(hits);
     // Both costmaps share the grid (the local one starts as a copy of the global one).
     const std::vector<int> traced = global_costmap.traceBeams(origin, beam_ends, scan.range_max_m);
@@ -466,6 +466,11 @@ std::optional<Pose2D> InProcessServices::lanePoseAhead(const std::string& lane,
 std::optional<LaneBlockage> InProcessServices::laneBlockage(const std::string& lane, double from_m,
                                                             double to_m) const {
   return impl_->perception.laneBlockage(lane, from_m, to_m, impl_->pose());
+}
+
+std::optional<double> InProcessServices::laneSeenFree(const std::string& lane, double from_m,
+                                                      double to_m) const {
+  return impl_->perception.laneSeenFree(lane, from_m, to_m, impl_->pose());
 }
 
 Pose2D InProcessServices::pose() const {

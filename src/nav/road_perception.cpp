@@ -117,9 +117,11 @@ double RoadPerception::travelSign() const {
   return own_direction_ == world::LaneDirection::forward ? 1.0 : -1.0;
 }
 
-void RoadPerception::setScanHits(const Vec2& sensor, const std::vector<Vec2>& hits,
-                                 double stamp_s) {
+void RoadPerception::setScanHits(const Vec2& sensor, const std::vector<Vec2>& hits, double stamp_s,
+                                 double range_m) {
   obstacle_points_ = perception::carriagewayReturns(road_, hits, settings_.curb_margin_m);
+  sensor_ = sensor;
+  range_m_ = range_m;
   // A clock that went back is a restarted simulation (the sim node's ~reset): its tracks
   // belong to the run before.
   if (tracker_.lastStamp() && stamp_s < *tracker_.lastStamp()) tracker_.reset();
@@ -131,7 +133,7 @@ std::optional<LaneInfo> RoadPerception::currentLane(const Pose2D& car) const {
   const auto match = road_.laneAt(geometry::position(car));
   if (!match) return std::nullopt;
   return LaneInfo{match->lane->id, match->direction != own_direction_, match->offset_from_center_m,
-                  match->travel_heading_rad};
+                  match->travel_heading_rad, match->lane->width};
 }
 
 const world::Lane* RoadPerception::referenceLane(const Pose2D& car) const {
@@ -272,6 +274,36 @@ std::optional<LaneBlockage> RoadPerception::laneBlockage(const std::string& lane
     blockage.far_m = *it;
   }
   return blockage;
+}
+
+std::optional<double> RoadPerception::laneSeenFree(const std::string& lane, double from_m,
+                                                   double to_m, const Pose2D& car) const {
+  if (!laneNamed(lane, car)) return std::nullopt;
+  // Sampled at a fraction of a car's length: traffic between two samples is hidden by
+  // neither, and its own returns end the view there anyway.
+  constexpr double kSampleStep_m = 1.0;
+  const auto hides = [&](const Vec2& point) {
+    const Vec2 sight = point - sensor_;
+    const double length = sight.norm();
+    if (length > range_m_) return true;
+    if (length < 1e-6) return false;
+    const Vec2 along = sight / length;
+    return std::any_of(obstacle_points_.begin(), obstacle_points_.end(), [&](const Vec2& hit) {
+      const Vec2 to_hit = hit - sensor_;
+      const double distance = to_hit.dot(along);
+      if (distance <= 0.0 || distance >= length - kSightLineWidth_m) return false;
+      return std::abs(along.x() * to_hit.y() - along.y() * to_hit.x()) < kSightLineWidth_m;
+    });
+  };
+  double seen = from_m;
+  for (double ahead = from_m; ahead <= to_m; ahead += kSampleStep_m) {
+    const auto pose = lanePoseAhead(lane, ahead, car);
+    // Where the mapped road ends, nothing can come from beyond.
+    if (!pose) return to_m;
+    if (hides(geometry::position(*pose))) return seen;
+    seen = ahead;
+  }
+  return to_m;
 }
 
 }  // namespace p2p::nav

@@ -77,8 +77,8 @@ RosServices::RosServices(::ros::NodeHandle nh, const world::Scenario& scenario,
       costmap_(nh, scenario.road, vehicle, scenario.grid_resolution_m,
                world::egoLaneDirection(scenario), nav::costmapSettings(settings.perception),
                tf_buffer_,
-               [this](const geometry::Pose2D& sensor, const std::vector<Vec2>& hits,
-                      double stamp_s) { onScan(sensor, hits, stamp_s); }),
+               [this](const geometry::Pose2D& sensor, const std::vector<Vec2>& hits, double stamp_s,
+                      double range_max_m) { onScan(sensor, hits, stamp_s, range_max_m); }),
       perception_(scenario.road, world::egoLaneDirection(scenario), vehicle,
                   costmap_.withCostmap(nav::shoulderInset), settings.perception) {
   policy_pub_ = nh_.advertise<std_msgs::String>("lane_policy", 1, /*latch=*/true);
@@ -120,11 +120,11 @@ void RosServices::clearOperatorRequest() {
 }
 
 void RosServices::onScan(const geometry::Pose2D& sensor, const std::vector<Vec2>& hits,
-                         double stamp_s) {
+                         double stamp_s, double range_max_m) {
   std::vector<perception::Track> tracks;
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    perception_.setScanHits(geometry::position(sensor), hits, stamp_s);
+    perception_.setScanHits(geometry::position(sensor), hits, stamp_s, range_max_m);
     tracks = perception_.tracks();
   }
   tracks_pub_.publish(toTrackMarkers(tracks, ::ros::Time(stamp_s)));
@@ -391,6 +391,13 @@ std::optional<nav::LaneBlockage> RosServices::laneBlockage(const std::string& la
   const nav::Pose2D car = pose();
   std::lock_guard<std::mutex> lock(mutex_);
   return perception_.laneBlockage(lane, from_m, to_m, car);
+}
+
+std::optional<double> RosServices::laneSeenFree(const std::string& lane, double from_m,
+                                                double to_m) const {
+  const nav::Pose2D car = pose();
+  std::lock_guard<std::mutex> lock(mutex_);
+  return perception_.laneSeenFree(lane, from_m, to_m, car);
 }
 
 nav::Pose2D RosServices::pose() const {

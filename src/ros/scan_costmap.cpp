@@ -31,7 +31,7 @@ void ScanCostmap::onScan(const sensor_msgs::LaserScan::ConstPtr& scan) {
   std::lock_guard<std::mutex> lock(mutex_);
   const double stamp_s = scan->header.stamp.toSec();
   costmap_.updateObstacles({sensor->x, sensor->y}, ends, scan->range_max, stamp_s);
-  if (on_scan_) on_scan_(*sensor, scanHitPoints(*scan, *sensor), stamp_s);
+  if (on_scan_) on_scan_(*sensor, scanHitPoints(*scan, *sensor), stamp_s, scan->range_max);
 }
 
 void ScanCostmap::onLanePolicy(const std_msgs::String& policy) {

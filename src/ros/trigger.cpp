@@ -132,7 +132,7 @@ void Trigger::onScan(const sensor_msgs::LaserScan::ConstPtr& scan) {
   if (!sensor) return;
   std::lock_guard<std::mutex> lock(mutex_);
   perception_->setScanHits({sensor->x, sensor->y}, scanHitPoints(*scan, *sensor),
-                           scan->header.stamp.toSec());
+                           scan->header.stamp.toSec(), scan->range_max);
 }
 
 bool Trigger::fromNavigator(const std::string& publisher, const char* topic) const {

@@ -64,6 +64,17 @@ void writeText(const fs::path& path, const std::string& text) {
   std::ofstream(path) << text;
 }
 
+/// The car's pose and speed at every tick, for plotting and for comparing runs.
+std::string trajectoryCsv(const std::vector<nav::TrajectorySample>& trajectory) {
+  std::ostringstream csv;
+  csv << "time_s,x_m,y_m,yaw_rad,speed_m_s\n" << std::fixed;
+  for (const nav::TrajectorySample& sample : trajectory) {
+    csv << std::setprecision(2) << sample.time_s << ',' << std::setprecision(3) << sample.pose.x
+        << ',' << sample.pose.y << ',' << sample.pose.yaw << ',' << sample.speed_m_s << '\n';
+  }
+  return csv.str();
+}
+
 std::optional<world::ExpectedOutcome> classify(const nav::EpisodeResult& result) {
   if (result.collision_count > 0) return std::nullopt;
   // A root FAILURE after which the operator was called (no patch) ends as the operator case.
@@ -418,6 +429,7 @@ world::Result<RunSummary> runScenario(const std::string& scenario_path,
   writeText(run_dir / "final_tree.xml", episode.tree().toXml());
   writeText(run_dir / "report.json", reports.dump(2));
   writeText(run_dir / "timeline.txt", timeline.text());
+  writeText(run_dir / "trajectory.csv", trajectoryCsv(result.trajectory));
   TopDownMarks marks;
   marks.trajectory = result.trajectory;
   marks.events = events;

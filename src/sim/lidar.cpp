@@ -77,16 +77,20 @@ LidarScan Lidar::scan(const geometry::Pose2D& sensor_pose, const world::Road& ro
     const Vec2 direction = geometry::headingVector(sensor_pose.yaw + scan.angle_min_rad +
                                                    i * scan.angle_increment_rad);
     double nearest = std::numeric_limits<double>::infinity();
-    for (const Segment& segment : segments) {
-      if (const auto t = geometry::intersectRaySegment(origin, direction, segment.a, segment.b,
-                                                       std::min(nearest, max_range))) {
-        nearest = *t;
-      }
-    }
     for (const geometry::OrientedBox* box : near_boxes) {
       if (const auto t =
               geometry::intersectRay(*box, origin, direction, std::min(nearest, max_range))) {
         nearest = *t;
+      }
+    }
+    // The sensor on the roof sees a vehicle over a curb: a beam returns the curb only when
+    // it meets no obstacle.
+    if (!std::isfinite(nearest)) {
+      for (const Segment& segment : segments) {
+        if (const auto t = geometry::intersectRaySegment(origin, direction, segment.a, segment.b,
+                                                         std::min(nearest, max_range))) {
+          nearest = *t;
+        }
       }
     }
     if (std::isfinite(nearest) && config_.noise_std_m > 0.0) {

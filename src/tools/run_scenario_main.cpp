@@ -73,7 +73,8 @@ int main(int argc, char** argv) {
   for (const auto& [kind, count] : record.interventions) std::cout << ", " << kind << " " << count;
   std::cout << '\n'
             << "run folder: " << std::filesystem::absolute(summary.run_dir).string() << '\n'
-            << "  report.json  timeline.txt  baseline_tree.xml  final_tree.xml  top_down.png";
+            << "  report.json  timeline.txt  trajectory.csv  baseline_tree.xml  final_tree.xml  "
+               "top_down.png";
   for (const auto& frame : summary.frames) std::cout << "  " << frame;
   std::cout << '\n';
   if (!record_path.empty()) {

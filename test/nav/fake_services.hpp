@@ -1,5 +1,6 @@
 #pragma once
 
+#include <algorithm>
 #include <map>
 #include <optional>
 #include <string>
@@ -97,6 +98,12 @@ class FakeServices : public Services {
     return it->second;
   }
 
+  std::optional<double> laneSeenFree(const std::string& lane, double from_m,
+                                     double to_m) const override {
+    if (!resolveLane(lane)) return std::nullopt;
+    return std::clamp(seen_free_m, from_m, to_m);
+  }
+
   Pose2D pose() const override { return current_pose; }
   Velocity velocity() const override { return current_velocity; }
   std::optional<Pose2D> goal() const override { return navigation_goal; }
@@ -133,6 +140,7 @@ class FakeServices : public Services {
   std::map<std::string, double> lane_y;  ///< lane name -> y of lanePoseAhead
   std::optional<double> obstacle_distance_m;
   std::map<std::string, LaneBlockage> blockages;  ///< lane id -> what laneBlockage sees there
+  double seen_free_m = 1000.0;                    ///< what laneSeenFree sees of every lane
   Pose2D current_pose;
   Velocity current_velocity;
   std::optional<Pose2D> navigation_goal;

@@ -14,6 +14,7 @@ using nlohmann::json;
 
 // Where the scans of these tests are taken from: the LiDAR of a car at x = 20 in the ego lane.
 const Vec2 kSensor(21.5, -1.75);
+constexpr double kRange_m = 250.0;
 
 RoadPerception perceptionFor(world::LaneDirection own_direction) {
   return RoadPerception(planning::test::makeTwoLaneRoad(100.0), own_direction,
@@ -37,7 +38,7 @@ TEST(GroundedContext, PlacesTheCarOnTheMapAndClustersTheReturnsIntoTracks) {
   const auto oncoming = faceAt(60.0, 1.0, 2.5);
   hits.insert(hits.end(), oncoming.begin(), oncoming.end());
   hits.push_back({40.0, 6.0});  // beyond the road edge: not an object
-  perception.setScanHits(kSensor, hits, 0.0);
+  perception.setScanHits(kSensor, hits, 0.0, kRange_m);
   const Pose2D car{20.0, -1.75, 0.05};
   const json context = groundedContext(perception, car, "blocked");
 
@@ -77,7 +78,7 @@ TEST(GroundedContext, GivesEachTrackTheVelocityTheTrackerMeasured) {
     auto hits = faceAt(40.0, -2.9, -0.6);
     const auto oncoming = faceAt(90.0 - 0.8 * scan, 1.0, 2.5);
     hits.insert(hits.end(), oncoming.begin(), oncoming.end());
-    perception.setScanHits(kSensor, hits, 0.1 * scan);
+    perception.setScanHits(kSensor, hits, 0.1 * scan, kRange_m);
   }
   const json context = groundedContext(perception, {20.0, -1.75, 0.0}, "blocked");
   const json& tracks = context["tracks"];
@@ -91,14 +92,14 @@ TEST(GroundedContext, GivesEachTrackTheVelocityTheTrackerMeasured) {
 
 TEST(GroundedContext, AClusterNoTrackCoversYetSaysSo) {
   RoadPerception perception = perceptionFor(world::LaneDirection::forward);
-  perception.setScanHits(kSensor, faceAt(40.0, -2.9, -0.6), 0.0);
+  perception.setScanHits(kSensor, faceAt(40.0, -2.9, -0.6), 0.0, kRange_m);
   const json context = groundedContext(perception, {20.0, -1.75, 0.0}, "blocked");
   EXPECT_EQ(context["tracks"][0]["velocity"], "not tracked yet (seen in too few scans)");
 }
 
 TEST(GroundedContext, LanesAndSidesFollowTheCarsDirectionOfTravel) {
   RoadPerception perception = perceptionFor(world::LaneDirection::backward);
-  perception.setScanHits(kSensor, faceAt(60.0, 1.0, 2.5), 0.0);
+  perception.setScanHits(kSensor, faceAt(60.0, 1.0, 2.5), 0.0, kRange_m);
   const json context = groundedContext(perception, {80.0, 1.75, geometry::kPi}, "blocked");
   EXPECT_EQ(context["ego"]["lane"], "oncoming");
   EXPECT_EQ(context["ego"]["lane_direction"], "ours");

@@ -405,6 +405,90 @@ TEST_F(PassObstacleTest, WaitsAndReplansWhileNoPathLeadsAround) {
   EXPECT_EQ(services_->followed_paths.size(), 1u);
 }
 
+TEST_F(PassObstacleTest, LooksPastTheBlockageBeforeItGoesBesideIt) {
+  services_->blockages = {{"ego", {"ego", 10.0, 10.0}}};
+  services_->seen_free_m = 20.0;  // the truck hides the oncoming lane beyond 20 m
+  auto tree = build(R"(<PassObstacle lane="oncoming" unseen_speed="10"/>)");
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
+  ASSERT_EQ(services_->followed_paths.size(), 1u) << "moving out to look is allowed";
+  // Half-way out the car goes on; 0.15 m inside its lane's edge it stops to look.
+  services_->current_pose = {40.0, -0.75, 0.0};
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
+  EXPECT_TRUE(services_->wait_durations.empty());
+  // 1.35 m out at 2 m/s, heading out at 0.3 rad: braking, it would drift 0.3 m further.
+  services_->current_pose = {40.0, -0.4, 0.3};
+  services_->current_velocity = {2.0, 0.0};
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
+  ASSERT_EQ(services_->wait_durations.size(), 1u);
+  services_->current_pose = {40.0, -0.1, 0.0};
+  services_->current_velocity = {};
+  services_->time_s = 1.0;
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
+  EXPECT_EQ(services_->followed_paths.size(), 1u);
+  // Seeing 60 m, what it backs out of in 6 s at 10 m/s, it replans from there and goes on.
+  services_->seen_free_m = 60.0;
+  services_->time_s = 2.0;
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
+  ASSERT_EQ(services_->followed_paths.size(), 2u);
+  EXPECT_EQ(services_->planned_goals.size(), 2u);
+  // Just before the truck, the return point 37 m ahead: 12.25 s of pass, in which unseen
+  // traffic at 10 m/s comes 122.5 m, so 159.5 m must be seen.
+  services_->blockages = {{"ego", {"ego", 4.5, 4.5}}};
+  services_->current_pose = {45.0, 1.0, 0.0};
+  services_->seen_free_m = 159.0;
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
+  ASSERT_EQ(services_->wait_durations.size(), 2u);
+  services_->seen_free_m = 160.0;
+  services_->time_s = 3.0;
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
+  EXPECT_EQ(services_->followed_paths.size(), 3u);
+}
+
+TEST_F(PassObstacleTest, FailsWithWhatItCouldNotSeeWhenTheViewStaysShort) {
+  services_->blockages = {{"ego", {"ego", 10.0, 10.0}}};
+  services_->seen_free_m = 43.0;
+  services_->current_pose = {40.0, -0.1, 0.0};
+  auto tree = build(R"(<PassObstacle lane="oncoming" wait_timeout="5"/>)");
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
+  services_->finishMotion(MotionStatus::succeeded, "waited");
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::FAILURE);
+  EXPECT_NE(lastFailure().find("still waiting after 5 s: lane oncoming is seen free only 43 m "
+                               "ahead; the pass needs 177 m, as far as traffic at 10 m/s comes "
+                               "in the 14 s of the pass"),
+            std::string::npos)
+      << lastFailure();
+}
+
+TEST_F(PassObstacleTest, BacksIntoItsLaneWhenTrafficComesBeforeItHasLeftIt) {
+  services_->blockages = {{"ego", {"ego", 10.0, 10.0}}};
+  auto tree = build(R"(<PassObstacle lane="oncoming"/>)");
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
+  ASSERT_EQ(services_->followed_paths.size(), 1u);
+  // Moving out, its side over the line, the car sees a car in the oncoming lane.
+  services_->current_pose = {44.0, -0.75, 0.2};
+  services_->blockages["oncoming"] = {"oncoming", 35.0, 39.0};
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
+  ASSERT_EQ(services_->followed_paths.size(), 2u);
+  const Path& back = services_->followed_paths.back();
+  ASSERT_GE(back.poses.size(), 2u);
+  EXPECT_DOUBLE_EQ(back.poses.front().x, 44.0);
+  EXPECT_DOUBLE_EQ(back.poses.front().y, -0.75) << "from where the car is";
+  EXPECT_DOUBLE_EQ(back.poses.back().x, 34.0) << "10 m back along the lane";
+  EXPECT_DOUBLE_EQ(back.poses.back().y, -1.75) << "onto the lane's centre";
+  EXPECT_DOUBLE_EQ(back.poses.back().yaw, 0.0);
+  EXPECT_TRUE(services_->wait_durations.empty());
+  // Back in its lane it waits there, with the reason.
+  services_->current_pose = {34.0, -1.75, 0.0};
+  services_->finishMotion(MotionStatus::succeeded);
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
+  EXPECT_EQ(services_->wait_durations.size(), 1u);
+  services_->blockages.erase("oncoming");
+  services_->time_s = 1.0;
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
+  EXPECT_EQ(services_->followed_paths.size(), 3u) << "the pass again, once the lane is clear";
+}
+
 TEST_F(PassObstacleTest, ReturnsBesideTheBlockageAreNotTraffic) {
   // A truck over the lane line shows in the pass lane too, over its own stretch.
   services_->blockages = {{"ego", {"ego", 10.0, 10.0}}, {"oncoming", {"oncoming", 10.5, 20.0}}};

@@ -13,6 +13,7 @@ using geometry::Vec2;
 
 // Where the scans of these tests are taken from: the LiDAR of a car at x = 20 in the ego lane.
 const Vec2 kSensor(21.5, -1.75);
+constexpr double kRange_m = 200.0;
 
 constexpr double kShoulderInset_m = 1.5;
 
@@ -24,12 +25,12 @@ RoadPerception perceptionFor(world::LaneDirection own_direction, double road_len
 TEST(RoadPerception, KeepsReturnsOnTheCarriagewayOnly) {
   RoadPerception perception = perceptionFor(world::LaneDirection::forward);
   // The road edges lie at y = -4.5 and 4.5; the curb margin is 0.3 m.
-  perception.setScanHits(kSensor,
-                         {{40.0, -1.75}, {40.0, -4.4}, {40.0, 4.3}, {40.0, 6.0}, {40.0, 4.1}}, 0.0);
+  perception.setScanHits(
+      kSensor, {{40.0, -1.75}, {40.0, -4.4}, {40.0, 4.3}, {40.0, 6.0}, {40.0, 4.1}}, 0.0, kRange_m);
   ASSERT_EQ(perception.obstaclePoints().size(), 2u);
   EXPECT_DOUBLE_EQ(perception.obstaclePoints()[0].y(), -1.75);
   EXPECT_DOUBLE_EQ(perception.obstaclePoints()[1].y(), 4.1);
-  perception.setScanHits(kSensor, {}, 0.1);
+  perception.setScanHits(kSensor, {}, 0.1, kRange_m);
   EXPECT_TRUE(perception.obstaclePoints().empty()) << "a new scan replaces the old returns";
 }
 
@@ -75,14 +76,14 @@ TEST(RoadPerception, CorridorLooksAheadOfTheFrontOrBehindTheRear) {
   const Pose2D car{20.0, -1.75, 0.0};
   // Default car: rear axle to front bumper 3.8 m, to rear bumper 0.9 m; half width 0.95 m
   // plus the 0.3 m corridor margin.
-  perception.setScanHits(kSensor, {{30.0, -1.75}}, 0.0);
+  perception.setScanHits(kSensor, {{30.0, -1.75}}, 0.0, kRange_m);
   EXPECT_TRUE(perception.isCorridorBlocked(car, 6.5, false));
   EXPECT_FALSE(perception.isCorridorBlocked(car, 6.0, false));
   EXPECT_FALSE(perception.isCorridorBlocked(car, 50.0, true));
-  perception.setScanHits(kSensor, {{15.0, -1.75}}, 0.1);
+  perception.setScanHits(kSensor, {{15.0, -1.75}}, 0.1, kRange_m);
   EXPECT_TRUE(perception.isCorridorBlocked(car, 4.5, true));
   EXPECT_FALSE(perception.isCorridorBlocked(car, 4.0, true));
-  perception.setScanHits(kSensor, {{30.0, -1.75 + 1.3}}, 0.2);
+  perception.setScanHits(kSensor, {{30.0, -1.75 + 1.3}}, 0.2, kRange_m);
   EXPECT_FALSE(perception.isCorridorBlocked(car, 50.0, false)) << "beside the corridor";
   EXPECT_FALSE(perception.isLaneClear("ego", 50.0, 5.0, 0.0, car)->clear);
 }
@@ -90,7 +91,7 @@ TEST(RoadPerception, CorridorLooksAheadOfTheFrontOrBehindTheRear) {
 TEST(RoadPerception, LaneIsClearUnlessAReturnLiesInItWithinTheStations) {
   RoadPerception perception = perceptionFor(world::LaneDirection::forward);
   const Pose2D car{20.0, -1.75, 0.0};
-  perception.setScanHits(kSensor, {{30.0, 1.75}}, 0.0);
+  perception.setScanHits(kSensor, {{30.0, 1.75}}, 0.0, kRange_m);
   EXPECT_TRUE(perception.isLaneClear("ego", 50.0, 5.0, 0.0, car)->clear);
   const auto oncoming = perception.isLaneClear("oncoming", 50.0, 5.0, 0.0, car);
   ASSERT_TRUE(oncoming.has_value());
@@ -110,7 +111,7 @@ void scanOncomingCar(RoadPerception& perception, double first_x, int scans) {
     const double x = first_x - 0.8 * scan;
     std::vector<Vec2> face;
     for (int i = 0; i <= 17; ++i) face.push_back({x, 0.9 + 0.1 * i});
-    perception.setScanHits(kSensor, face, 0.1 * scan);
+    perception.setScanHits(kSensor, face, 0.1 * scan, kRange_m);
   }
 }
 
@@ -135,10 +136,10 @@ TEST(RoadPerception, ALaneIsNotClearWhenATrackedCarWillEnterTheStretchWithinTheT
 TEST(RoadPerception, AClockThatGoesBackStartsTheTracksAfresh) {
   RoadPerception perception = perceptionFor(world::LaneDirection::forward);
   for (int scan = 0; scan < 5; ++scan) {
-    perception.setScanHits(kSensor, {{45.0, -2.0}, {45.0, -1.5}}, 10.0 + 0.1 * scan);
+    perception.setScanHits(kSensor, {{45.0, -2.0}, {45.0, -1.5}}, 10.0 + 0.1 * scan, kRange_m);
   }
   ASSERT_EQ(perception.tracks().size(), 1u);
-  perception.setScanHits(kSensor, {{45.0, -2.0}, {45.0, -1.5}}, 0.0);
+  perception.setScanHits(kSensor, {{45.0, -2.0}, {45.0, -1.5}}, 0.0, kRange_m);
   EXPECT_TRUE(perception.tracks().empty()) << "one scan of the new run";
   EXPECT_EQ(perception.obstaclePoints().size(), 2u);
 }
@@ -147,7 +148,7 @@ TEST(RoadPerception, AStandingObjectInTheStretchIsReportedAsTracked) {
   RoadPerception perception = perceptionFor(world::LaneDirection::forward);
   const Pose2D car{20.0, -1.75, 0.0};
   for (int scan = 0; scan < 5; ++scan) {
-    perception.setScanHits(kSensor, {{45.0, -2.0}, {45.0, -1.5}}, 0.1 * scan);
+    perception.setScanHits(kSensor, {{45.0, -2.0}, {45.0, -1.5}}, 0.1 * scan, kRange_m);
   }
   const auto ego = perception.isLaneClear("ego", 50.0, 10.0, 8.0, car);
   ASSERT_TRUE(ego.has_value());
@@ -162,7 +163,8 @@ TEST(RoadPerception, LaneBlockageSpansTheReturnsCloserThanTheMergeGap) {
   const Pose2D car{20.0, -1.75, 0.0};
   // Two returns of one car 3 m apart, a truck 27 m on (more than the 15 m merge gap), and a
   // return in the oncoming lane.
-  perception.setScanHits(kSensor, {{30.0, -1.75}, {33.0, -1.5}, {60.0, -1.75}, {40.0, 1.75}}, 0.0);
+  perception.setScanHits(kSensor, {{30.0, -1.75}, {33.0, -1.5}, {60.0, -1.75}, {40.0, 1.75}}, 0.0,
+                         kRange_m);
   const auto first = perception.laneBlockage("ego", 0.0, 50.0, car);
   ASSERT_TRUE(first.has_value());
   EXPECT_EQ(first->lane, "ego");
@@ -178,6 +180,42 @@ TEST(RoadPerception, LaneBlockageSpansTheReturnsCloserThanTheMergeGap) {
   EXPECT_NEAR(left->near_m, 20.0, 1e-9);
   EXPECT_EQ(perception.laneBlockage("oncoming", 21.0, 50.0, car), std::nullopt);
   EXPECT_EQ(perception.laneBlockage("bus_lane", 0.0, 50.0, car), std::nullopt);
+}
+
+TEST(RoadPerception, SeesALaneFreeUpToWhatHidesItOrTheSensorsRange) {
+  RoadPerception perception = perceptionFor(world::LaneDirection::forward, 300.0);
+  const Pose2D car{20.0, -1.75, 0.0};
+  perception.setScanHits(kSensor, {}, 0.0, kRange_m);
+  EXPECT_EQ(perception.laneSeenFree("oncoming", 0.0, 150.0, car), std::optional<double>(150.0));
+  // The sensor at x = 21.5 sees 200 m: to about x = 221.
+  const auto open = perception.laneSeenFree("oncoming", 0.0, 250.0, car);
+  ASSERT_TRUE(open.has_value());
+  EXPECT_NEAR(*open, 201.0, 1.0);
+  const RoadPerception short_road = [] {
+    RoadPerception perception = perceptionFor(world::LaneDirection::forward, 150.0);
+    perception.setScanHits(kSensor, {}, 0.0, kRange_m);
+    return perception;
+  }();
+  EXPECT_EQ(short_road.laneSeenFree("oncoming", 0.0, 250.0, car), std::optional<double>(250.0))
+      << "nothing comes from beyond the end of the mapped road, 130 m ahead";
+
+  // A truck's rear face in the ego lane 10 m ahead, over y = -3 .. -0.5: the lines of sight
+  // to the oncoming lane's centre beyond x = 40.7 pass within 0.3 m of it.
+  std::vector<Vec2> face;
+  for (int i = 0; i <= 25; ++i) face.push_back({30.0, -3.0 + 0.1 * i});
+  perception.setScanHits(kSensor, face, 0.1, kRange_m);
+  const auto behind_truck = perception.laneSeenFree("oncoming", 0.0, 150.0, car);
+  ASSERT_TRUE(behind_truck.has_value());
+  EXPECT_DOUBLE_EQ(*behind_truck, 20.0);
+
+  // A car in the oncoming lane 60 m ahead ends the view at its face.
+  std::vector<Vec2> oncoming_face;
+  for (int i = 0; i <= 17; ++i) oncoming_face.push_back({80.0, 0.9 + 0.1 * i});
+  perception.setScanHits(kSensor, oncoming_face, 0.2, kRange_m);
+  const auto to_car = perception.laneSeenFree("oncoming", 0.0, 150.0, car);
+  ASSERT_TRUE(to_car.has_value());
+  EXPECT_NEAR(*to_car, 60.0, 1.0);
+  EXPECT_EQ(perception.laneSeenFree("no_such_lane", 0.0, 150.0, car), std::nullopt);
 }
 
 }  // namespace

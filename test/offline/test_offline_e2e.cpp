@@ -11,6 +11,7 @@
 #include "prompts_to_pavement/nav/grounded_context.hpp"
 #include "prompts_to_pavement/nav/register_nodes.hpp"
 #include "prompts_to_pavement/offline/backend.hpp"
+#include "prompts_to_pavement/sim/lidar.hpp"
 #include "rendered_frames.hpp"
 
 // Last: <httplib.h> brings <resolv.h>, whose `_res` macro breaks Eigen headers after it.
@@ -201,7 +202,8 @@ TEST(OfflineGenerator, MapLaneIdsAndTheSpeedLimitAreTakenFromTheSubGoal) {
 // The grounded context a car at the scene's pose would send: the map and the LiDAR scan.
 nlohmann::json groundedOf(const testing::SensedScene& sensed) {
   nav::RoadPerception perception(sensed.road, sensed.own_direction, world::VehicleParams{}, 0.0);
-  perception.setScanHits(geometry::position(sensed.vehicle_pose), sensed.scan_hits, 0.0);
+  perception.setScanHits(geometry::position(sensed.vehicle_pose), sensed.scan_hits, 0.0,
+                         sim::LidarConfig{}.max_range_m);
   return nav::groundedContext(perception, sensed.vehicle_pose, "blocked");
 }
 

@@ -73,10 +73,17 @@ TEST(ScenarioRunner, FireTruckIsPassedAfterOneValidatedSwapAndTheGoalIsReached) 
   EXPECT_GE(*summary.swap_time_s, summary.failures[0].time_s);
 
   const fs::path dir(summary.run_dir);
-  for (const char* artifact : {"report.json", "timeline.txt", "baseline_tree.xml", "final_tree.xml",
-                               "top_down.png", "descriptor_frame_1.png"}) {
+  for (const char* artifact : {"report.json", "timeline.txt", "trajectory.csv", "baseline_tree.xml",
+                               "final_tree.xml", "top_down.png", "descriptor_frame_1.png"}) {
     EXPECT_TRUE(fs::exists(dir / artifact)) << artifact;
   }
+  std::ifstream trajectory(dir / "trajectory.csv");
+  std::string header;
+  std::getline(trajectory, header);
+  EXPECT_EQ(header, "time_s,x_m,y_m,yaw_rad,speed_m_s");
+  std::size_t rows = 0;
+  for (std::string row; std::getline(trajectory, row);) ++rows;
+  EXPECT_EQ(rows, summary.episode.trajectory.size());
   std::ifstream final_tree(dir / "final_tree.xml");
   const std::string final_xml((std::istreambuf_iterator<char>(final_tree)), {});
   EXPECT_NE(final_xml.find("allow_oncoming"), std::string::npos) << final_xml;

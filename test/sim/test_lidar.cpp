@@ -62,6 +62,16 @@ TEST(Lidar, SeesTheRoadEdgesAndNothingBeyondRange) {
   EXPECT_NEAR(scan.ranges[beamAt(-4 * kPi / 180)], 2.75 / std::sin(4 * kPi / 180), kCellM);
 }
 
+TEST(Lidar, SeesAVehicleBeyondTheCurb) {
+  Lidar lidar{LidarConfig{}};
+  // A car off the road's left edge (y = 4.5), beside the road at y = 8: the beam straight
+  // left crosses the curb at 6.25 m and returns the car's near side at 8 - 0.9 + 1.75 m.
+  const geometry::OrientedBox parked{Vec2(10.0, 8.0), 0.0, 4.5, 1.8};
+  const LidarScan scan = lidar.scan({10.0, -1.75, 0.0}, straightRoad(), {parked}, 0.0);
+  EXPECT_NEAR(scan.ranges[beamAt(kPi / 2)], 8.85, kCellM);
+  EXPECT_NEAR(scan.ranges[beamAt(-kPi / 2)], 2.75, kCellM) << "the curb where no car stands";
+}
+
 TEST(Lidar, HitPointsLieOnTheGeometry) {
   Lidar lidar{LidarConfig{}};
   const geometry::OrientedBox truck{Vec2(30.0, -1.75), 0.0, 10.0, 2.5};

@@ -97,6 +97,8 @@ class InProcessServices : public Services {
   std::optional<Pose2D> lanePoseAhead(const std::string& lane, double ahead_m) const override;
   std::optional<LaneBlockage> laneBlockage(const std::string& lane, double from_m,
                                            double to_m) const override;
+  std::optional<double> laneSeenFree(const std::string& lane, double from_m,
+                                     double to_m) const override;
   Pose2D pose() const override;
   Velocity velocity() const override;
   std::optional<Pose2D> goal() const override;

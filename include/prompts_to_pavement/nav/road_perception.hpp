@@ -54,10 +54,11 @@ class RoadPerception {
 
   /// Keeps, of a scan's beam ends that hit something, those on the carriageway (objects,
   /// not the curb or the verge); they replace the previous scan's and update the tracks.
-  /// `sensor`: where the scan was taken from; `stamp_s`: when. A stamp older than the
-  /// previous one (the simulation was reset) starts the tracks afresh.
+  /// `sensor`: where the scan was taken from; `stamp_s`: when; `range_m`: the farthest the
+  /// sensor sees. A stamp older than the previous one (the simulation was reset) starts
+  /// the tracks afresh.
   void setScanHits(const geometry::Vec2& sensor, const std::vector<geometry::Vec2>& hits,
-                   double stamp_s);
+                   double stamp_s, double range_m);
   const std::vector<geometry::Vec2>& obstaclePoints() const { return obstacle_points_; }
   /// The tracked objects as of the latest scan.
   const std::vector<perception::Track>& tracks() const { return tracks_; }
@@ -77,6 +78,17 @@ class RoadPerception {
   /// there.
   std::optional<LaneBlockage> laneBlockage(const std::string& lane, double from_m, double to_m,
                                            const Pose2D& car) const;
+  /// Services::laneSeenFree for the car at `car`: how far ahead, from `from_m` up to
+  /// `to_m`, the centre of `lane` lies in the latest scan's view with nothing on it. A point
+  /// is in view when it is within range and no return lies nearer on the line of sight to
+  /// it (within kSightLineWidth_m); returns on the carriageway are what hide the road
+  /// behind them (a roof sensor sees over the curb). A lane seen free to the end of the
+  /// mapped road is free to `to_m`. nullopt when the lane is unknown.
+  std::optional<double> laneSeenFree(const std::string& lane, double from_m, double to_m,
+                                     const Pose2D& car) const;
+  /// How close to a line of sight a return hides what lies behind it: about the gap
+  /// between neighbouring 1° beams on a vehicle 17 m away.
+  static constexpr double kSightLineWidth_m = 0.3;
 
  private:
   /// +1 when the car's own lanes run along the centerline, -1 against it.
@@ -92,6 +104,8 @@ class RoadPerception {
   double shoulder_inset_m_;
   PerceptionSettings settings_;
   std::vector<geometry::Vec2> obstacle_points_;
+  geometry::Vec2 sensor_ = geometry::Vec2::Zero();
+  double range_m_ = 0.0;
   perception::Tracker tracker_;
   std::vector<perception::Track> tracks_;
 };

@@ -103,9 +103,10 @@ DriveAlignment alignDrive(const world::Road& road, const Pose2D& start);
 
 /// A straight drive as both Services implementations run it: the controller follows path(),
 /// which ends at the drive's distance, at up to the drive's speed and stops at its end; the
-/// drive ends when the car is there (or the controller reports the goal reached). As Nav2's behaviours simulate ahead, each control cycle the corridor the car
-/// sweeps over corridorToCheck() ahead of it (behind, reversing) must be free, else the
-/// drive ends `blocked` with the car braking short of the obstacle.
+/// drive ends when the car is there (or the controller reports the goal reached). As Nav2's
+/// behaviours simulate ahead, each control cycle the corridor the car sweeps over corridorToCheck()
+/// ahead of it (behind, reversing) must be free, else the drive ends `blocked` with the car braking
+/// short of the obstacle.
 class StraightDrive {
  public:
   StraightDrive(const world::Road& road, const Pose2D& start, const DriveRequest& request);
@@ -145,6 +146,7 @@ struct LaneInfo {
   bool is_oncoming = false;           ///< driven against the car's direction of travel
   double offset_from_center_m = 0.0;  ///< > 0 left of the lane centre
   double travel_heading_rad = 0.0;    ///< legal direction of travel at the car
+  double width_m = 3.5;
 };
 
 /// Obstacle returns that close a lane ahead: how far ahead of the car (along the road, in our
@@ -235,6 +237,11 @@ class Services {
   /// unknown or nothing is seen there.
   virtual std::optional<LaneBlockage> laneBlockage(const std::string& lane, double from_m,
                                                    double to_m) const = 0;
+  /// How far ahead, from `from_m` up to `to_m`, the sensors see the centre of `lane` free:
+  /// in range, not hidden behind anything, nothing on it (`to_m` when that holds up to the
+  /// road's end). What lies beyond is unknown, not clear. nullopt when the lane is unknown.
+  virtual std::optional<double> laneSeenFree(const std::string& lane, double from_m,
+                                             double to_m) const = 0;
 
   virtual Pose2D pose() const = 0;
   virtual Velocity velocity() const = 0;

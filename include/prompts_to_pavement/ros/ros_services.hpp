@@ -85,6 +85,8 @@ class RosServices : public nav::Services {
   std::optional<nav::Pose2D> lanePoseAhead(const std::string& lane, double ahead_m) const override;
   std::optional<nav::LaneBlockage> laneBlockage(const std::string& lane, double from_m,
                                                 double to_m) const override;
+  std::optional<double> laneSeenFree(const std::string& lane, double from_m,
+                                     double to_m) const override;
   nav::Pose2D pose() const override;
   nav::Velocity velocity() const override;
   std::optional<nav::Pose2D> goal() const override;
@@ -108,7 +110,7 @@ class RosServices : public nav::Services {
 
   /// Feeds the perception (and its tracker) and publishes the tracks on /tracks.
   void onScan(const geometry::Pose2D& sensor, const std::vector<geometry::Vec2>& hits,
-              double stamp_s);
+              double stamp_s, double range_max_m);
   void onOdom(const nav_msgs::Odometry& odom);
   /// Starts a new motion, preempting the current one (caller holds mutex_).
   nav::MotionId startMotion(Motion motion);

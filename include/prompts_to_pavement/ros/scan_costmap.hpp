@@ -25,10 +25,11 @@ namespace p2p::ros {
 /// server and the navigator's services each hold one. Thread-safe: use `withCostmap`.
 class ScanCostmap {
  public:
-  /// Called on each scan (under the lock) with the sensor pose, the returns' points and the
-  /// scan's stamp in seconds.
-  using ScanObserver = std::function<void(const geometry::Pose2D& sensor,
-                                          const std::vector<geometry::Vec2>& hits, double stamp_s)>;
+  /// Called on each scan (under the lock) with the sensor pose, the returns' points, the
+  /// scan's stamp in seconds and its range_max.
+  using ScanObserver =
+      std::function<void(const geometry::Pose2D& sensor, const std::vector<geometry::Vec2>& hits,
+                         double stamp_s, double range_max_m)>;
 
   /// Lanes driven in `own_direction` are the car's own lanes (the ego's lane in a scenario).
   ScanCostmap(::ros::NodeHandle nh, const world::Road& road, const world::VehicleParams& vehicle,

@@ -83,7 +83,8 @@ RunRecord toRunRecord(const RunSummary& summary);
 /// nothing listens there. A validated patch is hot-swapped into the tree's AgentPatch slot
 /// and the run resumes toward the same goal. Progress is written to `log` as it happens;
 /// the run folder receives report.json, baseline_tree.xml, final_tree.xml,
-/// descriptor_frame_<k>.png for each pipeline run, top_down.png and timeline.txt.
+/// descriptor_frame_<k>.png for each pipeline run, top_down.png, timeline.txt and
+/// trajectory.csv (the car at every tick).
 /// Errors (exit code 2 of p2p_run_scenario) are unusable input: a scenario file that does
 /// not load, a car that starts inside an obstacle or off the road, a missing configuration.
 world::Result<RunSummary> runScenario(const std::string& scenario_path,

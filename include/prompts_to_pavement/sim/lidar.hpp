@@ -13,9 +13,10 @@ namespace p2p::sim {
 struct LidarConfig {
   int beam_count = 360;
   double fov_rad = 6.283185307179586;  ///< centred on the sensor's forward axis
-  /// Far enough to see traffic that could meet a pass: an oncoming car at 12 m/s covers
-  /// 96 m in the 8 s a pass takes.
-  double max_range_m = 100.0;
+  /// Far enough to see traffic that could meet a pass, as long-range automotive LiDARs
+  /// do: a pass of 45 to 60 m takes 14 to 18 s, in which a car at 10 m/s covers 140 to
+  /// 180 m.
+  double max_range_m = 250.0;
   double noise_std_m = 0.0;  ///< Gaussian range noise, seeded
   double rate_hz = 10.0;
   double mount_forward_m = 1.5;  ///< ahead of the rear axle
@@ -36,7 +37,9 @@ struct LidarScan {
   std::vector<geometry::Vec2> hitPoints() const;
 };
 
-/// Raycasts against the road edges (shoulder boundaries, as curbs) and obstacle boxes.
+/// Raycasts against obstacle boxes and the road edges (shoulder boundaries, as curbs): a
+/// beam returns the nearest obstacle it meets, else the curb (a roof sensor sees a vehicle
+/// over a curb), else nothing.
 class Lidar {
  public:
   explicit Lidar(const LidarConfig& config, std::uint64_t seed = 0);

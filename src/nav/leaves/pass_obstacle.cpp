@@ -31,6 +31,9 @@ constexpr double kPullOutRoom_m = 20.0;
 /// The pass first aims at the centre of the pass lane this far beyond the blockage's far
 /// end, so that the car keeps a lane's width from it alongside, then at the return point.
 constexpr double kBesideBeyond_m = 2.0;
+/// ... and at least this far beyond where it begins, so that a thin blockage (a barrier) is
+/// passed in the pass lane rather than cut across right behind it.
+constexpr double kBesideMin_m = 10.0;
 /// What the pass is assumed to average from standstill, and the margin on its duration:
 /// traffic in the pass lane that reaches the pass within that time makes it wait.
 constexpr double kPassSpeed_m_s = 4.0;
@@ -39,16 +42,43 @@ constexpr double kPassTimeMargin_s = 3.0;
 constexpr double kClosingSpeed_m_s = 1.0;
 /// Returns in the pass lane this close to the blockage's extent along the road belong to it.
 constexpr double kBlockageMargin_m = 1.0;
+/// Lateral offset of the car from its own lane's centre toward the pass lane beyond which
+/// its side may be over the lane line (a 1.9 m car in a 3.5 m lane).
+constexpr double kInLaneOffset_m = 0.4;
+/// The car looks past the blockage from this close to its own lane's edge (its reference
+/// point; its LiDAR is further out), and goes no further until it has seen enough of the
+/// pass lane.
+constexpr double kPeekInsideEdge_m = 0.15;
+/// The braking assumed when the car stops to look: how far out it drifts meanwhile.
+constexpr double kPeekBraking_m_s2 = 2.0;
+/// The blockage this close ahead of the car's reference point is beside its front bumper.
+constexpr double kBesideAhead_m = 4.0;
+/// What stopping and backing into the own lane takes, from its edge or beyond it.
+constexpr double kBackOutSeconds = 6.0;
+/// The lowest speed whose stopping distance counts as just before the blockage.
+constexpr double kLookingSpeed_m_s = 1.5;
+/// The way back into the own lane when traffic comes before the car has left it: reversing
+/// this far along the lane while the offset blends out.
+constexpr double kRetreat_m = 10.0;
+constexpr double kRetreatPathSpacing_m = 0.5;
 
 /// Passes the blockage of the car's own lane through `lane` and returns to the own lane
 /// behind it: plans a path under the current lane policy to the centre of the pass lane
 /// just beyond the blockage's far end, then on to the own lane `return_gap` beyond it,
 /// follows it, and replans each second from what the sensors
 /// now see (a long vehicle's far end shows only once the car is beside it, and the return
-/// point moves with it). Until the car has left its own lane, the pass lane must be clear
-/// from the car to the return point, returns of the blockage itself aside: while it is not,
-/// or no path leads around yet (traffic marked in the costmap), the car waits stopped in its
-/// lane and looks again each second, at most `wait_timeout` seconds, then the leaf fails.
+/// point moves with it). Until the car's front is beside the blockage:
+/// - the pass lane must be clear from the car to the return point, returns of the blockage
+///   itself aside, and no track may come toward the car that reaches the pass before it is
+///   done. While it is not, or no path leads around yet (traffic marked in the costmap),
+///   the car waits stopped in its lane and looks again each second; if it is already
+///   partly out of its lane, it first backs into it;
+/// - the car moves out to just inside its lane's edge (kPeekInsideEdge_m) to look past the
+///   blockage, and on toward it only while it sees the pass lane free for as far as
+///   traffic at `unseen_speed` comes while it backs out (kBackOutSeconds); it goes beside
+///   the blockage only when it sees the pass lane free for as far as such traffic comes
+///   during the whole pass: what the sensors do not see is not clear.
+/// All waiting together lasts at most `wait_timeout` seconds, then the leaf fails.
 /// SUCCESS once the car is back in its own lane near the return point; the motion goes on
 /// until the next one replaces it, so the car does not brake at the handover.
 class PassObstacle : public MotionAction {
@@ -71,13 +101,26 @@ class PassObstacle : public MotionAction {
             InputPort<double>("look_ahead", 60.0, "How far ahead the blockage may begin, m.")
                 .range(5.0, 150.0),
             InputPort<double>("wait_timeout", 60.0,
-                              "Seconds to wait, stopped in the own lane, for the pass lane to "
-                              "clear before failing.")
-                .range(0.0, 600.0)};
+                              "Seconds to wait, stopped, for the pass lane to clear and come "
+                              "into view before failing.")
+                .range(0.0, 600.0),
+            InputPort<double>("unseen_speed", 10.0,
+                              "Speed assumed for traffic in the pass lane beyond what the "
+                              "sensors see, m/s: the car goes beside the blockage only once it "
+                              "sees the pass lane free as far as such traffic comes during the "
+                              "pass; 0 trusts what is not seen.")
+                .range(0.0, 30.0)};
   }
 
   NodeStatus onRunning() override {
     const MotionState state = services().motionState(motion());
+    if (retreating_for_) {
+      if (state.status == MotionStatus::running) return NodeStatus::RUNNING;
+      if (state.status != MotionStatus::succeeded) return statusOf(*this, state);
+      const std::string why = *retreating_for_;
+      retreating_for_.reset();
+      return startWaiting(why);
+    }
     if (waiting_for_) {
       if (state.status == MotionStatus::succeeded) {
         return fail(*this, "still waiting after " + bt::convertToString(wait_timeout_s_) +
@@ -86,6 +129,9 @@ class PassObstacle : public MotionAction {
       if (state.status != MotionStatus::running) return statusOf(*this, state);
       if (services().now() < next_replan_s_) return NodeStatus::RUNNING;
       next_replan_s_ = services().now() + kReplanPeriod_s;
+      if (auto unclear = passLaneUnclear(); unclear && offsetTowardPass() > kInLaneOffset_m) {
+        return startRetreat(*unclear);
+      }
       waiting_for_ = whyNotPassing();
       if (!waiting_for_) setMotion(services().follow(path_, "FollowPath"));
       return NodeStatus::RUNNING;
@@ -94,8 +140,13 @@ class PassObstacle : public MotionAction {
     const auto lane = services().currentLane();
     const bool in_own_lane = lane && lane->id == own_lane_;
     if (!in_own_lane) left_own_lane_ = true;
-    if (!left_own_lane_) {
-      if (auto unclear = passLaneUnclear()) return startWaiting(*unclear);
+    if (!committed_) committed_ = besideTheBlockage();
+    if (!committed_) {
+      if (auto unclear = passLaneUnclear()) {
+        return offsetTowardPass() > kInLaneOffset_m ? startRetreat(*unclear)
+                                                    : startWaiting(*unclear);
+      }
+      if (auto unseen = viewTooShortToGoOn()) return startWaiting(*unseen);
     }
     updateTarget();
     if (!returning_ && aheadOf(beside_) <= kHandover_m) {
@@ -113,7 +164,10 @@ class PassObstacle : public MotionAction {
       target_moved_ = false;
       // A failed replan keeps the car on the last path: the controller still stops for
       // what it sees, and the next replan may succeed from further on.
-      if (plan.ok()) setMotion(services().follow(plan.path, "FollowPath"));
+      if (plan.ok()) {
+        path_ = plan.path;
+        setMotion(services().follow(path_, "FollowPath"));
+      }
     }
     return NodeStatus::RUNNING;
   }
@@ -125,18 +179,23 @@ class PassObstacle : public MotionAction {
     auto assumed = getInput<double>("assumed_length");
     auto look_ahead = getInput<double>("look_ahead");
     auto timeout = getInput<double>("wait_timeout");
+    auto unseen_speed = getInput<double>("unseen_speed");
     if (!lane) return Expected<MotionId>::failure(lane.error());
     if (!gap) return Expected<MotionId>::failure(gap.error());
     if (!assumed) return Expected<MotionId>::failure(assumed.error());
     if (!look_ahead) return Expected<MotionId>::failure(look_ahead.error());
     if (!timeout) return Expected<MotionId>::failure(timeout.error());
+    if (!unseen_speed) return Expected<MotionId>::failure(unseen_speed.error());
     return_gap_m_ = *gap;
+    unseen_speed_m_s_ = *unseen_speed;
     assumed_length_m_ = *assumed;
     wait_timeout_s_ = *timeout;
     wait_deadline_s_ = services().now() + *timeout;
     left_own_lane_ = false;
+    committed_ = false;
     target_moved_ = false;
     waiting_for_.reset();
+    retreating_for_.reset();
 
     const auto own = services().currentLane();
     if (!own) return Expected<MotionId>::failure("the car is not in a lane, so nothing to pass");
@@ -145,25 +204,27 @@ class PassObstacle : public MotionAction {
                                          "; return to a lane of our direction first");
     }
     own_lane_ = own->id;
+    own_lane_width_m_ = own->width_m;
     const auto pass_lane = services().resolveLane(*lane);
     if (!pass_lane) return Expected<MotionId>::failure("no lane '" + *lane + "' beside the car");
     if (*pass_lane == own_lane_) {
       return Expected<MotionId>::failure("lane '" + *lane + "' is the car's own lane " + own_lane_);
     }
     pass_lane_ = *pass_lane;
-    const auto far_end = farEndOfBlockage(0.0, *look_ahead);
-    if (!far_end) {
+    pass_side_ = sideOf(pass_lane_);
+    const auto blockage = blockageAhead(0.0, *look_ahead);
+    if (!blockage) {
       return Expected<MotionId>::failure("nothing blocks lane " + own_lane_ + " within " +
                                          bt::convertToString(*look_ahead) + " m ahead");
     }
-    const double return_m = *far_end + return_gap_m_;
+    const double return_m = blockage->far_m + return_gap_m_;
     const auto target = services().lanePoseAhead(own_lane_, return_m);
     if (!target) {
       return Expected<MotionId>::failure("the return point " + bt::convertToString(return_m) +
                                          " m ahead lies beyond the road's end");
     }
     target_ = *target;
-    const auto beside = services().lanePoseAhead(pass_lane_, *far_end + kBesideBeyond_m);
+    const auto beside = services().lanePoseAhead(pass_lane_, besideAhead(*blockage));
     if (!beside) {
       return Expected<MotionId>::failure("lane " + pass_lane_ + " ends before the blockage does");
     }
@@ -181,17 +242,43 @@ class PassObstacle : public MotionAction {
     return std::max(blockage.far_m, blockage.near_m + assumed_length_m_);
   }
 
-  /// How far ahead the blockage of the own lane that begins between `from_m` and `to_m`
-  /// ends, taking in the blockages after it that leave no room to return and pull out again.
-  std::optional<double> farEndOfBlockage(double from_m, double to_m) const {
+  /// The blockage of the own lane that begins between `from_m` and `to_m`, with its far end
+  /// (the length assumed where it is not seen) taking in the blockages after it that leave
+  /// no room to return and pull out again (unless they drive away: traffic ahead, which the
+  /// car returns behind).
+  std::optional<LaneBlockage> blockageAhead(double from_m, double to_m) const {
     const auto first = services().laneBlockage(own_lane_, from_m, to_m);
     if (!first) return std::nullopt;
     double far_end = farEnd(*first);
-    while (const auto next = services().laneBlockage(own_lane_, far_end + kBlockageMargin_m,
+    double look_from = far_end + kBlockageMargin_m;
+    while (const auto next = services().laneBlockage(own_lane_, look_from,
                                                      far_end + return_gap_m_ + kPullOutRoom_m)) {
+      look_from = next->far_m + kBlockageMargin_m;
+      if (drivesAway(*next)) continue;
       far_end = std::max(far_end + kBlockageMargin_m, farEnd(*next));
+      look_from = std::max(look_from, far_end + kBlockageMargin_m);
     }
-    return far_end;
+    return LaneBlockage{first->lane, first->near_m, far_end};
+  }
+
+  /// How far ahead the pass first aims, in the pass lane's centre beside `blockage`.
+  static double besideAhead(const LaneBlockage& blockage) {
+    return std::max(blockage.far_m + kBesideBeyond_m, blockage.near_m + kBesideMin_m);
+  }
+
+  /// Whether a track in the own lane over `blockage` moves on along our direction faster
+  /// than the pass goes.
+  bool drivesAway(const LaneBlockage& blockage) const {
+    const Vec2 heading = geometry::headingVector(services().pose().yaw);
+    for (const perception::Track& track : services().tracks()) {
+      if (track.lane != own_lane_ || track.velocity.dot(heading) < kPassSpeed_m_s) continue;
+      const double centre = aheadOf({track.position.x(), track.position.y(), 0.0});
+      if (centre + 0.5 * track.length_m >= blockage.near_m - kBlockageMargin_m &&
+          centre - 0.5 * track.length_m <= blockage.far_m + kBlockageMargin_m) {
+        return true;
+      }
+    }
+    return false;
   }
 
   /// How far `pose` lies ahead of the car along its heading.
@@ -206,17 +293,121 @@ class PassObstacle : public MotionAction {
            std::string(planning::toString(services().lanePolicy())) + ": " + plan.message;
   }
 
-  /// Why the pass cannot start now (the pass lane is not clear, or no path; the car may
-  /// wait for either to change), or nullopt with the pass's path in path_.
+  /// +1 when `lane` lies left of the own lane, -1 right (0 when either is unknown).
+  double sideOf(const std::string& lane) const {
+    const auto own = services().lanePoseAhead(own_lane_, 0.0);
+    const auto other = services().lanePoseAhead(lane, 0.0);
+    if (!own || !other) return 0.0;
+    const Vec2 heading = geometry::headingVector(own->yaw);
+    const Vec2 across = geometry::position(*other) - geometry::position(*own);
+    return heading.x() * across.y() - heading.y() * across.x() > 0.0 ? 1.0 : -1.0;
+  }
+
+  /// How far the car's reference point lies left of its own lane's centre (in whichever
+  /// lane it is).
+  double offsetFromOwnLane() const {
+    const auto centre = services().lanePoseAhead(own_lane_, 0.0);
+    if (!centre) return 0.0;
+    const Vec2 left = geometry::headingVector(centre->yaw + 0.5 * geometry::kPi);
+    return (geometry::position(services().pose()) - geometry::position(*centre)).dot(left);
+  }
+
+  double offsetTowardPass() const { return pass_side_ * offsetFromOwnLane(); }
+
+  /// Whether the car, braking now, would stop at its own lane's edge, where it looks past
+  /// the blockage.
+  bool atTheLaneEdge() const {
+    const auto centre = services().lanePoseAhead(own_lane_, 0.0);
+    if (!centre) return false;
+    const double speed = services().velocity().speed_m_s;
+    const double outward = pass_side_ * speed *
+                           std::sin(geometry::normalizeAngle(services().pose().yaw - centre->yaw));
+    const double drift = std::max(0.0, outward) * std::abs(speed) / (2.0 * kPeekBraking_m_s2);
+    return offsetTowardPass() + drift >=
+           std::max(kInLaneOffset_m, 0.5 * own_lane_width_m_ - kPeekInsideEdge_m);
+  }
+
+  /// Whether the car's front is beside the blockage within `margin_m`: from there on the
+  /// pass goes on, as backing out would take longer than passing.
+  bool besideTheBlockage(double margin_m = 0.0) const {
+    return services()
+        .laneBlockage(own_lane_, -kLookBehind_m, kBesideAhead_m + margin_m)
+        .has_value();
+  }
+
+  /// Why the car must not go further out for lack of view, or nullopt. Within its lane it
+  /// goes where it likes; from its lane's edge on, it goes on while it sees enough of the
+  /// pass lane to back out of what may come into view (kBackOutSeconds of traffic at
+  /// unseen_speed), and beside the blockage only when it sees the pass lane free for the
+  /// whole pass (passLaneUnseen).
+  std::optional<std::string> viewTooShortToGoOn() const {
+    if (!atTheLaneEdge()) return std::nullopt;
+    // Stopped there, the car still counts as just before the blockage.
+    const double speed = std::max(std::abs(services().velocity().speed_m_s), kLookingSpeed_m_s);
+    const bool before_beside = besideTheBlockage(stoppingDistance(speed, kPeekBraking_m_s2, 0.0));
+    auto unseen = passLaneUnseen();
+    if (!unseen || before_beside) return unseen;
+    const double back_out_m = unseen_speed_m_s_ * kBackOutSeconds;
+    const auto seen = services().laneSeenFree(pass_lane_, 0.0, back_out_m);
+    if (seen && *seen >= back_out_m) return std::nullopt;
+    return unseen;
+  }
+
+  /// Seconds the pass is assumed to take over `ahead_m` to the return point, margin included.
+  static double passSeconds(double ahead_m) { return ahead_m / kPassSpeed_m_s + kPassTimeMargin_s; }
+
+  /// Why the pass lane is not seen free for as far as unseen traffic would come during the
+  /// pass, or nullopt when it is (or unseen_speed is 0).
+  std::optional<std::string> passLaneUnseen() const {
+    if (unseen_speed_m_s_ <= 0.0) return std::nullopt;
+    const double ahead = aheadOf(target_);
+    const double needed = ahead + unseen_speed_m_s_ * passSeconds(ahead);
+    const auto seen = services().laneSeenFree(pass_lane_, 0.0, needed);
+    if (seen && *seen >= needed) return std::nullopt;
+    return "lane " + pass_lane_ + " is seen free only " +
+           bt::convertToString(std::round(seen.value_or(0.0))) + " m ahead; the pass needs " +
+           bt::convertToString(std::round(needed)) + " m, as far as traffic at " +
+           bt::convertToString(unseen_speed_m_s_) + " m/s comes in the " +
+           bt::convertToString(std::round(passSeconds(ahead))) + " s of the pass";
+  }
+
+  /// Backs the car into the centre of its own lane (its side is over the lane line while
+  /// traffic comes), then waits there.
+  NodeStatus startRetreat(const std::string& why) {
+    const double offset = offsetFromOwnLane();
+    Path back;
+    const int steps = static_cast<int>(std::ceil(kRetreat_m / kRetreatPathSpacing_m));
+    for (int i = 0; i <= steps; ++i) {
+      const double behind = kRetreat_m * i / steps;
+      const auto centre = services().lanePoseAhead(own_lane_, -behind);
+      if (!centre) break;
+      // A smoothstep from the car's offset to none: the path starts where the car is and
+      // ends on the lane centre, heading along it.
+      const double u = behind / kRetreat_m;
+      const double remaining = offset * (1.0 - u * u * (3.0 - 2.0 * u));
+      const Vec2 left = geometry::headingVector(centre->yaw + 0.5 * geometry::kPi);
+      const Vec2 point = geometry::position(*centre) + remaining * left;
+      back.poses.push_back({point.x(), point.y(), centre->yaw});
+    }
+    if (back.poses.size() < 2) return startWaiting(why);
+    retreating_for_ = why;
+    setMotion(services().follow(back, "FollowPath"));
+    return NodeStatus::RUNNING;
+  }
+
+  /// Why the pass cannot start now (the pass lane is not clear or, from where the car looks
+  /// past the blockage, not seen far enough; or no path; the car may wait for each to
+  /// change), or nullopt with the pass's path from where the car is in path_.
   std::optional<std::string> whyNotPassing() {
     if (auto unclear = passLaneUnclear()) return unclear;
+    if (auto unseen = viewTooShortToGoOn()) return unseen;
     const PlanResult plan = services().plan(aim(), "");
     if (!plan.ok()) return planFailure(plan);
     path_ = plan.path;
     return std::nullopt;
   }
 
-  /// Stops the car in its own lane and waits, until the wait_timeout from the start.
+  /// Stops the car and waits, until the wait_timeout from the start.
   NodeStatus startWaiting(const std::string& why) {
     const double left_s = wait_deadline_s_ - services().now();
     if (left_s <= 0.0) return fail(*this, why);
@@ -232,16 +423,16 @@ class PassObstacle : public MotionAction {
   /// Moves the pose beside the blockage's end and the return point further when more of
   /// the blockage has come into view; the car aims beside it again if it had turned back.
   void updateTarget() {
-    const auto far_end = farEndOfBlockage(-kLookBehind_m, aheadOf(target_));
-    if (!far_end) return;
-    if (*far_end + kBesideBeyond_m > aheadOf(beside_) + kTargetUpdate_m) {
-      if (const auto moved = services().lanePoseAhead(pass_lane_, *far_end + kBesideBeyond_m)) {
+    const auto blockage = blockageAhead(-kLookBehind_m, aheadOf(target_));
+    if (!blockage) return;
+    if (besideAhead(*blockage) > aheadOf(beside_) + kTargetUpdate_m) {
+      if (const auto moved = services().lanePoseAhead(pass_lane_, besideAhead(*blockage))) {
         beside_ = *moved;
         target_moved_ = true;
         if (aheadOf(beside_) > kHandover_m) returning_ = false;
       }
     }
-    const double wanted = *far_end + return_gap_m_;
+    const double wanted = blockage->far_m + return_gap_m_;
     if (wanted <= aheadOf(target_) + kTargetUpdate_m) return;
     if (const auto moved = services().lanePoseAhead(own_lane_, wanted)) {
       target_ = *moved;
@@ -258,7 +449,7 @@ class PassObstacle : public MotionAction {
     const auto own = services().laneBlockage(own_lane_, -kLookBehind_m, ahead);
     if (own) {
       stretches = {{0.0, own->near_m - kBlockageMargin_m},
-                   {*farEndOfBlockage(own->near_m, own->near_m) + kBlockageMargin_m, ahead}};
+                   {blockageAhead(own->near_m, own->near_m)->far_m + kBlockageMargin_m, ahead}};
     } else {
       stretches = {{0.0, ahead}};
     }
@@ -276,7 +467,7 @@ class PassObstacle : public MotionAction {
   /// A track in the pass lane that comes toward the car and reaches the stretch of the pass
   /// before the pass is done, or nullopt.
   std::optional<std::string> trafficReachingThePass(double ahead) const {
-    const double pass_s = ahead / kPassSpeed_m_s + kPassTimeMargin_s;
+    const double pass_s = passSeconds(ahead);
     const Vec2 heading = geometry::headingVector(services().pose().yaw);
     for (const perception::Track& track : services().tracks()) {
       if (track.lane != pass_lane_) continue;
@@ -303,13 +494,21 @@ class PassObstacle : public MotionAction {
   double assumed_length_m_ = 0.0;
   double wait_timeout_s_ = 0.0;
   double wait_deadline_s_ = 0.0;
+  double unseen_speed_m_s_ = 0.0;
+  /// +1 when the pass lane lies left of the own lane, -1 right.
+  double pass_side_ = 1.0;
   Pose2D target_;
   Pose2D beside_;
   bool returning_ = false;
   bool left_own_lane_ = false;
+  /// Set once the car is beside the blockage; it no longer turns back.
+  bool committed_ = false;
+  double own_lane_width_m_ = 0.0;
   bool target_moved_ = false;
   /// Set while the car waits in its own lane: why it does.
   std::optional<std::string> waiting_for_;
+  /// Set while the car backs into its own lane: why it does.
+  std::optional<std::string> retreating_for_;
   Path path_;
   double next_replan_s_ = 0.0;
 };
