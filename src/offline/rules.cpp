@@ -108,12 +108,14 @@ struct RoadFacts {
     }
     return best;
   }
-  /// The lane left of ours a pass uses (oncoming or ours); null when there is none.
-  const LaneFact* passLane() const {
+  /// The lane left of ours a pass uses (oncoming or ours), past the lanes of our direction
+  /// in `taken`; null when there is none.
+  const LaneFact* passLane(const std::set<std::string>& taken = {}) const {
     const LaneFact* ours = ourLane();
     const LaneFact* best = nullptr;
     for (const auto& fact : lanes) {
       if (!ours || fact.centre_m <= ours->centre_m) continue;
+      if (fact.ours && taken.count(fact.id) != 0) continue;
       if (!best || fact.centre_m < best->centre_m) best = &fact;
     }
     return best;
@@ -368,6 +370,7 @@ json planFromScene(const json& descriptor_answer, const json& grounded,
   const LaneFact* pass_lane = road.passLane();
   const std::string our_lane = ours ? ours->id : "ego";
   std::vector<json> blockers;
+  std::vector<json> beside;  ///< what stands in the other lanes
   std::vector<json> vulnerable;
   std::set<std::string> closed_lanes;
   for (const auto& object : descriptor_answer.value("objects", json::array())) {
@@ -383,6 +386,7 @@ json planFromScene(const json& descriptor_answer, const json& grounded,
       continue;
     }
     if (lane == our_lane) blockers.push_back(object);
+    if (lane != our_lane) beside.push_back(object);
     if (isStaticObstacle(type) || lane == our_lane) closed_lanes.insert(lane);
   }
   auto stop_plan = [](const std::string& why) {
@@ -449,6 +453,22 @@ json planFromScene(const json& descriptor_answer, const json& grounded,
   for (const auto& object : blockers) {
     far_end = std::max(far_end,
                        object.value("distance_m", 0.0) + typicalLength(object.value("type", "")));
+  }
+  // A lane of our direction that is taken beside the blockage too is no pass lane: the pass
+  // goes on across it, into the next lane (the oncoming one, waiting for it to be clear).
+  std::set<std::string> taken;
+  for (const auto& object : beside) {
+    const double along = object.value("distance_m", 0.0);
+    if (along >= distance - settings.pass_margin_m && along <= far_end + settings.pass_margin_m) {
+      taken.insert(object.value("lane", ""));
+    }
+  }
+  if (!taken.empty() && instruction.find("shoulder") == std::string::npos) {
+    pass_lane = road.passLane(taken);
+    if (!pass_lane) {
+      return stop_plan("lane " + our_lane + " is blocked and every lane left of it is taken " +
+                       "beside the blockage.");
+    }
   }
   const int pass_m = static_cast<int>(std::lround(far_end + backup_m + settings.pass_margin_m));
   const int check_m = static_cast<int>(pass_m + settings.clear_check_extra_m);

@@ -259,6 +259,33 @@ TEST(OfflineRules, ACyclistBesideOurLaneGetsTheSameWait) {
             std::vector<std::string>{"Wait until the r1 lane is clear for 18 m, at most 30 s."});
 }
 
+TEST(OfflineRules, ALaneOfOursTakenBesideTheBlockageIsCrossedToTheOncomingOne) {
+  const auto grounded = threeLaneRoad("r1", "ours", nlohmann::json::array());
+  const auto both = planFromScene(
+      sceneWith({object("fire_truck", "r1", 20.0), object("bus", "r2", 22.0, 3.0)}), grounded, "");
+  EXPECT_EQ(subgoalsOf(both),
+            (std::vector<std::string>{
+                "Set the lane policy to allow_oncoming.",
+                "Pass the fire truck through the o1 lane once that lane is clear (at most 60 s), "
+                "assuming 10 m of it, and get back into the r1 lane behind it.",
+                "Restore the keep_lane lane policy."}));
+  // A car far beyond the truck in r2 does not take that lane beside the blockage.
+  const auto far = planFromScene(
+      sceneWith({object("fire_truck", "r1", 20.0), object("car", "r2", 60.0, 3.0)}), grounded, "");
+  EXPECT_EQ(subgoalsOf(far)[0], "Set the lane policy to keep_lane.");
+  EXPECT_NE(subgoalsOf(far)[1].find("through the r2 lane"), std::string::npos)
+      << subgoalsOf(far)[1];
+  // A one-way road with both lanes taken leaves the operator.
+  auto one_way = grounded;
+  one_way["road"]["lanes_left_to_right"].erase(0);
+  const auto none = planFromScene(
+      sceneWith({object("fire_truck", "r1", 20.0), object("bus", "r2", 22.0, 3.0)}), one_way, "");
+  ASSERT_EQ(subgoalsOf(none).size(), 2u);
+  EXPECT_EQ(subgoalsOf(none)[1],
+            "Request an operator: lane r1 is blocked and every lane left of it is taken beside "
+            "the blockage.");
+}
+
 TEST(OfflineRules, ARoadClosedInEveryLaneCallsTheOperator) {
   const auto grounded = threeLaneRoad("r1", "ours", nlohmann::json::array());
   const auto plan =

@@ -45,7 +45,7 @@ constexpr double kBlockageMargin_m = 1.0;
 /// Lateral offset of the car from its own lane's centre toward the pass lane beyond which
 /// its side may be over the lane line (a 1.9 m car in a 3.5 m lane).
 constexpr double kInLaneOffset_m = 0.4;
-/// The car looks past the blockage from this close to its own lane's edge (its reference
+/// The car looks past the blockage from this close to the pass lane's edge (its reference
 /// point; its LiDAR is further out), and goes no further until it has seen enough of the
 /// pass lane.
 constexpr double kPeekInsideEdge_m = 0.15;
@@ -73,9 +73,9 @@ constexpr double kRetreatPathSpacing_m = 0.5;
 ///   done. While it is not, or no path leads around yet (traffic marked in the costmap),
 ///   the car waits stopped in its lane and looks again each second; if it is already
 ///   partly out of its lane, it first backs into it;
-/// - the car moves out to just inside its lane's edge (kPeekInsideEdge_m) to look past the
-///   blockage, and on toward it only while it sees the pass lane free for as far as
-///   traffic at `unseen_speed` comes while it backs out (kBackOutSeconds); it goes beside
+/// - the car moves out to just short of the pass lane's edge (kPeekInsideEdge_m) to look
+///   past the blockage, and on toward it only while it sees the pass lane free for as far
+///   as traffic at `unseen_speed` comes while it backs out (kBackOutSeconds); it goes beside
 ///   the blockage only when it sees the pass lane free for as far as such traffic comes
 ///   during the whole pass: what the sensors do not see is not clear.
 /// All waiting together lasts at most `wait_timeout` seconds, then the leaf fails.
@@ -211,7 +211,7 @@ class PassObstacle : public MotionAction {
       return Expected<MotionId>::failure("lane '" + *lane + "' is the car's own lane " + own_lane_);
     }
     pass_lane_ = *pass_lane;
-    pass_side_ = sideOf(pass_lane_);
+    placePassLane();
     const auto blockage = blockageAhead(0.0, *look_ahead);
     if (!blockage) {
       return Expected<MotionId>::failure("nothing blocks lane " + own_lane_ + " within " +
@@ -293,14 +293,18 @@ class PassObstacle : public MotionAction {
            std::string(planning::toString(services().lanePolicy())) + ": " + plan.message;
   }
 
-  /// +1 when `lane` lies left of the own lane, -1 right (0 when either is unknown).
-  double sideOf(const std::string& lane) const {
+  /// Sets pass_side_ and looking_offset_m_ from where the pass lane lies beside the own
+  /// one: the car looks from just inside the pass lane's edge (lanes of a road taken as
+  /// equally wide), across any lane of our direction between them.
+  void placePassLane() {
     const auto own = services().lanePoseAhead(own_lane_, 0.0);
-    const auto other = services().lanePoseAhead(lane, 0.0);
-    if (!own || !other) return 0.0;
-    const Vec2 heading = geometry::headingVector(own->yaw);
-    const Vec2 across = geometry::position(*other) - geometry::position(*own);
-    return heading.x() * across.y() - heading.y() * across.x() > 0.0 ? 1.0 : -1.0;
+    const auto other = services().lanePoseAhead(pass_lane_, 0.0);
+    if (!own || !other) return;
+    const Vec2 left = geometry::headingVector(own->yaw + 0.5 * geometry::kPi);
+    const double across = (geometry::position(*other) - geometry::position(*own)).dot(left);
+    pass_side_ = across > 0.0 ? 1.0 : -1.0;
+    looking_offset_m_ =
+        std::max(kInLaneOffset_m, std::abs(across) - 0.5 * own_lane_width_m_ - kPeekInsideEdge_m);
   }
 
   /// How far the car's reference point lies left of its own lane's centre (in whichever
@@ -314,7 +318,7 @@ class PassObstacle : public MotionAction {
 
   double offsetTowardPass() const { return pass_side_ * offsetFromOwnLane(); }
 
-  /// Whether the car, braking now, would stop at its own lane's edge, where it looks past
+  /// Whether the car, braking now, would stop at the pass lane's edge, where it looks past
   /// the blockage.
   bool atTheLaneEdge() const {
     const auto centre = services().lanePoseAhead(own_lane_, 0.0);
@@ -323,8 +327,7 @@ class PassObstacle : public MotionAction {
     const double outward = pass_side_ * speed *
                            std::sin(geometry::normalizeAngle(services().pose().yaw - centre->yaw));
     const double drift = std::max(0.0, outward) * std::abs(speed) / (2.0 * kPeekBraking_m_s2);
-    return offsetTowardPass() + drift >=
-           std::max(kInLaneOffset_m, 0.5 * own_lane_width_m_ - kPeekInsideEdge_m);
+    return offsetTowardPass() + drift >= looking_offset_m_;
   }
 
   /// Whether the car's front is beside the blockage within `margin_m`: from there on the
@@ -335,9 +338,9 @@ class PassObstacle : public MotionAction {
         .has_value();
   }
 
-  /// Why the car must not go further out for lack of view, or nullopt. Within its lane it
-  /// goes where it likes; from its lane's edge on, it goes on while it sees enough of the
-  /// pass lane to back out of what may come into view (kBackOutSeconds of traffic at
+  /// Why the car must not go further out for lack of view, or nullopt. Short of the pass
+  /// lane it goes where it likes; from the pass lane's edge on, it goes on while it sees enough of
+  /// the pass lane to back out of what may come into view (kBackOutSeconds of traffic at
   /// unseen_speed), and beside the blockage only when it sees the pass lane free for the
   /// whole pass (passLaneUnseen).
   std::optional<std::string> viewTooShortToGoOn() const {
@@ -497,6 +500,8 @@ class PassObstacle : public MotionAction {
   double unseen_speed_m_s_ = 0.0;
   /// +1 when the pass lane lies left of the own lane, -1 right.
   double pass_side_ = 1.0;
+  /// How far toward the pass lane the car looks past the blockage from.
+  double looking_offset_m_ = 0.0;
   Pose2D target_;
   Pose2D beside_;
   bool returning_ = false;
