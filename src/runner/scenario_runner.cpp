@@ -15,6 +15,7 @@
 
 #include "prompts_to_pavement/agents/bt_validator.hpp"
 #include "prompts_to_pavement/agents/pipeline.hpp"
+#include "prompts_to_pavement/bt/patch_slot.hpp"
 #include "prompts_to_pavement/nav/grounded_context.hpp"
 #include "prompts_to_pavement/nav/register_nodes.hpp"
 #include "prompts_to_pavement/runner/endpoint.hpp"
@@ -325,6 +326,21 @@ world::Result<RunSummary> runScenario(const std::string& scenario_path,
        << scenario->goal.y << ", yaw " << scenario->goal.yaw << ")";
   timeline.add(0.0, goal.str());
 
+  // A patch belongs to its incident: once its part has succeeded, the slot's default goes
+  // back where the tree stands still (the next root FAILURE, the end), so no later start
+  // of the tree runs it again.
+  bt::PatchSlot slot(episode.tree(), kSlotTreeId);
+  const auto retireDonePatch = [&] {
+    const std::optional<double> done_at = slot.done();
+    if (!done_at) return;
+    const bt::Result<bool> restored = slot.restoreDefault();
+    timeline.add(*done_at, restored ? std::string(kSlotTreeId) +
+                                          " done: its part succeeded; the slot is back to its "
+                                          "default"
+                                    : "the default of " + std::string(kSlotTreeId) +
+                                          " does not load again: " + restored.errorText());
+  };
+
   nlohmann::json reports = nlohmann::json::array();
   std::vector<TopDownEvent> events;
   // The monitor's interventions join the timeline at the next event, so it stays in order.
@@ -342,7 +358,8 @@ world::Result<RunSummary> runScenario(const std::string& scenario_path,
                               const nav::RootFailure& failure) -> nav::FailureResponse {
     showInterventions();
     const auto failed_at = std::chrono::steady_clock::now();
-    const FailureSource source = failureSource(failure.reason, summary.swaps > 0);
+    const FailureSource source = failureSource(failure.reason, slot.patched());
+    retireDonePatch();
     summary.failures.push_back({failure.time_s, failure.pose, source, failure.reason});
     const std::string tag = "F" + std::to_string(summary.failures.size());
     events.push_back({failure.time_s, failure.pose, tag + " " + toString(source) + " FAILURE"});
@@ -379,13 +396,14 @@ world::Result<RunSummary> runScenario(const std::string& scenario_path,
                                      std::to_string(result.report.validator_messages.size()) +
                                      " problems fixed by re-asks), pipeline " +
                                      formatMs(result.report.total_ms));
-    const auto swapped =
-        running.tree().replaceSubtree(kSlotTreeId, result.xml, nav::patchValidatorOptions());
+    const auto swapped = slot.load(result.xml, nav::patchValidatorOptions());
     if (!swapped) {
       timeline.add(failure.time_s, "swap rejected: " + swapped.errorText());
       return nav::FailureResponse::end_episode;
     }
     ++summary.swaps;
+    writeText(run_dir / ("patched_tree_" + std::to_string(summary.swaps) + ".xml"),
+              running.tree().toXml());
     summary.swap_time_s = running.services().now();
     events.back().label += " -> swap";
     summary.failure_to_swap_ms.push_back(
@@ -397,6 +415,7 @@ world::Result<RunSummary> runScenario(const std::string& scenario_path,
 
   summary.episode = episode.run(on_failure);
   showInterventions();
+  retireDonePatch();
   const auto& simulation = episode.services().simulation();
   for (const auto& event : simulation.collisionEvents()) {
     summary.collisions.emplace_back(

@@ -74,6 +74,9 @@ int main(int argc, char** argv) {
   std::cout << '\n'
             << "run folder: " << std::filesystem::absolute(summary.run_dir).string() << '\n'
             << "  report.json  timeline.txt  baseline_tree.xml  final_tree.xml  top_down.png";
+  for (int swap = 1; swap <= summary.swaps; ++swap) {
+    std::cout << "  patched_tree_" << swap << ".xml";
+  }
   for (const auto& frame : summary.frames) std::cout << "  " << frame;
   std::cout << '\n';
   if (!record_path.empty()) {

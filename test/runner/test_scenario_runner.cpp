@@ -1,3 +1,5 @@
+#include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -74,12 +76,34 @@ TEST(ScenarioRunner, FireTruckIsPassedAfterOneValidatedSwapAndTheGoalIsReached) 
 
   const fs::path dir(summary.run_dir);
   for (const char* artifact : {"report.json", "timeline.txt", "baseline_tree.xml", "final_tree.xml",
-                               "top_down.png", "descriptor_frame_1.png"}) {
+                               "patched_tree_1.xml", "top_down.png", "descriptor_frame_1.png"}) {
     EXPECT_TRUE(fs::exists(dir / artifact)) << artifact;
   }
-  std::ifstream final_tree(dir / "final_tree.xml");
-  const std::string final_xml((std::istreambuf_iterator<char>(final_tree)), {});
-  EXPECT_NE(final_xml.find("allow_oncoming"), std::string::npos) << final_xml;
+  const auto readText = [](const fs::path& path) {
+    std::ifstream file(path);
+    return std::string((std::istreambuf_iterator<char>(file)), {});
+  };
+  EXPECT_NE(readText(dir / "patched_tree_1.xml").find("allow_oncoming"), std::string::npos);
+  // The pass succeeded and the baseline drove on to the goal: the patch is gone from the slot.
+  const std::string final_xml = readText(dir / "final_tree.xml");
+  EXPECT_EQ(final_xml.find("allow_oncoming"), std::string::npos) << final_xml;
+  const auto slot_at = final_xml.find("<BehaviorTree ID=\"AgentPatch\">");
+  ASSERT_NE(slot_at, std::string::npos) << final_xml;
+  std::string slot =
+      final_xml.substr(slot_at, final_xml.find("</BehaviorTree>", slot_at) - slot_at);
+  slot.erase(
+      std::remove_if(slot.begin(), slot.end(), [](unsigned char c) { return std::isspace(c); }),
+      slot.end());
+  EXPECT_EQ(slot, "<BehaviorTreeID=\"AgentPatch\"><AlwaysSuccess/>");
+  const auto retired = std::find_if(summary.timeline.begin(), summary.timeline.end(),
+                                    [](const TimelineEvent& event) {
+                                      return event.text ==
+                                             "AgentPatch done: its part succeeded; the slot is "
+                                             "back to its default";
+                                    });
+  ASSERT_NE(retired, summary.timeline.end()) << log.str();
+  EXPECT_GT(retired->sim_time_s, *summary.swap_time_s);
+  EXPECT_LT(retired->sim_time_s, summary.episode.end_time_s);
   const auto reports = nlohmann::json::parse(std::ifstream(dir / "report.json"));
   ASSERT_EQ(reports.size(), 1u);
   EXPECT_EQ(reports[0].at("outcome"), "patched");
