@@ -56,7 +56,7 @@ if(CATKIN_ENABLE_TESTING)
   add_dependencies(test_stack_outcome ${PROJECT_NAME}_generate_messages_cpp)
   add_dependencies(tests test_stack_outcome)
   foreach(test fire_truck_blockage open_road replan_pull_over closed_endpoint untrusted_inputs
-               three_goals server_respawn replan_flood oncoming_meets_at_truck)
+               three_goals server_respawn replan_flood oncoming_meets_at_truck sim_reset)
     add_rostest(test/ros/${test}.test DEPENDENCIES test_stack_outcome)
   endforeach()
 endif()

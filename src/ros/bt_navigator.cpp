@@ -1,5 +1,6 @@
 #include "prompts_to_pavement/ros/bt_navigator.hpp"
 
+#include <cmath>
 #include <iomanip>
 #include <sstream>
 #include <stdexcept>
@@ -9,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "prompts_to_pavement/BtFailure.h"
+#include "prompts_to_pavement/bt/node.hpp"
 #include "prompts_to_pavement/nav/port_types.hpp"
 #include "prompts_to_pavement/nav/register_nodes.hpp"
 #include "prompts_to_pavement/nav/services_clock.hpp"
@@ -23,22 +25,56 @@ namespace {
 /// The slot of the baseline tree that generated subtrees replace.
 constexpr char kDefaultSlot[] = "AgentPatch";
 
-/// The definition of the tree `id` in the document `xml` as a bare <BehaviorTree>, or
-/// nullopt when the document has none.
-std::optional<std::string> treeDefinition(const std::string& xml, const std::string& id) {
+/// The node that holds the tree once an operator instruction's patch has succeeded.
+constexpr char kInstructionDoneNode[] = "InstructionDone";
+/// Below this speed (m/s) the car stands: an instruction's patch that ends so ends the goal.
+constexpr double kStandingSpeed_m_s = 0.1;
+
+/// The patch `xml` for `slot` with a hold after it: <Sequence name="OperatorInstruction">
+/// the patch's root, then a KeepRunningUntilFailure (named kInstructionDoneNode) that stays
+/// RUNNING. So the tree never goes on toward the goal in the tick the instruction is done,
+/// and the navigator decides what comes next. nullopt when the document has no single
+/// tree to wrap (the swap then reports what is wrong with it).
+std::optional<std::string> withInstructionHold(const std::string& xml, const std::string& slot) {
   tinyxml2::XMLDocument document;
   if (document.Parse(xml.c_str()) != tinyxml2::XML_SUCCESS || !document.RootElement()) {
     return std::nullopt;
   }
-  for (const tinyxml2::XMLElement* tree = document.RootElement()->FirstChildElement("BehaviorTree");
-       tree; tree = tree->NextSiblingElement("BehaviorTree")) {
-    const char* tree_id = tree->Attribute("ID");
-    if (!tree_id || id != tree_id) continue;
-    tinyxml2::XMLPrinter printer;
-    tree->Accept(&printer);
-    return std::string(printer.CStr());
+  tinyxml2::XMLElement* root = document.RootElement();
+  tinyxml2::XMLElement* tree = nullptr;
+  if (std::string(root->Name()) == "BehaviorTree") {
+    tree = root;
+  } else {
+    const char* main_id = root->Attribute("main_tree_to_execute");
+    int trees = 0;
+    tinyxml2::XMLElement* only = nullptr;
+    for (tinyxml2::XMLElement* candidate = root->FirstChildElement("BehaviorTree"); candidate;
+         candidate = candidate->NextSiblingElement("BehaviorTree")) {
+      const char* id = candidate->Attribute("ID");
+      if (id && (slot == id || (main_id && std::string(main_id) == id))) tree = candidate;
+      only = candidate;
+      ++trees;
+    }
+    if (!tree && trees == 1) tree = only;
   }
-  return std::nullopt;
+  if (!tree || !tree->FirstChildElement() ||
+      tree->FirstChildElement() != tree->LastChildElement()) {
+    return std::nullopt;
+  }
+  tinyxml2::XMLElement* body = tree->FirstChildElement();
+  tinyxml2::XMLElement* sequence = document.NewElement("Sequence");
+  sequence->SetAttribute("name", "OperatorInstruction");
+  sequence->InsertEndChild(body->DeepClone(&document));
+  tinyxml2::XMLElement* hold = document.NewElement("KeepRunningUntilFailure");
+  hold->SetAttribute("name", kInstructionDoneNode);
+  hold->InsertEndChild(document.NewElement("AlwaysSuccess"));
+  sequence->InsertEndChild(hold);
+  tree->DeleteChild(body);
+  tree->InsertEndChild(sequence);
+  tree->SetAttribute("ID", slot.c_str());
+  tinyxml2::XMLPrinter printer;
+  document.Accept(&printer);
+  return std::string(printer.CStr());
 }
 
 }  // namespace
@@ -57,6 +93,8 @@ const char* toString(NavigatorState state) {
       return kGoalReachedStatus;
     case NavigatorState::operator_requested:
       return "OPERATOR REQUESTED";
+    case NavigatorState::stopped:
+      return "STOPPED";
   }
   return "UNKNOWN";
 }
@@ -131,8 +169,27 @@ void BtNavigator::spin() {
   }
 }
 
+p2p::Result<geometry::Pose2D, std::string> BtNavigator::goalFrom(
+    const geometry_msgs::PoseStamped& msg) const {
+  const std::string& frame = msg.header.frame_id;
+  if (frame.empty() || frame == kMapFrame) {
+    return goalFromMsg(msg, scenario_.road, world::egoLaneDirection(scenario_));
+  }
+  geometry_msgs::TransformStamped map_from_frame;
+  try {
+    // The latest transform: a goal is where the frame is now (a goal ahead of base_link is
+    // ahead of the car as it stands).
+    map_from_frame = services_->tfBuffer().lookupTransform(kMapFrame, frame, ::ros::Time(0));
+  } catch (const tf2::TransformException& error) {
+    return "goal frame '" + frame + "' has no transform to '" + kMapFrame +
+           "' (tf: " + error.what() + ")";
+  }
+  return goalFromMsg(transformPose(map_from_frame, msg), scenario_.road,
+                     world::egoLaneDirection(scenario_));
+}
+
 void BtNavigator::onGoal(const geometry_msgs::PoseStamped& msg) {
-  const auto goal = goalFromMsg(msg, scenario_.road);
+  const auto goal = goalFrom(msg);
   if (!goal) {
     ROS_ERROR("bt_navigator: goal ignored, the car keeps its current task: %s",
               goal.error().c_str());
@@ -145,7 +202,7 @@ std::uint64_t BtNavigator::startGoal(const geometry::Pose2D& goal) {
   std::lock_guard<std::mutex> lock(tree_mutex_);
   tree_.haltTree();
   // A patch was made for the incident of the previous goal.
-  restoreSlotDefaults();
+  restoreSlotDefaults(/*only_done=*/false);
   goal_ = goal;
   tree_.rootBlackboard()->set<geometry::Pose2D>("goal", goal);
   services_->setGoal(goal);
@@ -156,19 +213,32 @@ std::uint64_t BtNavigator::startGoal(const geometry::Pose2D& goal) {
   return ++goal_seq_;
 }
 
-void BtNavigator::restoreSlotDefaults() {
-  if (patched_slots_.empty()) return;
-  for (const std::string& slot : patched_slots_) {
-    const bt::Result<void> restored = tree_.replaceSubtree(slot, slot_defaults_.at(slot));
+void BtNavigator::restoreSlotDefaults(bool only_done) {
+  bool restored_any = false;
+  for (auto& [id, slot] : slots_) {
+    if (!slot->patched() || (only_done && !slot->done())) continue;
+    const bt::Result<bool> restored = slot->restoreDefault();
     if (!restored) {
-      ROS_ERROR("bt_navigator: the default of slot %s does not load again:\n%s", slot.c_str(),
+      ROS_ERROR("bt_navigator: the default of slot %s does not load again:\n%s", id.c_str(),
                 restored.errorText().c_str());
       continue;
     }
-    ROS_INFO("bt_navigator: slot %s back to its default", slot.c_str());
+    ROS_INFO("bt_navigator: slot %s back to its default", id.c_str());
+    if (id == kDefaultSlot) instruction_.reset();
+    restored_any = true;
   }
-  patched_slots_.clear();
-  publishTree();
+  if (restored_any) publishTree();
+}
+
+std::optional<std::string> BtNavigator::finishedInstruction() const {
+  if (!instruction_) return std::nullopt;
+  bool holding = false;
+  tree_.forEachNode([&](const bt::TreeNode& node) {
+    holding = holding ||
+              (node.name() == kInstructionDoneNode && node.status() == bt::NodeStatus::RUNNING);
+  });
+  if (!holding) return std::nullopt;
+  return instruction_;
 }
 
 void BtNavigator::serveMoveBase() {
@@ -176,7 +246,7 @@ void BtNavigator::serveMoveBase() {
   if (move_base_.isNewGoalAvailable()) {
     // Accepting preempts the action goal before it; the new one takes the topic's path.
     const auto request = move_base_.acceptNewGoal();
-    const auto goal = goalFromMsg(request->target_pose, scenario_.road);
+    const auto goal = goalFrom(request->target_pose);
     if (!goal) {
       ROS_ERROR("bt_navigator: move_base goal aborted, the car keeps its current task: %s",
                 goal.error().c_str());
@@ -208,6 +278,9 @@ void BtNavigator::serveMoveBase() {
   switch (state) {
     case NavigatorState::goal_reached:
       move_base_.setSucceeded(result, "goal reached");
+      return;
+    case NavigatorState::stopped:
+      move_base_.setPreempted(result, std::string(toString(state)) + ": " + note);
       return;
     case NavigatorState::idle:
     case NavigatorState::operator_requested:
@@ -270,8 +343,23 @@ void BtNavigator::tick() {
     setState(NavigatorState::operator_requested, request->message);
     return;
   }
+  if (const auto instruction = finishedInstruction()) {
+    // The operator's instruction has been carried out. One that leaves the car standing
+    // (pull over and stop) ends the goal; any other hands back to the baseline's job.
+    const bool standing = std::abs(services_->velocity().speed_m_s) < kStandingSpeed_m_s;
+    if (standing) services_->stop();
+    restoreSlotDefaults(/*only_done=*/false);
+    if (standing) {
+      setState(NavigatorState::stopped, "operator instruction done: " + *instruction);
+    } else {
+      ROS_INFO("bt_navigator: operator instruction done: %s; resuming toward the goal",
+               instruction->c_str());
+    }
+    return;
+  }
   if (status == bt::NodeStatus::SUCCESS) {
     services_->stop();
+    restoreSlotDefaults(/*only_done=*/false);
     const double distance = geometry::planarDistance(services_->pose(), *goal_);
     if (distance <= settings_.goal_tolerance_m) {
       setState(NavigatorState::goal_reached, "");
@@ -286,6 +374,8 @@ void BtNavigator::tick() {
 
 void BtNavigator::handleRootFailure() {
   services_->stop();
+  // A patch that has done its part must not run again when the tree starts over.
+  restoreSlotDefaults(/*only_done=*/true);
   std::string path;
   std::string reason = "the root returned FAILURE";
   if (auto last = tree_.rootBlackboard()->get<std::string>(nav::kLastFailureKey)) {
@@ -327,10 +417,13 @@ void BtNavigator::publishFailure(const std::string& failed_node_path, const std:
 bool BtNavigator::onLoadSubtree(prompts_to_pavement::LoadSubtree::Request& request,
                                 prompts_to_pavement::LoadSubtree::Response& response) {
   const std::string slot = request.slot.empty() ? kDefaultSlot : request.slot;
+  const bool for_instruction = !request.instruction.empty() && slot == kDefaultSlot;
+  const std::string xml =
+      for_instruction ? withInstructionHold(request.xml, slot).value_or(request.xml) : request.xml;
   std::lock_guard<std::mutex> lock(tree_mutex_);
-  const std::optional<std::string> baseline = treeDefinition(tree_.toXml(), slot);
-  const bt::Result<void> swapped =
-      tree_.replaceSubtree(slot, request.xml, nav::patchValidatorOptions());
+  std::unique_ptr<bt::PatchSlot>& patch_slot = slots_[slot];
+  if (!patch_slot) patch_slot = std::make_unique<bt::PatchSlot>(tree_, slot);
+  const bt::Result<void> swapped = patch_slot->load(xml, nav::patchValidatorOptions());
   if (!swapped) {
     response.ok = false;
     for (const bt::Problem& problem : swapped.problems()) {
@@ -341,21 +434,25 @@ bool BtNavigator::onLoadSubtree(prompts_to_pavement::LoadSubtree::Request& reque
     return true;
   }
   response.ok = true;
-  if (baseline) slot_defaults_.try_emplace(slot, *baseline);
-  if (slot_defaults_.count(slot) != 0) patched_slots_.insert(slot);
+  if (slot == kDefaultSlot) {
+    instruction_ = for_instruction ? std::optional<std::string>(request.instruction) : std::nullopt;
+  }
   ++swap_count_;
   publishTree();
+  services_->clearPlan();
   if (goal_ && state_ != NavigatorState::goal_reached) {
     services_->clearOperatorRequest();
     setState(NavigatorState::navigating, "subtree " + std::to_string(swap_count_) + " swapped");
   }
-  ROS_INFO("bt_navigator: subtree swapped into %s (swap %d); resuming toward the goal",
-           slot.c_str(), swap_count_);
+  ROS_INFO("bt_navigator: subtree swapped into %s (swap %d%s); resuming toward the goal",
+           slot.c_str(), swap_count_, for_instruction ? ", for an operator instruction" : "");
   return true;
 }
 
 void BtNavigator::setState(NavigatorState state, const std::string& note) {
   if (state != state_) ROS_INFO("bt_navigator: %s %s", toString(state), note.c_str());
+  // What is no longer being driven is not drawn (rviz would show it through the obstacle).
+  if (state != NavigatorState::navigating) services_->clearPlan();
   state_ = state;
   state_note_ = note;
 }

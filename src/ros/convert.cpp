@@ -2,7 +2,11 @@
 
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
+#include <tf2/LinearMath/Transform.h>
+
+#include "prompts_to_pavement/geometry/angles.hpp"
 #include "prompts_to_pavement/sim/renderer.hpp"
 
 namespace p2p::ros {
@@ -30,12 +34,84 @@ Pose2D fromPoseMsg(const geometry_msgs::Pose& pose) {
   return {pose.position.x, pose.position.y, yawOf(pose.orientation)};
 }
 
+geometry_msgs::PoseStamped transformPose(const geometry_msgs::TransformStamped& target_from_source,
+                                         const geometry_msgs::PoseStamped& pose) {
+  const geometry_msgs::Vector3& t = target_from_source.transform.translation;
+  const geometry_msgs::Quaternion& r = target_from_source.transform.rotation;
+  const tf2::Transform transform(tf2::Quaternion(r.x, r.y, r.z, r.w), tf2::Vector3(t.x, t.y, t.z));
+  const geometry_msgs::Point& p = pose.pose.position;
+  const geometry_msgs::Quaternion& q = pose.pose.orientation;
+  const tf2::Vector3 position = transform * tf2::Vector3(p.x, p.y, p.z);
+  const tf2::Quaternion orientation = transform.getRotation() * tf2::Quaternion(q.x, q.y, q.z, q.w);
+  geometry_msgs::PoseStamped result = pose;
+  result.header.frame_id = target_from_source.header.frame_id;
+  result.pose.position.x = position.x();
+  result.pose.position.y = position.y();
+  result.pose.position.z = position.z();
+  result.pose.orientation.x = orientation.x();
+  result.pose.orientation.y = orientation.y();
+  result.pose.orientation.z = orientation.z();
+  result.pose.orientation.w = orientation.w();
+  return result;
+}
+
+namespace {
+
+std::string formatPoint(const Pose2D& pose) {
+  char text[64];
+  std::snprintf(text, sizeof(text), "(%.2f, %.2f)", pose.x, pose.y);
+  return text;
+}
+
+/// Why the lane rules keep a car driving `our_direction` from stopping at `goal` (on the
+/// road), or nullopt: the goal must lie in a lane of our direction or on the shoulder
+/// beside one, and face along it.
+std::optional<std::string> laneRuleRefusal(const Pose2D& goal, const world::Road& road,
+                                           world::LaneDirection our_direction) {
+  const geometry::PolylineProjection projection = road.locate(geometry::position(goal));
+  const world::Lane* lane = nullptr;
+  if (const auto match = road.laneAt(geometry::position(goal))) {
+    lane = match->lane;
+  } else {
+    // On a shoulder: the lane beside it.
+    for (const world::Lane& candidate : road.lanes()) {
+      if (!lane || std::abs(candidate.offset - projection.lateral_m) <
+                       std::abs(lane->offset - projection.lateral_m)) {
+        lane = &candidate;
+      }
+    }
+  }
+  if (lane && lane->direction != our_direction) {
+    return "goal " + formatPoint(goal) + " lies " +
+           (road.laneAt(geometry::position(goal)) ? "in" : "on the shoulder beside") + " lane '" +
+           lane->id + "', which runs against our direction (" + world::toString(our_direction) +
+           "); the lane rules never let the car stop there";
+  }
+  const double travel_heading =
+      our_direction == world::LaneDirection::forward
+          ? projection.heading_rad
+          : geometry::normalizeAngle(projection.heading_rad + geometry::kPi);
+  const double off = std::abs(geometry::normalizeAngle(goal.yaw - travel_heading));
+  if (off > 0.5 * geometry::kPi) {
+    char text[200];
+    std::snprintf(text, sizeof(text),
+                  "goal %s faces backwards: its heading %.2f rad is %.2f rad off the lane's "
+                  "direction of travel (%.2f rad there); the car may not drive against it",
+                  formatPoint(goal).c_str(), goal.yaw, off, travel_heading);
+    return std::string(text);
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
 p2p::Result<Pose2D, std::string> goalFromMsg(const geometry_msgs::PoseStamped& goal,
-                                             const world::Road& road) {
+                                             const world::Road& road,
+                                             world::LaneDirection our_direction) {
   const std::string& frame = goal.header.frame_id;
-  if (!frame.empty() && frame != kMapFrame && frame != kOdomFrame) {
-    return "goal frame '" + frame + "' is neither '" + kMapFrame + "' nor '" + kOdomFrame +
-           "'; send goals in the map frame (rviz: Fixed Frame map)";
+  if (!frame.empty() && frame != kMapFrame) {
+    return "goal frame '" + frame + "' is not '" + kMapFrame +
+           "'; transform the goal into the map frame first";
   }
   const geometry_msgs::Point& p = goal.pose.position;
   const geometry_msgs::Quaternion& q = goal.pose.orientation;
@@ -55,12 +131,10 @@ p2p::Result<Pose2D, std::string> goalFromMsg(const geometry_msgs::PoseStamped& g
   unit.w /= norm;
   const Pose2D pose{p.x, p.y, yawOf(unit)};
   if (!road.isDrivable(geometry::position(pose), /*include_shoulder=*/true)) {
-    char text[160];
-    std::snprintf(text, sizeof(text),
-                  "goal (%.2f, %.2f) is off the road (expected a point on a lane or shoulder)",
-                  pose.x, pose.y);
-    return std::string(text);
+    return "goal " + formatPoint(pose) +
+           " is off the road (expected a point on a lane or shoulder)";
   }
+  if (const auto refusal = laneRuleRefusal(pose, road, our_direction)) return *refusal;
   return pose;
 }
 

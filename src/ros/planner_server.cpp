@@ -1,7 +1,6 @@
 #include "prompts_to_pavement/ros/planner_server.hpp"
 
 #include <nav_msgs/OccupancyGrid.h>
-#include <nav_msgs/Path.h>
 
 #include "prompts_to_pavement/ros/convert.hpp"
 #include "prompts_to_pavement/ros/node_support.hpp"
@@ -43,7 +42,6 @@ PlannerServer::PlannerServer(::ros::NodeHandle nh, ::ros::NodeHandle private_nh)
   private_nh.param("turning_radius", settings.turning_radius_m, settings.turning_radius_m);
   planner_ = std::make_unique<planning::Planner>(settings, &scenario_.road);
 
-  plan_pub_ = nh_.advertise<nav_msgs::Path>("plan", 1, /*latch=*/true);
   costmap_pub_ = private_nh.advertise<nav_msgs::OccupancyGrid>("costmap", 1, /*latch=*/true);
   costmap_timer_ = nh_.createTimer(::ros::Duration(1.0), &PlannerServer::publishCostmap, this);
   server_.start();
@@ -85,7 +83,6 @@ void PlannerServer::onGoal(const prompts_to_pavement::ComputePathToPoseGoalConst
     return;
   }
   result.path = toPathMsg(plan.path(), ::ros::Time::now());
-  plan_pub_.publish(result.path);
   server_.setSucceeded(result);
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include <nav_msgs/Path.h>
 #include <std_msgs/Empty.h>
 #include <std_msgs/Float64.h>
 #include <std_msgs/String.h>
@@ -88,6 +89,7 @@ RosServices::RosServices(::ros::NodeHandle nh, const world::Scenario& scenario,
   cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel_raw", 1);
   operator_pub_ = nh_.advertise<std_msgs::String>("operator_request", 1, /*latch=*/true);
   tracks_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("tracks", 1);
+  plan_pub_ = nh_.advertise<nav_msgs::Path>("plan", 1, /*latch=*/true);
   odom_sub_ = nh_.subscribe("odom", 5, &RosServices::onOdom, this);
   setLanePolicy(nav::LanePolicy::keep_lane);
   setSpeedLimit(0.0);
@@ -163,7 +165,15 @@ nav::PlanResult RosServices::plan(const nav::Pose2D& goal, const std::string& pl
   if (result->error_code != 0) {
     return {{}, planErrorOf(result->error_code), result->error_msg};
   }
+  plan_pub_.publish(result->path);
   return {fromPathMsg(result->path), nav::PlanError::none, ""};
+}
+
+void RosServices::clearPlan() {
+  nav_msgs::Path empty;
+  empty.header.stamp = ::ros::Time::now();
+  empty.header.frame_id = kMapFrame;
+  plan_pub_.publish(empty);
 }
 
 bool RosServices::isPathValid(const nav::Path& path) {

@@ -16,13 +16,6 @@
 
 namespace p2p::ros {
 
-namespace {
-
-/// ROS treats time zero as "no clock yet", so sim time t is published as t + kClockEpoch_s.
-constexpr double kClockEpoch_s = 1.0;
-
-}  // namespace
-
 SimNodeSettings SimNodeSettings::fromParams(const ::ros::NodeHandle& private_nh) {
   SimNodeSettings settings;
   private_nh.param("real_time_factor", settings.real_time_factor, settings.real_time_factor);
@@ -63,7 +56,7 @@ SimNode::SimNode(::ros::NodeHandle nh, ::ros::NodeHandle private_nh)
 }
 
 ::ros::Time SimNode::stamp() const {
-  return ::ros::Time(sim_->time() + kClockEpoch_s);
+  return ::ros::Time(sim_->time() + clock_offset_s_);
 }
 
 void SimNode::spin() {
@@ -139,13 +132,16 @@ bool SimNode::onSpawnObstacle(prompts_to_pavement::SpawnObstacle::Request& reque
 }
 
 bool SimNode::onReset(std_srvs::Empty::Request&, std_srvs::Empty::Response&) {
+  // The world starts again at its t = 0, the clock goes on: every node's timers, action
+  // deadlines, tf buffers and tree clocks need time that never runs backwards.
+  clock_offset_s_ += sim_->time() + sim_->config().dt_s;
   sim_->reset();
   last_command_s_ = -1.0e9;
   published_scans_ = 0;
   next_camera_s_ = 0.0;
   next_marker_s_ = 0.0;
   published_collisions_ = -1;
-  ROS_INFO("sim: reset to t = 0");
+  ROS_INFO("sim: the world is reset to its t = 0; the clock goes on from %.2f s", stamp().toSec());
   publishClock();
   publishCollisions();
   return true;
@@ -178,7 +174,7 @@ void SimNode::publishScan() {
   if (sim_->scanCount() == published_scans_ || !sim_->latestScan()) return;
   published_scans_ = sim_->scanCount();
   const auto& scan = *sim_->latestScan();
-  scan_pub_.publish(toLaserScanMsg(scan, ::ros::Time(scan.stamp_s + kClockEpoch_s)));
+  scan_pub_.publish(toLaserScanMsg(scan, ::ros::Time(scan.stamp_s + clock_offset_s_)));
 }
 
 void SimNode::publishCamera() {

@@ -270,6 +270,7 @@ void Trigger::run(const Request& request) {
   prompts_to_pavement::LoadSubtree load;
   load.request.slot = agents::kAgentPatchTreeId;
   load.request.xml = result.xml;
+  load.request.instruction = request.instruction;
   if (!load_client_.waitForExistence(::ros::Duration(5.0)) || !load_client_.call(load)) {
     ROS_ERROR("trigger: %s is not reachable", load_client_.getService().c_str());
     return;

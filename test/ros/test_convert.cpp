@@ -22,49 +22,89 @@ geometry_msgs::PoseStamped goalMsg(const std::string& frame, double x, double y,
   return msg;
 }
 
+constexpr auto kForward = world::LaneDirection::forward;
+
 TEST(GoalFromMsg, AcceptsAGoalOnTheRoadInTheMapFrame) {
-  const auto goal = goalFromMsg(goalMsg("map", 120.0, -1.75, quaternionFromYaw(0.3)),
-                                planning::test::makeTwoLaneRoad(200.0));
+  const world::Road road = planning::test::makeTwoLaneRoad(200.0);
+  const auto goal =
+      goalFromMsg(goalMsg("map", 120.0, -1.75, quaternionFromYaw(0.3)), road, kForward);
   ASSERT_TRUE(goal.ok()) << goal.error();
   EXPECT_DOUBLE_EQ(goal->x, 120.0);
   EXPECT_DOUBLE_EQ(goal->y, -1.75);
   EXPECT_NEAR(goal->yaw, 0.3, 1e-12);
-  EXPECT_TRUE(goalFromMsg(goalMsg("", 50.0, -4.2, quaternionFromYaw(0.0)),
-                          planning::test::makeTwoLaneRoad(200.0))
+  EXPECT_TRUE(goalFromMsg(goalMsg("", 50.0, -4.2, quaternionFromYaw(0.0)), road, kForward).ok())
+      << "no frame counts as map; the shoulder beside our lane is on the road";
+  EXPECT_TRUE(goalFromMsg(goalMsg("map", 50.0, 1.75, quaternionFromYaw(geometry::kPi)), road,
+                          world::LaneDirection::backward)
                   .ok())
-      << "no frame counts as map; the shoulder is on the road";
-  EXPECT_TRUE(goalFromMsg(goalMsg("odom", 50.0, 1.75, quaternionFromYaw(geometry::kPi)),
-                          planning::test::makeTwoLaneRoad(200.0))
-                  .ok());
+      << "for a car that drives the other way, the other lane is its own";
 }
 
 TEST(GoalFromMsg, NormalisesAQuaternionOfAnotherLength) {
   geometry_msgs::Quaternion doubled = quaternionFromYaw(1.0);
   doubled.z *= 2.0;
   doubled.w *= 2.0;
-  const auto goal =
-      goalFromMsg(goalMsg("map", 100.0, -1.75, doubled), planning::test::makeTwoLaneRoad(200.0));
+  const auto goal = goalFromMsg(goalMsg("map", 100.0, -1.75, doubled),
+                                planning::test::makeTwoLaneRoad(200.0), kForward);
   ASSERT_TRUE(goal.ok()) << goal.error();
   EXPECT_NEAR(goal->yaw, 1.0, 1e-12);
 }
 
 TEST(GoalFromMsg, RefusesWithTheReason) {
   const world::Road road = planning::test::makeTwoLaneRoad(200.0);
-  EXPECT_EQ(goalFromMsg(goalMsg("base_link", 120.0, -1.75, quaternionFromYaw(0.0)), road).error(),
-            "goal frame 'base_link' is neither 'map' nor 'odom'; send goals in the map frame "
-            "(rviz: Fixed Frame map)");
-  EXPECT_EQ(goalFromMsg(goalMsg("map", 120.0, -1.75, geometry_msgs::Quaternion()), road).error(),
+  EXPECT_EQ(goalFromMsg(goalMsg("base_link", 120.0, -1.75, quaternionFromYaw(0.0)), road, kForward)
+                .error(),
+            "goal frame 'base_link' is not 'map'; transform the goal into the map frame first");
+  EXPECT_EQ(goalFromMsg(goalMsg("map", 120.0, -1.75, geometry_msgs::Quaternion()), road, kForward)
+                .error(),
             "goal orientation is a zero quaternion, which is no rotation; e.g. orientation: "
             "{w: 1} for heading along +x");
   EXPECT_EQ(goalFromMsg(goalMsg("map", std::numeric_limits<double>::quiet_NaN(), -1.75,
                                 quaternionFromYaw(0.0)),
-                        road)
+                        road, kForward)
                 .error(),
             "goal has a coordinate that is not finite");
-  EXPECT_EQ(goalFromMsg(goalMsg("map", 120.0, 9.0, quaternionFromYaw(0.0)), road).error(),
+  EXPECT_EQ(goalFromMsg(goalMsg("map", 120.0, 9.0, quaternionFromYaw(0.0)), road, kForward).error(),
             "goal (120.00, 9.00) is off the road (expected a point on a lane or shoulder)");
-  EXPECT_FALSE(goalFromMsg(goalMsg("map", 250.0, -1.75, quaternionFromYaw(0.0)), road).ok())
+  EXPECT_FALSE(
+      goalFromMsg(goalMsg("map", 250.0, -1.75, quaternionFromYaw(0.0)), road, kForward).ok())
       << "beyond the road's end";
+}
+
+TEST(GoalFromMsg, RefusesGoalsTheLaneRulesMakeUnreachable) {
+  const world::Road road = planning::test::makeTwoLaneRoad(200.0);
+  EXPECT_EQ(
+      goalFromMsg(goalMsg("map", 120.0, 1.75, quaternionFromYaw(geometry::kPi)), road, kForward)
+          .error(),
+      "goal (120.00, 1.75) lies in lane 'oncoming', which runs against our direction "
+      "(forward); the lane rules never let the car stop there");
+  EXPECT_EQ(goalFromMsg(goalMsg("map", 120.0, 4.2, quaternionFromYaw(0.0)), road, kForward).error(),
+            "goal (120.00, 4.20) lies on the shoulder beside lane 'oncoming', which runs against "
+            "our direction (forward); the lane rules never let the car stop there");
+  EXPECT_EQ(
+      goalFromMsg(goalMsg("map", 120.0, -1.75, quaternionFromYaw(3.0)), road, kForward).error(),
+      "goal (120.00, -1.75) faces backwards: its heading 3.00 rad is 3.00 rad off the "
+      "lane's direction of travel (0.00 rad there); the car may not drive against it");
+  EXPECT_TRUE(
+      goalFromMsg(goalMsg("map", 120.0, -1.75, quaternionFromYaw(1.5)), road, kForward).ok())
+      << "across the lane is not against it";
+}
+
+TEST(TransformPose, PutsAGoalGivenInTheCarsFrameIntoTheMap) {
+  geometry_msgs::TransformStamped map_from_car;
+  map_from_car.header.frame_id = "map";
+  map_from_car.child_frame_id = "base_link";
+  map_from_car.transform.translation.x = 100.0;
+  map_from_car.transform.translation.y = -1.75;
+  map_from_car.transform.rotation = quaternionFromYaw(0.5 * geometry::kPi);
+  geometry_msgs::PoseStamped ahead = goalMsg("base_link", 20.0, 0.0, quaternionFromYaw(0.25));
+  ahead.header.stamp = ::ros::Time(12.5);
+  const geometry_msgs::PoseStamped in_map = transformPose(map_from_car, ahead);
+  EXPECT_EQ(in_map.header.frame_id, "map");
+  EXPECT_EQ(in_map.header.stamp, ::ros::Time(12.5));
+  EXPECT_NEAR(in_map.pose.position.x, 100.0, 1e-9);
+  EXPECT_NEAR(in_map.pose.position.y, 18.25, 1e-9);
+  EXPECT_NEAR(yawOf(in_map.pose.orientation), 0.5 * geometry::kPi + 0.25, 1e-9);
 }
 
 TEST(TrackMarkers, ABoxAVelocityArrowAndALabelPerTrackAfterADeleteAll) {

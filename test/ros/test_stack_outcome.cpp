@@ -20,9 +20,18 @@
 //                         navigator's count as failures here)
 //   ~oversize_instruction_chars  an instruction of this many characters, published then
 //   ~kill_nodes           "name;name": shut down (as `rosnode kill` does) at that moment too
-//   ~extra_goals          "x,y;x,y": once the scenario ends as expected, each is sent in turn
-//                         through the move_base action, which must succeed with feedback,
-//                         without a pipeline run, with the default AgentPatch in /bt/tree
+//   ~reset_sim            true: call /sim/reset at that moment too; the clock must go on
+//                         (never back) and the scenario still end as expected
+//   ~refused_goals        "x,y,yaw;...": once the scenario ends as expected, each is sent
+//                         through the move_base action and must be aborted with a reason
+//                         while the car keeps its state
+//   ~extra_goals          "x,y;x,y,frame": then each map position (heading +x) is sent in
+//                         turn through the move_base action, in the map frame or expressed
+//                         in `frame` (base_link only: as the car stands then), and must
+//                         succeed there with feedback, without a pipeline run, with the
+//                         default AgentPatch in /bt/tree
+// Whatever the expectation, once it is met /plan must be empty (nothing drawn that is not
+// driven), and a reached goal leaves the default AgentPatch in the slot.
 #include <algorithm>
 #include <atomic>
 #include <cctype>
@@ -37,11 +46,13 @@
 #include <gtest/gtest.h>
 #include <move_base_msgs/MoveBaseAction.h>
 #include <nav_msgs/Odometry.h>
+#include <nav_msgs/Path.h>
 #include <ros/master.h>
 #include <ros/network.h>
 #include <ros/ros.h>
 #include <std_msgs/Int32.h>
 #include <std_msgs/String.h>
+#include <std_srvs/Empty.h>
 #include <xmlrpcpp/XmlRpcClient.h>
 
 #include "prompts_to_pavement/BtFailure.h"
@@ -98,18 +109,42 @@ std::vector<std::string> splitList(const std::string& text) {
   return items;
 }
 
-/// "x,y;x,y" as goal positions.
-std::vector<std::pair<double, double>> parseGoals(const std::string& text) {
-  std::vector<std::pair<double, double>> goals;
-  std::istringstream items(text);
-  std::string item;
-  while (std::getline(items, item, ';')) {
-    std::pair<double, double> goal;
-    char comma = 0;
-    std::istringstream fields(item);
-    if (fields >> goal.first >> comma >> goal.second && comma == ',') goals.push_back(goal);
+/// One goal of a test: a position (and a heading, or a frame) as the user sends it.
+struct TestGoal {
+  double x = 0.0;
+  double y = 0.0;
+  double yaw = 0.0;
+  std::string frame = "map";
+};
+
+/// "x,y[,yaw or frame];..." as goals; `third` says what the optional third field is.
+std::vector<TestGoal> parseGoals(const std::string& text, bool third_is_yaw) {
+  std::vector<TestGoal> goals;
+  for (const std::string& item : splitList(text)) {
+    std::vector<std::string> fields;
+    std::istringstream stream(item);
+    std::string field;
+    while (std::getline(stream, field, ',')) fields.push_back(field);
+    if (fields.size() < 2) continue;
+    TestGoal goal;
+    goal.x = std::stod(fields[0]);
+    goal.y = std::stod(fields[1]);
+    if (fields.size() > 2 && third_is_yaw) goal.yaw = std::stod(fields[2]);
+    if (fields.size() > 2 && !third_is_yaw) goal.frame = fields[2];
+    goals.push_back(goal);
   }
   return goals;
+}
+
+move_base_msgs::MoveBaseGoal moveBaseGoal(const TestGoal& goal) {
+  move_base_msgs::MoveBaseGoal request;
+  request.target_pose.header.frame_id = goal.frame;
+  request.target_pose.header.stamp = ros::Time::now();
+  request.target_pose.pose.position.x = goal.x;
+  request.target_pose.pose.position.y = goal.y;
+  request.target_pose.pose.orientation.z = std::sin(0.5 * goal.yaw);
+  request.target_pose.pose.orientation.w = std::cos(0.5 * goal.yaw);
+  return request;
 }
 
 struct Observed {
@@ -122,6 +157,7 @@ struct Observed {
   int reports = 0;
   std::string status;
   std::optional<std::string> operator_request;
+  std::size_t plan_poses = 0;  // of the latest /plan
 };
 
 class StackOutcome : public ::testing::Test {
@@ -161,6 +197,10 @@ class StackOutcome : public ::testing::Test {
       std::lock_guard<std::mutex> lock(seen_.mutex);
       seen_.operator_request = msg->data;
     }));
+    subs_.push_back(nh.subscribe<nav_msgs::Path>("plan", 10, [this](const auto& msg) {
+      std::lock_guard<std::mutex> lock(seen_.mutex);
+      seen_.plan_poses = msg->poses.size();
+    }));
     replan_pub_ = nh.advertise<std_msgs::String>("agents/replan", 200);
     failure_pub_ = nh.advertise<prompts_to_pavement::BtFailure>("bt/failure", 200);
     spinner_.start();
@@ -199,7 +239,12 @@ TEST_F(StackOutcome, EndsAsTheScenarioExpects) {
   const double replan_at_speed = private_nh.param("replan_at_speed", 3.0);
   const int fake_failures = private_nh.param("fake_failures", 0);
   const int oversize_chars = private_nh.param("oversize_instruction_chars", 0);
-  const auto extra_goals = parseGoals(private_nh.param<std::string>("extra_goals", ""));
+  const bool reset_sim = private_nh.param("reset_sim", false);
+  const auto refused_goals =
+      parseGoals(private_nh.param<std::string>("refused_goals", ""), /*third_is_yaw=*/true);
+  const auto extra_goals =
+      parseGoals(private_nh.param<std::string>("extra_goals", ""), /*third_is_yaw=*/false);
+  std::optional<std::pair<ros::Time, ros::Time>> reset_clock;  // just before and after
   // Where a pulled-over car's centre must end: right of the start lane's edge by more than
   // half the car's width.
   double shoulder_line_y = -1e9;
@@ -217,6 +262,7 @@ TEST_F(StackOutcome, EndsAsTheScenarioExpects) {
   const double start_s = ros::Time::now().toSec();
   const double limit_s = private_nh.param("time_limit", scenario->time_limit_s);
   bool instructed = false;
+  bool reset_now = false;
   bool finished = false;
   while (ros::ok() && ros::Time::now().toSec() - start_s < limit_s) {
     {
@@ -240,17 +286,28 @@ TEST_F(StackOutcome, EndsAsTheScenarioExpects) {
         for (int i = 0; i < fake_failures; ++i) failure_pub_.publish(fake);
         for (const std::string& node : kill_nodes) kill_errors.push_back(killNode(node));
         instructed = true;
+        reset_now = reset_sim;
       }
       const bool stopped = seen_.odom && std::abs(seen_.odom->twist.twist.linear.x) < 0.05;
       if (expect == "goal_reached" && seen_.status.rfind("GOAL REACHED", 0) == 0) finished = true;
       if (expect == "operator" && seen_.operator_request && stopped) finished = true;
       if (expect == "stopped_on_shoulder" && instructed && seen_.swaps >= 1 && stopped &&
-          seen_.status.rfind("GOAL REACHED", 0) != 0 && seen_.odom &&
+          seen_.status.rfind("STOPPED", 0) == 0 && seen_.odom &&
           seen_.odom->pose.pose.position.y < shoulder_line_y) {
         finished = true;
       }
     }
     if (finished) break;
+    if (reset_now) {
+      // Outside the lock: the clock's callback shares the spinner with ours.
+      reset_now = false;
+      const ros::Time before = ros::Time::now();
+      std_srvs::Empty reset;
+      EXPECT_TRUE(ros::service::call("sim/reset", reset));
+      // The first clock message after the reset.
+      while (ros::ok() && ros::Time::now() == before) ros::WallDuration(0.01).sleep();
+      reset_clock = std::make_pair(before, ros::Time::now());
+    }
     {
       // An operator request or a reached goal ends every other expectation early (and
       // fails it below).
@@ -262,6 +319,20 @@ TEST_F(StackOutcome, EndsAsTheScenarioExpects) {
   }
   // Let late messages (a swap, a collision) arrive before judging.
   ros::WallDuration(1.0).sleep();
+  if (finished && expect == "stopped_on_shoulder") {
+    // A clean stop stays one: no failure, no operator, no motion a while later.
+    ros::Duration(5.0).sleep();
+    std::lock_guard<std::mutex> lock(seen_.mutex);
+    EXPECT_EQ(seen_.status.rfind("STOPPED (operator instruction done: ", 0), 0u) << seen_.status;
+    EXPECT_LT(std::abs(seen_.odom->twist.twist.linear.x), 0.05);
+    EXPECT_LT(seen_.odom->pose.pose.position.y, shoulder_line_y);
+  }
+  if (reset_sim) {
+    ASSERT_TRUE(reset_clock.has_value()) << "the car never drove, so the sim was not reset";
+    EXPECT_GT(reset_clock->second, reset_clock->first)
+        << "the clock went back from " << reset_clock->first.toSec() << " s to "
+        << reset_clock->second.toSec() << " s at the reset";
+  }
 
   int reports_before = 0;
   int swaps_before = 0;
@@ -297,24 +368,60 @@ TEST_F(StackOutcome, EndsAsTheScenarioExpects) {
       EXPECT_LE(seen_.reports, max_runs);
     }
     EXPECT_EQ(seen_.operator_request.has_value(), expect == "operator");
+    if (finished) {
+      EXPECT_EQ(seen_.plan_poses, 0u) << "a plan is still drawn once driving ended";
+    }
+    if (finished && expect == "goal_reached") {
+      EXPECT_EQ(seen_.patch, kDefaultPatch) << "a patch stayed in the slot after its goal";
+    }
     reports_before = seen_.reports;
     swaps_before = seen_.swaps;
     failures_before = seen_.bt_failures;
   }
-  if (extra_goals.empty() || !finished) return;
+  if ((extra_goals.empty() && refused_goals.empty()) || !finished) return;
 
-  // Later goals on an empty road: no patch left in the slot, no agents.
   actionlib::SimpleActionClient<move_base_msgs::MoveBaseAction> move_base("move_base", true);
   ASSERT_TRUE(move_base.waitForServer(ros::Duration(30.0)));
-  for (const auto& [x, y] : extra_goals) {
-    move_base_msgs::MoveBaseGoal goal;
-    goal.target_pose.header.frame_id = "map";
-    goal.target_pose.header.stamp = ros::Time::now();
-    goal.target_pose.pose.position.x = x;
-    goal.target_pose.pose.position.y = y;
-    goal.target_pose.pose.orientation.w = 1.0;
+  // Goals the lane rules make unreachable: refused with the reason, the car keeps its state.
+  for (const TestGoal& refused : refused_goals) {
+    std::string status_before;
+    {
+      std::lock_guard<std::mutex> lock(seen_.mutex);
+      status_before = seen_.status.substr(0, seen_.status.find(' '));
+    }
+    move_base.sendGoal(moveBaseGoal(refused));
+    ASSERT_TRUE(move_base.waitForResult(ros::Duration(30.0)));
+    EXPECT_EQ(move_base.getState(), actionlib::SimpleClientGoalState::ABORTED)
+        << "(" << refused.x << ", " << refused.y << ", yaw " << refused.yaw << ")";
+    const std::string reason = move_base.getState().getText();
+    EXPECT_TRUE(reason.find("lane rules") != std::string::npos ||
+                reason.find("faces backwards") != std::string::npos)
+        << reason;
+    std::lock_guard<std::mutex> lock(seen_.mutex);
+    EXPECT_EQ(seen_.status.rfind(status_before, 0), 0u) << seen_.status;
+  }
+
+  // Later goals on an empty road: no patch left in the slot, no agents.
+  for (const TestGoal& extra : extra_goals) {
+    // The map target (x, y, heading along +x), sent as given or expressed in base_link as
+    // the car stands, so that the navigator must transform it through tf.
+    const double x = extra.x;
+    const double y = extra.y;
+    TestGoal sent = extra;
+    if (extra.frame == "base_link") {
+      std::lock_guard<std::mutex> lock(seen_.mutex);
+      const auto& car = seen_.odom->pose.pose;
+      const double yaw = 2.0 * std::atan2(car.orientation.z, car.orientation.w);
+      const double dx = x - car.position.x;
+      const double dy = y - car.position.y;
+      sent.x = dx * std::cos(yaw) + dy * std::sin(yaw);
+      sent.y = -dx * std::sin(yaw) + dy * std::cos(yaw);
+      sent.yaw = -yaw;
+    } else {
+      ASSERT_EQ(extra.frame, "map") << "only map and base_link goals are checked here";
+    }
     std::atomic<int> feedbacks{0};
-    move_base.sendGoal(goal, {}, {}, [&feedbacks](const auto&) { ++feedbacks; });
+    move_base.sendGoal(moveBaseGoal(sent), {}, {}, [&feedbacks](const auto&) { ++feedbacks; });
     ASSERT_TRUE(move_base.waitForResult(ros::Duration(limit_s)))
         << "no move_base result for (" << x << ", " << y << ") within " << limit_s << " s";
     EXPECT_EQ(move_base.getState(), actionlib::SimpleClientGoalState::SUCCEEDED)

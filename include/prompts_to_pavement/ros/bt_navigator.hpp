@@ -5,7 +5,6 @@
 #include <memory>
 #include <mutex>
 #include <optional>
-#include <set>
 #include <string>
 
 #include <actionlib/server/simple_action_server.h>
@@ -17,7 +16,9 @@
 #include "prompts_to_pavement/CollisionMonitorIntervention.h"
 #include "prompts_to_pavement/LoadSubtree.h"
 #include "prompts_to_pavement/bt/factory.hpp"
+#include "prompts_to_pavement/bt/patch_slot.hpp"
 #include "prompts_to_pavement/bt/tree.hpp"
+#include "prompts_to_pavement/result.hpp"
 #include "prompts_to_pavement/ros/ros_services.hpp"
 #include "prompts_to_pavement/world/scenario.hpp"
 
@@ -40,7 +41,8 @@ enum class NavigatorState {
   awaiting_patch,
   awaiting_server,  ///< the root failed because an action server is gone
   goal_reached,
-  operator_requested
+  operator_requested,
+  stopped  ///< an operator instruction's patch left the car standing: the goal is over
 };
 
 const char* toString(NavigatorState state);
@@ -50,8 +52,12 @@ const char* toString(NavigatorState state);
 /// (callbacks run on an AsyncSpinner, so leaves may block on actions). Goals come from
 /// /move_base_simple/goal, the `move_base` action (move_base_msgs/MoveBaseAction: feedback
 /// with the car's pose, succeeded at the goal, aborted with the reason, cancel stops the
-/// car) or, with ~auto_goal, the scenario; all take the same path, and each accepted goal
-/// is published latched on /bt/goal and returns every patched slot to its default. When
+/// car) or, with ~auto_goal, the scenario; all take the same path: goals in another frame
+/// than map go through tf, and goals the lane rules make unreachable are refused with the
+/// reason. Each accepted goal is published latched on /bt/goal and returns every patched
+/// slot to its default; so do the goal's end and, for a patch that has done its part, the
+/// next root FAILURE (a patch belongs to its incident). An operator instruction's patch
+/// that leaves the car standing ends the goal as STOPPED (move_base: preempted). When
 /// the root returns FAILURE it stops the car, publishes /bt/failure and waits up to
 /// `patch_timeout_s` for ~load_subtree, which validates and swaps a subtree into its slot
 /// and resumes toward the same goal; after the timeout it raises RequestOperator. A
@@ -59,7 +65,8 @@ const char* toString(NavigatorState state);
 /// when it is back. /bt/request_operator (std_msgs/String) raises RequestOperator on
 /// demand. Publishes /bt/status (its second line counts the collision monitor's
 /// interventions from /collision_monitor/intervention, once there is one),
-/// /bt/status_marker and the latched XML now running on /bt/tree.
+/// /bt/status_marker and the latched XML now running on /bt/tree; /plan is cleared
+/// whenever the navigator stops driving and when a patch takes over.
 class BtNavigator {
  public:
   BtNavigator(::ros::NodeHandle nh, ::ros::NodeHandle private_nh);
@@ -75,11 +82,15 @@ class BtNavigator {
   bool onLoadSubtree(prompts_to_pavement::LoadSubtree::Request& request,
                      prompts_to_pavement::LoadSubtree::Response& response);
 
+  /// The goal `msg` asks for, in the map frame, or why it is refused.
+  p2p::Result<geometry::Pose2D, std::string> goalFrom(const geometry_msgs::PoseStamped& msg) const;
   /// Returns the goal's sequence number.
   std::uint64_t startGoal(const geometry::Pose2D& goal);
-  /// Returns every patched slot to the definition it had before its first patch (caller
-  /// holds tree_mutex_).
-  void restoreSlotDefaults();
+  /// Returns the patched slots (`only_done`: those whose patch has done its part) to the
+  /// definition they had before their first patch (caller holds tree_mutex_).
+  void restoreSlotDefaults(bool only_done);
+  /// The operator instruction whose patch in the slot has just succeeded, or nullopt.
+  std::optional<std::string> finishedInstruction() const;
   /// Serves the move_base action from the ticking thread, so that the action server's
   /// lock is never taken while tree_mutex_ is held.
   void serveMoveBase();
@@ -105,8 +116,9 @@ class BtNavigator {
   std::uint64_t goal_seq_ = 0;
   double patch_deadline_s_ = 0.0;
   int swap_count_ = 0;
-  std::map<std::string, std::string> slot_defaults_;  ///< slot -> its baseline definition
-  std::set<std::string> patched_slots_;
+  std::map<std::string, std::unique_ptr<bt::PatchSlot>> slots_;  ///< each slot ever patched
+  /// The operator instruction the patch in the AgentPatch slot was made for.
+  std::optional<std::string> instruction_;
 
   std::mutex monitor_mutex_;  ///< guards monitor_line_ (written by the spinner's threads)
   std::string monitor_line_;

@@ -50,12 +50,20 @@ geometry_msgs::Quaternion quaternionFromYaw(double yaw_rad);
 
 geometry_msgs::Pose toPoseMsg(const Pose2D& pose);
 Pose2D fromPoseMsg(const geometry_msgs::Pose& pose);
-/// The goal a /move_base_simple/goal message asks for, or why it cannot be one: a frame other
-/// than map or odom (empty counts as map), a coordinate that is not finite, an orientation
-/// that is no rotation (a zero quaternion), or a position off the road's lanes and shoulders.
-/// A quaternion of another length is normalised.
+/// `pose` expressed in the target frame of `target_from_source` (what tf's
+/// lookupTransform(target, pose's frame) returns); the header's stamp is kept.
+geometry_msgs::PoseStamped transformPose(const geometry_msgs::TransformStamped& target_from_source,
+                                         const geometry_msgs::PoseStamped& pose);
+/// The goal a map-frame goal message asks for (an empty frame counts as map; goals in
+/// other frames go through transformPose first), or why it cannot be one: a coordinate
+/// that is not finite, an orientation that is no rotation (a zero quaternion), a position
+/// off the road's lanes and shoulders, or one the lane rules keep a car driving
+/// `our_direction` from: in a lane of the other direction (or on the shoulder beside one),
+/// or facing more than 90 degrees off the direction of travel there. A quaternion of
+/// another length is normalised.
 p2p::Result<Pose2D, std::string> goalFromMsg(const geometry_msgs::PoseStamped& goal,
-                                             const world::Road& road);
+                                             const world::Road& road,
+                                             world::LaneDirection our_direction);
 geometry_msgs::PoseStamped toPoseStamped(const Pose2D& pose, const ::ros::Time& stamp,
                                          const std::string& frame = kMapFrame);
 geometry_msgs::Pose2D toPose2DMsg(const Pose2D& pose);

@@ -17,7 +17,8 @@ namespace p2p::ros {
 
 /// The global planner as a ROS node. Its costmap's static layer comes from the road of the
 /// `~scenario` file only (the HD map); obstacles come only from /scan. Action
-/// `compute_path_to_pose`; publishes /plan and the costmap (`~costmap`, 1 Hz); see
+/// `compute_path_to_pose` (the navigator draws the path it gets on /plan); publishes the
+/// costmap (`~costmap`, 1 Hz); see
 /// ScanCostmap for /lane_policy and /costmap/clear.
 class PlannerServer {
  public:
@@ -34,7 +35,7 @@ class PlannerServer {
   ScanCostmap costmap_;
   std::unique_ptr<planning::Planner> planner_;
 
-  ::ros::Publisher plan_pub_, costmap_pub_;
+  ::ros::Publisher costmap_pub_;
   ::ros::Timer costmap_timer_;
   actionlib::SimpleActionServer<prompts_to_pavement::ComputePathToPoseAction> server_;
 };

@@ -37,13 +37,14 @@ struct RosServicesSettings {
 /// `compute_path_to_pose` and `follow_path` actions, the lane policy on latched /lane_policy
 /// (std_msgs/String) and the speed cap on latched /speed_limit (std_msgs/Float64), both
 /// consumed by the planner and controller servers; /costmap/clear (std_msgs/Empty) empties
-/// their obstacle layers. Perception queries (nav::RoadPerception) use /scan and the road of
-/// the HD map, and the LiDAR tracks are published on /tracks (visualization_msgs/MarkerArray,
-/// map frame) with every scan; the pose
-/// comes from tf (map -> base_link) and the velocity from /odom. Straight drives are
-/// follow_path goals along a straight path. RequestOperator is published latched on
-/// /operator_request (std_msgs/String). A server that is gone fails the plan or motion
-/// with "planner_server unavailable" / "controller_server unavailable".
+/// their obstacle layers. Each path the planner returns is published latched on /plan
+/// (nav_msgs/Path), the one publisher of it, so that clearPlan() is the last word. Perception
+/// queries (nav::RoadPerception) use /scan and the road of the HD map, and the LiDAR tracks are
+/// published on /tracks (visualization_msgs/MarkerArray, map frame) with every scan; the pose comes
+/// from tf (map -> base_link) and the velocity from /odom. Straight drives are follow_path goals
+/// along a straight path. RequestOperator is published latched on /operator_request
+/// (std_msgs/String). A server that is gone fails the plan or motion with "planner_server
+/// unavailable" / "controller_server unavailable".
 ///
 /// Thread safety: callbacks run on an AsyncSpinner; the tree calls from its own thread;
 /// plan() blocks that thread until the planner answers.
@@ -61,6 +62,11 @@ class RosServices : public nav::Services {
   void setGoal(const nav::Pose2D& goal);
   /// Forgets the operator request (a new goal was given).
   void clearOperatorRequest();
+  /// Publishes an empty /plan: the path drawn is gone once navigation ends, fails or a
+  /// patch takes over.
+  void clearPlan();
+  /// The node's tf buffer (map, odom, base_link and the sensors), for goals in other frames.
+  const tf2_ros::Buffer& tfBuffer() const { return tf_buffer_; }
 
   nav::PlanResult plan(const nav::Pose2D& goal, const std::string& planner_id) override;
   bool isPathValid(const nav::Path& path) override;
@@ -125,7 +131,8 @@ class RosServices : public nav::Services {
   PlanClient plan_client_;
   FollowClient follow_client_;
   ::ros::Subscriber odom_sub_;
-  ::ros::Publisher policy_pub_, speed_pub_, clear_pub_, cmd_pub_, operator_pub_, tracks_pub_;
+  ::ros::Publisher policy_pub_, speed_pub_, clear_pub_, cmd_pub_, operator_pub_, tracks_pub_,
+      plan_pub_;
 
   ScanCostmap costmap_;
   mutable std::mutex mutex_;

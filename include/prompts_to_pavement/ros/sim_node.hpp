@@ -31,7 +31,8 @@ struct SimNodeSettings {
 /// /cmd_vel (held until `command_timeout_s` of sim time passes without a new one). Out:
 /// /odom, tf map->odom->base_link (+ static base_link->laser, base_link->camera), /scan,
 /// /camera/image_raw + /camera/camera_info, latched /map, /obstacles, /footprint, latched
-/// /sim/collisions. Services ~spawn_obstacle and ~reset.
+/// /sim/collisions. Services ~spawn_obstacle and ~reset (the world back to its start; the
+/// clock goes on).
 class SimNode {
  public:
   SimNode(::ros::NodeHandle nh, ::ros::NodeHandle private_nh);
@@ -73,6 +74,9 @@ class SimNode {
   double next_camera_s_ = 0.0;
   double next_marker_s_ = 0.0;
   int published_collisions_ = -1;
+  /// The published clock is the world's time plus this: ROS takes time zero as "no clock
+  /// yet", and each reset adds the time run so far, so the clock never goes backwards.
+  double clock_offset_s_ = 1.0;
 };
 
 }  // namespace p2p::ros
