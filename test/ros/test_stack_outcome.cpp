@@ -20,8 +20,9 @@
 //                         navigator's count as failures here)
 //   ~oversize_instruction_chars  an instruction of this many characters, published then
 //   ~kill_nodes           "name;name": shut down (as `rosnode kill` does) at that moment too
-//   ~reset_sim            true: call /sim/reset at that moment too; the clock must go on
-//                         (never back) and the scenario still end as expected
+//   ~reset_sim            true: call /sim/reset at that moment too; the scenario must still
+//                         end as expected
+// In every test /clock must never go back.
 //   ~refused_goals        "x,y,yaw;...": once the scenario ends as expected, each is sent
 //                         through the move_base action and must be aborted with a reason
 //                         while the car keeps its state
@@ -50,6 +51,7 @@
 #include <ros/master.h>
 #include <ros/network.h>
 #include <ros/ros.h>
+#include <rosgraph_msgs/Clock.h>
 #include <std_msgs/Int32.h>
 #include <std_msgs/String.h>
 #include <std_srvs/Empty.h>
@@ -158,6 +160,8 @@ struct Observed {
   std::string status;
   std::optional<std::string> operator_request;
   std::size_t plan_poses = 0;  // of the latest /plan
+  double last_clock_s = 0.0;
+  std::optional<std::pair<double, double>> clock_went_back;  // the first such step: from, to
 };
 
 class StackOutcome : public ::testing::Test {
@@ -196,6 +200,15 @@ class StackOutcome : public ::testing::Test {
     subs_.push_back(nh.subscribe<std_msgs::String>("operator_request", 10, [this](const auto& msg) {
       std::lock_guard<std::mutex> lock(seen_.mutex);
       seen_.operator_request = msg->data;
+    }));
+    // One subscription's callbacks run one at a time, in order.
+    subs_.push_back(nh.subscribe<rosgraph_msgs::Clock>("/clock", 100, [this](const auto& msg) {
+      std::lock_guard<std::mutex> lock(seen_.mutex);
+      const double now_s = msg->clock.toSec();
+      if (now_s < seen_.last_clock_s && !seen_.clock_went_back) {
+        seen_.clock_went_back = std::make_pair(seen_.last_clock_s, now_s);
+      }
+      seen_.last_clock_s = now_s;
     }));
     subs_.push_back(nh.subscribe<nav_msgs::Path>("plan", 10, [this](const auto& msg) {
       std::lock_guard<std::mutex> lock(seen_.mutex);
@@ -244,7 +257,7 @@ TEST_F(StackOutcome, EndsAsTheScenarioExpects) {
       parseGoals(private_nh.param<std::string>("refused_goals", ""), /*third_is_yaw=*/true);
   const auto extra_goals =
       parseGoals(private_nh.param<std::string>("extra_goals", ""), /*third_is_yaw=*/false);
-  std::optional<std::pair<ros::Time, ros::Time>> reset_clock;  // just before and after
+  bool was_reset = false;
   // Where a pulled-over car's centre must end: right of the start lane's edge by more than
   // half the car's width.
   double shoulder_line_y = -1e9;
@@ -301,12 +314,8 @@ TEST_F(StackOutcome, EndsAsTheScenarioExpects) {
     if (reset_now) {
       // Outside the lock: the clock's callback shares the spinner with ours.
       reset_now = false;
-      const ros::Time before = ros::Time::now();
       std_srvs::Empty reset;
-      EXPECT_TRUE(ros::service::call("sim/reset", reset));
-      // The first clock message after the reset.
-      while (ros::ok() && ros::Time::now() == before) ros::WallDuration(0.01).sleep();
-      reset_clock = std::make_pair(before, ros::Time::now());
+      was_reset = ros::service::call("sim/reset", reset);
     }
     {
       // An operator request or a reached goal ends every other expectation early (and
@@ -328,10 +337,13 @@ TEST_F(StackOutcome, EndsAsTheScenarioExpects) {
     EXPECT_LT(seen_.odom->pose.pose.position.y, shoulder_line_y);
   }
   if (reset_sim) {
-    ASSERT_TRUE(reset_clock.has_value()) << "the car never drove, so the sim was not reset";
-    EXPECT_GT(reset_clock->second, reset_clock->first)
-        << "the clock went back from " << reset_clock->first.toSec() << " s to "
-        << reset_clock->second.toSec() << " s at the reset";
+    EXPECT_TRUE(was_reset) << "/sim/reset was not called or failed";
+  }
+  {
+    std::lock_guard<std::mutex> lock(seen_.mutex);
+    EXPECT_FALSE(seen_.clock_went_back.has_value())
+        << "/clock went back from " << seen_.clock_went_back->first << " s to "
+        << seen_.clock_went_back->second << " s";
   }
 
   int reports_before = 0;
