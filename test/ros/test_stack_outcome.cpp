@@ -37,6 +37,7 @@
 #include <atomic>
 #include <cctype>
 #include <cmath>
+#include <functional>
 #include <mutex>
 #include <optional>
 #include <sstream>
@@ -225,6 +226,18 @@ class StackOutcome : public ::testing::Test {
     subs_.clear();
   }
 
+  /// Waits until `done` (called with seen_.mutex held) holds or `sim_s` of sim time pass.
+  void waitUntil(const std::function<bool()>& done, double sim_s) {
+    const ros::Time deadline = ros::Time::now() + ros::Duration(sim_s);
+    while (ros::ok() && ros::Time::now() < deadline) {
+      {
+        std::lock_guard<std::mutex> lock(seen_.mutex);
+        if (done()) return;
+      }
+      ros::WallDuration(0.05).sleep();
+    }
+  }
+
   ros::AsyncSpinner spinner_{2};
   std::vector<ros::Subscriber> subs_;
   ros::Publisher replan_pub_, failure_pub_;
@@ -328,6 +341,12 @@ TEST_F(StackOutcome, EndsAsTheScenarioExpects) {
   }
   // Let late messages (a swap, a collision) arrive before judging.
   ros::WallDuration(1.0).sleep();
+  if (finished) {
+    // The navigator publishes these before its status says so, on other connections; they
+    // may arrive a little later on a loaded machine.
+    waitUntil([&] { return seen_.plan_poses == 0; }, 5.0);
+    if (expect == "goal_reached") waitUntil([&] { return seen_.patch == kDefaultPatch; }, 5.0);
+  }
   if (finished && expect == "stopped_on_shoulder") {
     // A clean stop stays one: no failure, no operator, no motion a while later.
     ros::Duration(5.0).sleep();
