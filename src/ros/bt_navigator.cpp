@@ -425,6 +425,8 @@ bool BtNavigator::onLoadSubtree(prompts_to_pavement::LoadSubtree::Request& reque
   if (!patch_slot) patch_slot = std::make_unique<bt::PatchSlot>(tree_, slot);
   const bt::Result<void> swapped = patch_slot->load(xml, nav::patchValidatorOptions());
   if (!swapped) {
+    // Only slots that hold a patch are watched, so refused requests leave nothing behind.
+    if (!patch_slot->patched()) slots_.erase(slot);
     response.ok = false;
     for (const bt::Problem& problem : swapped.problems()) {
       response.errors.push_back(problem.toString());
