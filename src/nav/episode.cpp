@@ -23,6 +23,8 @@ const char* toString(EpisodeOutcome outcome) {
       return "operator_requested";
     case EpisodeOutcome::timeout:
       return "timeout";
+    case EpisodeOutcome::stopped:
+      return "stopped";
   }
   return "unknown";
 }
@@ -82,7 +84,7 @@ world::Result<std::unique_ptr<Episode>> Episode::create(world::Scenario scenario
   return std::unique_ptr<Episode>(new Episode(std::move(state)));
 }
 
-EpisodeResult Episode::run(const FailureHandler& on_failure) {
+EpisodeResult Episode::run(const FailureHandler& on_failure, const TickObserver& after_tick) {
   State& s = *state_;
   const double limit_s =
       s.settings.time_limit_s > 0.0 ? s.settings.time_limit_s : s.scenario.time_limit_s;
@@ -128,6 +130,7 @@ EpisodeResult Episode::run(const FailureHandler& on_failure) {
         return finish(EpisodeOutcome::root_failure);
       }
     }
+    if (after_tick && !after_tick(*this, status)) return finish(EpisodeOutcome::stopped);
     if (s.services->now() >= limit_s) return finish(EpisodeOutcome::timeout);
     s.services->step(tick_period_s);
   }

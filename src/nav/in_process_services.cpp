@@ -43,6 +43,11 @@ planning::Costmap makeCostmap(const world::Scenario& scenario, const InProcessSe
                                    costmapSettings(settings.perception), own_direction);
 }
 
+world::LaneDirection ownDirection(const world::Scenario& scenario,
+                                  const InProcessSettings& settings) {
+  return settings.own_direction.value_or(world::egoLaneDirection(scenario));
+}
+
 }  // namespace
 
 MotionStatus toMotionStatus(control::ControllerStatus status) {
@@ -86,12 +91,12 @@ struct InProcessServices::Impl {
   Impl(world::Scenario scenario, const InProcessSettings& s)
       : settings(s),
         sim(std::move(scenario), s.vehicle, s.simulation),
-        global_costmap(makeCostmap(sim.scenario(), s, world::egoLaneDirection(sim.scenario()))),
+        global_costmap(makeCostmap(sim.scenario(), s, ownDirection(sim.scenario(), s))),
         local_costmap(global_costmap),
         planner(s.planner, &sim.scenario().road),
         controller(makeController(s)),
         monitor(s.collision_monitor, s.vehicle),
-        perception(sim.scenario().road, world::egoLaneDirection(sim.scenario()), s.vehicle,
+        perception(sim.scenario().road, ownDirection(sim.scenario(), s), s.vehicle,
                    shoulderInset(global_costmap), s.perception) {}
 
   Pose2D pose() const { return sim.vehicle().pose; }

@@ -16,14 +16,19 @@ namespace {
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
-// OMPL seeds every RNG it creates from one process-wide seed, which can be set only before
-// the first RNG exists; the first planner call fixes it.
+// OMPL seeds every RNG it creates (samplers, the path simplifier) from one process-wide
+// seed sequence. Restarting that sequence at every query, one query at a time, makes a
+// query's answer depend on the query alone, not on the queries before it in the process or
+// in other threads (the verifier's parallel rollouts).
+std::mutex& omplMutex() {
+  static std::mutex mutex;
+  return mutex;
+}
+
 void initialiseOmpl(unsigned int seed) {
   static std::once_flag once;
-  std::call_once(once, [seed] {
-    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
-    ompl::RNG::setSeed(seed);
-  });
+  std::call_once(once, [] { ompl::msg::setLogLevel(ompl::msg::LOG_NONE); });
+  ompl::RNG::setSeed(seed);
 }
 
 geometry::Pose2D toPose(const ob::State* state) {
@@ -37,6 +42,7 @@ std::optional<Path> planWithOmpl(const geometry::Pose2D& start, const geometry::
                                  const Costmap& costmap, const PlannerSettings& settings,
                                  double budget_s) {
   if (budget_s <= 0.0) return std::nullopt;
+  const std::lock_guard<std::mutex> lock(omplMutex());
   initialiseOmpl(settings.seed);
   auto space = std::make_shared<ob::ReedsSheppStateSpace>(settings.turning_radius_m);
   const GridGeometry& grid = costmap.geometry();

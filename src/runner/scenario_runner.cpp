@@ -79,6 +79,7 @@ std::optional<world::ExpectedOutcome> classify(const nav::EpisodeResult& result)
       return world::ExpectedOutcome::operator_request;
     case nav::EpisodeOutcome::finished_off_goal:
     case nav::EpisodeOutcome::timeout:
+    case nav::EpisodeOutcome::stopped:
       break;
   }
   return std::nullopt;

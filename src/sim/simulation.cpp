@@ -63,6 +63,13 @@ std::size_t Simulation::spawnObstacle(world::Obstacle obstacle) {
   return obstacles_.size() - 1;
 }
 
+void Simulation::setObstaclePath(std::size_t index, std::vector<world::TimedWaypoint> path) {
+  world::Obstacle& obstacle = obstacles_.at(index);
+  obstacle.speed = 0.0;
+  obstacle.path = std::move(path);
+  updateContacts();
+}
+
 std::vector<geometry::OrientedBox> Simulation::obstacleFootprints() const {
   std::vector<geometry::OrientedBox> footprints;
   footprints.reserve(obstacles_.size());

@@ -20,6 +20,7 @@ enum class EpisodeOutcome {
   root_failure,        ///< the root returned FAILURE and the failure handler did not resume
   operator_requested,  ///< a RequestOperator leaf raised the operator flag
   timeout,             ///< the time limit passed first
+  stopped,             ///< the tick observer ended it
 };
 
 const char* toString(EpisodeOutcome outcome);
@@ -55,6 +56,10 @@ enum class FailureResponse { end_episode, resume };
 
 using FailureHandler = std::function<FailureResponse(class Episode&, const RootFailure&)>;
 
+/// Called after every tick that did not end the episode, with the root's status; returning
+/// false ends it (outcome `stopped`). A shadow rollout watches and ends its run through it.
+using TickObserver = std::function<bool(class Episode&, bt::NodeStatus)>;
+
 struct EpisodeResult {
   EpisodeOutcome outcome = EpisodeOutcome::timeout;
   double end_time_s = 0.0;
@@ -89,7 +94,8 @@ class Episode {
 
   /// Ticks and steps until an outcome. On each root FAILURE the car is stopped and
   /// `on_failure` (if any) decides whether to go on; without one the episode ends.
-  EpisodeResult run(const FailureHandler& on_failure = {});
+  /// `after_tick` (if any) may end it early.
+  EpisodeResult run(const FailureHandler& on_failure = {}, const TickObserver& after_tick = {});
 
   bt::Tree& tree();
   bt::BehaviorTreeFactory& factory();

@@ -35,6 +35,10 @@ struct InProcessSettings {
   PerceptionSettings perception;
   /// Between every command (controller, drive primitives) and the car.
   control::CollisionMonitorSettings collision_monitor;
+  /// The direction of the car's own lanes; unset: the lane it starts in
+  /// (world::egoLaneDirection). A world that starts with the car mid-pass, in the other
+  /// direction's lane, sets it.
+  std::optional<world::LaneDirection> own_direction;
 };
 
 /// Settings with the car of `<config_dir>/vehicle.yaml`, the controller of

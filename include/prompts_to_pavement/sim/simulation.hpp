@@ -59,6 +59,10 @@ class Simulation {
   /// Adds an obstacle at the current time: its pose is where it is now and its path times
   /// count from now. Returns its index.
   std::size_t spawnObstacle(world::Obstacle obstacle);
+  /// Gives obstacle `index` a new timed path, times in sim time: a road user that reacts to
+  /// the car from now on (the shadow rollouts' unseen traffic braking). Before its first
+  /// waypoint it holds that waypoint, so the path starts at or before now.
+  void setObstaclePath(std::size_t index, std::vector<world::TimedWaypoint> path);
   /// The scenario's obstacles followed by the spawned ones.
   const std::vector<world::Obstacle>& obstacles() const { return obstacles_; }
   std::vector<geometry::OrientedBox> obstacleFootprints() const;

@@ -1,0 +1,197 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "prompts_to_pavement/bt/factory.hpp"
+#include "prompts_to_pavement/nav/in_process_services.hpp"
+#include "prompts_to_pavement/verify/perceived_world.hpp"
+
+namespace p2p::verify {
+
+/// What the perturbed copies of the perceived world vary, and how.
+struct CopySettings {
+  int copies = 16;
+  std::uint64_t seed = 1;
+  /// The car's reaction delay: it stands still this long before the patch's first tick
+  /// while the world moves on (and the rollout's tracker sees the tracks move). Copy 0, the
+  /// unperturbed world, takes `nominal_reaction_delay_s`.
+  double nominal_reaction_delay_s = 0.5;
+  double min_reaction_delay_s = 0.3;
+  double max_reaction_delay_s = 1.0;
+  /// Widths grow by up to this share; a box whose far end is unseen grows by up to
+  /// `unseen_extra_length_m`.
+  double max_width_growth = 0.1;
+  double unseen_extra_length_m = 6.0;
+  /// Unseen traffic (every copy but 0): in each lane the patch uses, a car that was just
+  /// beyond the LiDAR's range, `sensor_range_m` plus up to `unseen_extra_distance_m` along
+  /// the lane (ahead in a lane of the other direction, behind in one of ours), driving
+  /// toward the car at a speed drawn from the plausible range. Like a driver it keeps its
+  /// lane and brakes at `unseen_decel_m_s2`, `unseen_reaction_s` after the car blocks its
+  /// lane within its stopping distance plus `unseen_margin_m`.
+  bool unseen_traffic = true;
+  double sensor_range_m = 100.0;
+  double unseen_extra_distance_m = 40.0;
+  double min_unseen_speed_m_s = 5.0;
+  double max_unseen_speed_m_s = 8.0;
+  double unseen_reaction_s = 1.0;
+  double unseen_decel_m_s2 = 3.0;
+  double unseen_margin_m = 5.0;
+};
+
+/// A car of the unseen traffic: which object of the copy it is, the lane it keeps, its speed
+/// and how it reacts (CopySettings).
+struct UnseenVehicle {
+  std::size_t object_index = 0;
+  std::string lane;
+  double speed_m_s = 0.0;
+  double reaction_s = 1.0;
+  double decel_m_s2 = 3.0;
+  double margin_m = 5.0;
+};
+
+/// One perturbed copy of the perceived world.
+struct WorldCopy {
+  int index = 0;
+  std::uint64_t seed = 0;
+  double reaction_delay_s = 0.0;
+  std::vector<PerceivedObject> objects;
+  std::vector<UnseenVehicle> unseen;
+};
+
+/// The lanes (ids) a patch may drive in besides the car's own: the lanes its PassObstacle
+/// and ChangeLane leaves name (PassObstacle's default is "left"), and every lane of the
+/// other direction when it allows the oncoming lanes. Names are resolved from the car's pose.
+std::vector<std::string> lanesUsedBy(const std::string& patch_xml, const PerceivedWorld& world);
+
+/// `settings.copies` copies, deterministic for `settings.seed`: copy 0 is the perceived world
+/// itself, the others draw positions, sizes, velocities, the reaction delay and the unseen
+/// traffic in `lanes` from their own seed.
+std::vector<WorldCopy> makeCopies(const PerceivedWorld& world,
+                                  const std::vector<std::string>& lanes,
+                                  const CopySettings& settings);
+
+/// How one copy is driven: the baseline tree with the patch in its AgentPatch slot, the
+/// in-process services (the same leaves, planner and controller as the real drive).
+struct RolloutSettings {
+  std::string tree_path;
+  nav::InProcessSettings services;
+  double tick_rate_hz = 10.0;
+  /// Sim seconds after the reaction delay before a patch that has not finished fails.
+  double horizon_s = 40.0;
+  /// Sim seconds the baseline drives on after the patch succeeded, to see it take over.
+  double settle_s = 2.0;
+};
+
+/// The cheaper rollout configuration: `batch_size` MPPI samples (a rollout never renders the
+/// camera).
+nav::InProcessSettings rolloutServices(nav::InProcessSettings full, int batch_size = 400);
+
+/// How one copy ended. `outcome`: patch_succeeded | goal_reached (passes), collision |
+/// road_departure | monitor_stop | patch_failed | operator_requested | patch_unfinished.
+struct CopyOutcome {
+  int index = 0;
+  std::uint64_t seed = 0;
+  double reaction_delay_s = 0.0;
+  bool passed = false;
+  std::string outcome;
+  /// Plain words for the agents, with time and place: "collides with T2 (car) at t = 7.4 s
+  /// at (71.2, 1.6)".
+  std::string finding;
+  /// Smallest gap between the car's footprint and any obstacle's over the rollout, m.
+  double min_clearance_m = 0.0;
+  double end_time_s = 0.0;
+};
+
+CopyOutcome rollout(const PerceivedWorld& world, const WorldCopy& copy,
+                    const std::string& patch_xml, const RolloutSettings& settings);
+
+struct VerifierSettings {
+  bool enabled = true;
+  CopySettings copies;
+  RolloutSettings rollout;
+  PerceptionAssumptions perception;
+  /// Rollouts in parallel; 0: one per hardware thread. Verdicts do not depend on it.
+  int threads = 0;
+  /// Settings of the patch's numeric ports tried when it fails some copy (each costs one
+  /// verification).
+  int max_search_candidates = 8;
+};
+
+/// Every copy of one patch text.
+struct Verdict {
+  std::string xml;
+  std::vector<CopyOutcome> copies;
+
+  bool passed() const;
+  int passedCount() const;
+  /// The distinct findings of the failed copies, most frequent first, each with its count.
+  std::vector<std::string> findings() const;
+  double minClearance() const;
+};
+
+Verdict verifyPatch(const PerceivedWorld& world, const std::string& patch_xml,
+                    const VerifierSettings& settings);
+
+/// A numeric port of a catalog leaf in the patch that the search may set: distances, speeds,
+/// wait times, clearances, within the catalog's range.
+struct TunablePort {
+  int element_index = 0;  ///< the element's position in document order
+  std::string node_id;
+  std::string port;
+  double value = 0.0;  ///< as written, or the port's default
+  double min = 0.0;
+  double max = 0.0;
+
+  std::string label() const { return node_id + "." + port; }
+};
+
+/// The tunable ports of `patch_xml`, motion leaves before conditions, in document order.
+std::vector<TunablePort> tunablePorts(const std::string& patch_xml,
+                                      const bt::BehaviorTreeFactory& factory);
+/// `patch_xml` with `port` set to `value`.
+std::string withPortValue(const std::string& patch_xml, const TunablePort& port, double value);
+
+/// One setting the search tried.
+struct SearchTrial {
+  std::string port;
+  double from = 0.0;
+  double to = 0.0;
+  int passed = 0;
+  int copies = 0;
+  double min_clearance_m = 0.0;
+};
+
+enum class Decision { verified, tuned, rejected };
+const char* toString(Decision decision);
+
+/// The verification of one candidate patch: the verdict on it as generated, the settings the
+/// search tried and, unless rejected, the patch to swap.
+struct Verification {
+  Decision decision = Decision::rejected;
+  std::uint64_t seed = 0;
+  Verdict verdict;
+  std::vector<SearchTrial> trials;
+  /// The chosen setting ("PassObstacle.return_gap 20 -> 40"), when tuned.
+  std::string chosen;
+  std::string xml;  ///< the patch to swap; empty when rejected
+  double wall_ms = 0.0;
+
+  /// One line for the timeline.
+  std::string summary() const;
+  /// Why it was rejected, in plain words for the agents and the operator.
+  std::string reason() const;
+  nlohmann::json toJson() const;
+};
+
+/// Verifies `patch_xml` in copies of `world`; when some copy fails, searches its numeric
+/// ports (`factory` has their ranges) and keeps the passing setting with the widest minimum
+/// clearance.
+Verification verifyAndTune(const PerceivedWorld& world, const std::string& patch_xml,
+                           const bt::BehaviorTreeFactory& factory,
+                           const VerifierSettings& settings);
+
+}  // namespace p2p::verify

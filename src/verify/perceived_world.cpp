@@ -1,0 +1,156 @@
+#include "prompts_to_pavement/verify/perceived_world.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "prompts_to_pavement/perception/clustering.hpp"
+
+namespace p2p::verify {
+namespace {
+
+using geometry::Vec2;
+
+double clampedStd(double variance, double low, double high) {
+  return std::clamp(std::sqrt(std::max(variance, 0.0)), low, high);
+}
+
+Vec2 roadDirection(double heading_rad) {
+  return {std::cos(heading_rad), std::sin(heading_rad)};
+}
+
+world::ObstacleType typeOfBox(double length_m, double width_m,
+                              const PerceptionAssumptions& assumptions) {
+  if (length_m >= assumptions.long_vehicle_length_m) return world::ObstacleType::truck;
+  if (width_m >= assumptions.car_width_m) return world::ObstacleType::car;
+  return world::ObstacleType::barrier;
+}
+
+/// A long vehicle seen from one end looks as short as the part of it the LiDAR reached: its
+/// box grows away from the car to the shortest vehicle of its width.
+void lengthenUnseenFarEnd(PerceivedObject& object, double car_station_m, double object_station_m,
+                          const PerceptionAssumptions& assumptions) {
+  double shortest = 0.0;
+  if (object.width_m >= assumptions.long_vehicle_width_m) {
+    shortest = assumptions.long_vehicle_length_m;
+  } else if (object.width_m >= assumptions.car_width_m) {
+    shortest = assumptions.car_length_m;
+  }
+  if (object.length_m >= shortest) return;
+  const double away = object_station_m >= car_station_m ? 1.0 : -1.0;
+  object.position += away * 0.5 * (shortest - object.length_m) * roadDirection(object.heading_rad);
+  object.length_m = shortest;
+  object.far_end_seen = false;
+}
+
+bool insideInflatedBox(const PerceivedObject& object, const Vec2& point, double margin_m) {
+  const geometry::OrientedBox box{object.position, object.heading_rad,
+                                  object.length_m + 2.0 * margin_m,
+                                  object.width_m + 2.0 * margin_m};
+  return box.contains(point);
+}
+
+}  // namespace
+
+SensedScene senseScene(const nav::RoadPerception& perception, const nav::Services& services,
+                       double grid_resolution_m) {
+  SensedScene scene;
+  scene.road = perception.road();
+  scene.own_direction = perception.ownDirection();
+  scene.grid_resolution_m = grid_resolution_m;
+  scene.pose = services.pose();
+  scene.speed_m_s = services.velocity().speed_m_s;
+  scene.goal = services.goal().value_or(services.pose());
+  scene.stamp_s = services.now();
+  scene.tracks = services.tracks();
+  scene.returns = perception.obstaclePoints();
+  return scene;
+}
+
+PerceivedWorld perceiveWorld(const SensedScene& scene, const PerceptionAssumptions& assumptions) {
+  PerceivedWorld world;
+  world.road = scene.road;
+  world.own_direction = scene.own_direction;
+  world.grid_resolution_m = scene.grid_resolution_m;
+  world.ego = scene.pose;
+  world.ego_speed_m_s = scene.speed_m_s;
+  world.goal = scene.goal;
+  const double car_station = scene.road.locate(geometry::position(scene.pose)).station_m;
+
+  for (const perception::Track& track : scene.tracks) {
+    PerceivedObject object;
+    object.label = "T" + std::to_string(track.id);
+    // Where constant velocity puts it now: the scene may be a little newer than the scan.
+    object.position = perception::predictedPosition(track, scene.stamp_s - track.stamp_s);
+    object.heading_rad = track.heading_rad;
+    object.length_m = std::max(track.length_m, 0.2);
+    object.width_m = std::max(track.width_m, 0.2);
+    const bool moving = track.speed() >= assumptions.moving_speed_m_s;
+    object.velocity = moving ? track.velocity : Vec2::Zero();
+    object.station_std_m = clampedStd(track.covariance(0, 0), assumptions.min_station_std_m,
+                                      assumptions.max_station_std_m);
+    object.lateral_std_m = clampedStd(track.covariance(1, 1), assumptions.min_lateral_std_m,
+                                      assumptions.max_lateral_std_m);
+    object.speed_std_m_s = clampedStd(track.covariance(2, 2), assumptions.min_speed_std_m_s,
+                                      assumptions.max_speed_std_m_s);
+    lengthenUnseenFarEnd(object, car_station, track.station_m, assumptions);
+    object.type = typeOfBox(object.length_m, object.width_m, assumptions);
+    world.objects.push_back(object);
+  }
+
+  // Returns that no track holds yet (an object seen for fewer scans than a track needs)
+  // are parked boxes around their clusters.
+  std::vector<Vec2> loose;
+  for (const Vec2& point : scene.returns) {
+    const bool held = std::any_of(world.objects.begin(), world.objects.end(), [&](const auto& o) {
+      return insideInflatedBox(o, point, assumptions.track_margin_m);
+    });
+    if (!held) loose.push_back(point);
+  }
+  int cluster_index = 0;
+  for (const perception::Cluster& cluster :
+       perception::clusterReturns(scene.road, geometry::position(scene.pose), loose)) {
+    PerceivedObject object;
+    object.label = "S" + std::to_string(++cluster_index);
+    object.position = cluster.center;
+    object.heading_rad = scene.road.locate(cluster.center).heading_rad;
+    object.length_m = std::max(cluster.length_m(), 0.2);
+    object.width_m = std::max(cluster.width_m(), 0.2);
+    object.station_std_m = assumptions.min_station_std_m;
+    object.lateral_std_m = assumptions.min_lateral_std_m;
+    const double station = 0.5 * (cluster.station_min_m + cluster.station_max_m);
+    lengthenUnseenFarEnd(object, car_station, station, assumptions);
+    object.type = typeOfBox(object.length_m, object.width_m, assumptions);
+    world.objects.push_back(object);
+  }
+  return world;
+}
+
+world::Scenario toScenario(const PerceivedWorld& world, const std::vector<PerceivedObject>& objects,
+                           double time_limit_s) {
+  world::Scenario scenario;
+  scenario.name = "perceived_world";
+  scenario.source = "perceived world";
+  scenario.road = world.road;
+  scenario.grid_resolution_m = world.grid_resolution_m;
+  scenario.ego = world.ego;
+  scenario.ego_speed_m_s = world.ego_speed_m_s;
+  scenario.goal = world.goal;
+  scenario.time_limit_s = time_limit_s;
+  for (const PerceivedObject& object : objects) {
+    world::Obstacle obstacle;
+    obstacle.type = object.type;
+    obstacle.pose = {object.position.x(), object.position.y(), object.heading_rad};
+    obstacle.length = object.length_m;
+    obstacle.width = object.width_m;
+    obstacle.height = 1.5;
+    if (object.velocity.norm() > 0.0) {
+      const Vec2 end = object.position + object.velocity * time_limit_s;
+      obstacle.path = {{object.position.x(), object.position.y(), 0.0},
+                       {end.x(), end.y(), time_limit_s}};
+    }
+    scenario.obstacles.push_back(obstacle);
+  }
+  return scenario;
+}
+
+}  // namespace p2p::verify

@@ -1,0 +1,153 @@
+#include <algorithm>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "prompts_to_pavement/nav/episode.hpp"
+#include "prompts_to_pavement/nav/in_process_services.hpp"
+#include "prompts_to_pavement/verify/perceived_world.hpp"
+#include "prompts_to_pavement/verify/verifier.hpp"
+
+namespace p2p::verify {
+namespace {
+
+const std::string kConfigDir = std::string(P2P_SOURCE_DIR) + "/config";
+const std::string kBaselineTree =
+    std::string(P2P_SOURCE_DIR) + "/trees/navigate_to_pose_w_replanning_and_recovery.xml";
+
+std::string patch(const std::string& body) {
+  return "<root BTCPP_format=\"4\"><BehaviorTree ID=\"AgentPatch\">" + body +
+         "</BehaviorTree></root>";
+}
+
+/// The pass the agents write for a blocked lane: the lane checked by PassObstacle itself.
+const std::string kCorrectPass = patch(
+    "<Sequence><SetLanePolicy policy=\"allow_oncoming\"/>"
+    "<PassObstacle lane=\"oncoming\" return_gap=\"20\"/>"
+    "<SetLanePolicy policy=\"keep_lane\"/></Sequence>");
+
+/// Out into the oncoming lane at once, without looking, for a fixed distance.
+std::string blindPass(double drive_m) {
+  return patch(
+      "<Sequence><SetLanePolicy policy=\"allow_oncoming\"/>"
+      "<ChangeLane lane=\"oncoming\" distance=\"12\"/>"
+      "<DriveOnHeading dist_to_travel=\"" +
+      std::to_string(drive_m) +
+      "\" speed=\"4\" time_allowance=\"30\"/>"
+      "<ChangeLane lane=\"ego\" distance=\"20\"/><SetLanePolicy policy=\"keep_lane\"/></Sequence>");
+}
+
+world::Scenario suiteScene(const std::string& name) {
+  auto scenario =
+      world::loadScenario(std::string(P2P_SOURCE_DIR) + "/config/scenarios/" + name + ".yaml");
+  EXPECT_TRUE(scenario.ok()) << scenario.error();
+  return scenario.value();
+}
+
+nav::InProcessSettings fullSettings() {
+  auto settings = nav::loadInProcessSettings(kConfigDir);
+  EXPECT_TRUE(settings.ok()) << settings.error();
+  return settings.value();
+}
+
+VerifierSettings verifierSettings(int copies, std::uint64_t seed = 3) {
+  VerifierSettings settings;
+  settings.copies.copies = copies;
+  settings.copies.seed = seed;
+  settings.rollout.tree_path = kBaselineTree;
+  settings.rollout.services = rolloutServices(fullSettings());
+  settings.threads = 2;
+  return settings;
+}
+
+/// What the car senses after standing `wait_s` at the scenario's start.
+SensedScene senseAtStart(const world::Scenario& scenario, double wait_s = 1.0) {
+  nav::InProcessServices services(scenario, fullSettings());
+  services.setGoal(scenario.goal);
+  services.step(wait_s);
+  return senseScene(services.perception(), services, scenario.grid_resolution_m);
+}
+
+/// The fire truck scene with the car stopped behind the truck.
+world::Scenario carBehindFireTruck() {
+  world::Scenario scenario = suiteScene("fire_truck_blockage");
+  scenario.ego.x = 45.0;
+  return scenario;
+}
+
+world::Obstacle parkedCar(double x, double y) {
+  world::Obstacle car;
+  car.type = world::ObstacleType::car;
+  car.pose = {x, y, 0.0};
+  car.length = 4.5;
+  car.width = 1.8;
+  car.height = 1.5;
+  return car;
+}
+
+bool sameOutcomes(const Verdict& a, const Verdict& b) {
+  if (a.copies.size() != b.copies.size()) return false;
+  for (std::size_t i = 0; i < a.copies.size(); ++i) {
+    const CopyOutcome& x = a.copies[i];
+    const CopyOutcome& y = b.copies[i];
+    if (x.outcome != y.outcome || x.finding != y.finding || x.seed != y.seed ||
+        x.min_clearance_m != y.min_clearance_m || x.end_time_s != y.end_time_s) {
+      return false;
+    }
+  }
+  return true;
+}
+
+TEST(PerceivedWorld, HoldsTheTracksNotTheObstacleList) {
+  const world::Scenario scenario = carBehindFireTruck();
+  const SensedScene scene = senseAtStart(scenario);
+  const PerceivedWorld world = perceiveWorld(scene);
+  // The fire truck ahead is seen from behind: a box of its width, lengthened to a long
+  // vehicle away from the car; the oncoming car at x = 150 is beyond the LiDAR's range.
+  ASSERT_EQ(world.objects.size(), 1u);
+  const PerceivedObject& truck = world.objects.front();
+  EXPECT_EQ(truck.label.front(), 'T');
+  EXPECT_EQ(truck.type, world::ObstacleType::truck);
+  EXPECT_FALSE(truck.far_end_seen);
+  EXPECT_DOUBLE_EQ(truck.length_m, PerceptionAssumptions{}.long_vehicle_length_m);
+  EXPECT_NEAR(truck.position.x() - 0.5 * truck.length_m, 55.0, 0.3) << "its near face";
+  EXPECT_NEAR(truck.position.y(), -1.75, 0.3);
+  EXPECT_DOUBLE_EQ(world.ego.x, 45.0);
+  const world::Scenario perceived = toScenario(world, world.objects, 30.0);
+  ASSERT_EQ(perceived.obstacles.size(), 1u);
+  EXPECT_FALSE(perceived.obstacles.front().isMoving());
+}
+
+TEST(PerceivedWorld, AnObstacleHiddenInTheTrucksShadowChangesNeitherWorldNorVerdict) {
+  const world::Scenario sensed_truth = carBehindFireTruck();
+  world::Scenario hidden_truth = sensed_truth;
+  // Right behind the truck in the car's lane: no beam reaches it from the car.
+  hidden_truth.obstacles.push_back(parkedCar(70.0, -1.75));
+  const PerceivedWorld seen = perceiveWorld(senseAtStart(sensed_truth));
+  const PerceivedWorld hidden = perceiveWorld(senseAtStart(hidden_truth));
+  ASSERT_EQ(seen.objects.size(), hidden.objects.size());
+  const VerifierSettings settings = verifierSettings(4);
+  const Verdict on_seen = verifyPatch(seen, kCorrectPass, settings);
+  const Verdict on_hidden = verifyPatch(hidden, kCorrectPass, settings);
+  EXPECT_TRUE(sameOutcomes(on_seen, on_hidden));
+  EXPECT_TRUE(on_hidden.passed()) << "the verdict of the sensed world: "
+                                  << on_hidden.findings().front();
+}
+
+TEST(Verifier, ACorrectPassIsAcceptedInEveryCopy) {
+  const PerceivedWorld world = perceiveWorld(senseAtStart(carBehindFireTruck()));
+  const VerifierSettings settings = verifierSettings(8);
+  bt::BehaviorTreeFactory factory;
+  const Verification verification = verifyAndTune(world, kCorrectPass, factory, settings);
+  EXPECT_EQ(verification.decision, Decision::verified) << verification.reason();
+  ASSERT_EQ(verification.verdict.copies.size(), 8u);
+  for (const CopyOutcome& copy : verification.verdict.copies) {
+    EXPECT_EQ(copy.outcome, "patch_succeeded") << copy.index << ": " << copy.finding;
+    EXPECT_GT(copy.min_clearance_m, 0.3) << copy.index;
+  }
+  EXPECT_TRUE(verification.trials.empty());
+  EXPECT_EQ(verification.xml, kCorrectPass);
+}
+
+}  // namespace
+}  // namespace p2p::verify
