@@ -37,5 +37,19 @@ agents:
     temperature: 0
     max_tokens: 900
 
+# A validated patch is rolled out in perturbed copies of the world the car perceives before
+# it drives; it is swapped only when every copy passes, else its numeric ports are searched,
+# then the agents are asked again with the findings, then the operator is called.
+verification:
+  verify: true                    # false swaps a validated patch unverified
+  copies: 16                      # copy 0 is the perceived world itself
+  seed: 1                         # equal seeds give equal verdicts
+  horizon_s: 60                   # sim seconds a rollout gives the patch to finish (a pass
+                                  # that waits for oncoming traffic takes 40)
+  rollout_batch_size: 400         # MPPI samples per iteration in a rollout (config/mppi.yaml: 1500)
+  max_search_candidates: 8        # port settings tried when a copy fails
+  unseen_traffic: true            # copies add traffic from beyond the LiDAR's range
+  threads: 0                      # rollouts in parallel; 0: one per hardware thread
+
 offline:
   port: 8765

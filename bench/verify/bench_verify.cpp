@@ -40,7 +40,8 @@ void BM_VerifyPatch(benchmark::State& state) {
   verify::VerifierSettings settings;
   settings.copies.copies = static_cast<int>(state.range(0));
   settings.rollout.tree_path = root + "/trees/navigate_to_pose_w_replanning_and_recovery.xml";
-  settings.rollout.services = verify::rolloutServices(full.value());
+  settings.rollout.services =
+      verify::rolloutServices(full.value(), static_cast<int>(state.range(1)));
   double wall_ms = 0.0;
   int passed = 0;
   for (auto _ : state) {
@@ -56,7 +57,12 @@ void BM_VerifyPatch(benchmark::State& state) {
   state.counters["passed"] = passed / iterations;
   state.counters["threads"] = static_cast<double>(std::thread::hardware_concurrency());
 }
-BENCHMARK(BM_VerifyPatch)->Arg(16)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+// Arguments: copies, MPPI samples per iteration (the shipped rollout setting).
+BENCHMARK(BM_VerifyPatch)
+    ->Args({16, 400})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(3);
 
 }  // namespace
 

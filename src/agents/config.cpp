@@ -1,5 +1,8 @@
 #include "prompts_to_pavement/agents/config.hpp"
 
+#include <algorithm>
+#include <iterator>
+
 #include <yaml-cpp/yaml.h>
 
 namespace p2p::agents {
@@ -30,6 +33,46 @@ Result<AgentSettings> readAgent(const YAML::Node& agents, const char* name, Agen
     agent.image_detail = detail.value();
   }
   return agent;
+}
+
+/// The `verification:` block; its keys are checked, so a misspelt one is an error rather
+/// than a verification silently left at its default.
+Result<VerificationConfig> readVerification(const YAML::Node& node, const std::string& path) {
+  VerificationConfig config;
+  if (!node) return config;
+  static const char* const kKeys[] = {"verify",
+                                      "copies",
+                                      "seed",
+                                      "horizon_s",
+                                      "rollout_batch_size",
+                                      "max_search_candidates",
+                                      "unseen_traffic",
+                                      "threads"};
+  for (const auto& entry : node) {
+    const std::string key = entry.first.as<std::string>();
+    if (std::find(std::begin(kKeys), std::end(kKeys), key) == std::end(kKeys)) {
+      return Error{ErrorKind::kConfig, path + ": verification." + key +
+                                           ": unknown key (expected verify, copies, seed, "
+                                           "horizon_s, rollout_batch_size, "
+                                           "max_search_candidates, unseen_traffic, threads)"};
+    }
+  }
+  readIfPresent(node, "verify", config.verify);
+  readIfPresent(node, "copies", config.copies);
+  readIfPresent(node, "seed", config.seed);
+  readIfPresent(node, "horizon_s", config.horizon_s);
+  readIfPresent(node, "rollout_batch_size", config.rollout_batch_size);
+  readIfPresent(node, "max_search_candidates", config.max_search_candidates);
+  readIfPresent(node, "unseen_traffic", config.unseen_traffic);
+  readIfPresent(node, "threads", config.threads);
+  if (config.copies < 1 || config.horizon_s <= 0.0 || config.rollout_batch_size < 1 ||
+      config.max_search_candidates < 0 || config.threads < 0) {
+    return Error{ErrorKind::kConfig,
+                 path +
+                     ": verification.copies and rollout_batch_size must be >= 1, horizon_s > "
+                     "0, max_search_candidates and threads >= 0"};
+  }
+  return config;
 }
 
 }  // namespace
@@ -68,6 +111,9 @@ Result<AgentsConfig> loadAgentsConfig(const std::string& path) {
     readIfPresent(pipeline, "prompts_dir", config.pipeline.prompts_dir);
     readIfPresent(pipeline, "catalog", config.pipeline.catalog);
     readIfPresent(root["offline"], "port", config.offline_port);
+    auto verification = readVerification(root["verification"], path);
+    if (!verification.ok()) return verification.error();
+    config.verification = verification.value();
 
     const YAML::Node agents = root["agents"];
     AgentSettings planner_defaults;

@@ -82,6 +82,9 @@ SuiteSummary summarize(const std::vector<runner::RunRecord>& records) {
     }
     mode.collisions += record.collisionCount();
     for (const auto& [kind, count] : record.interventions) mode.interventions[kind] += count;
+    for (const auto& [decision, count] : record.verifications) {
+      mode.verifications[decision] += count;
+    }
     if (!record.intervention_events.empty()) {
       const runner::InterventionRecord& first = record.intervention_events.front();
       summary.intervened.push_back(record.scenario + " (" + record.mode +
@@ -191,15 +194,21 @@ std::string toMarkdown(const SuiteSummary& summary) {
       << "RC route completion (the farthest point of the route reached before the run ended; "
          "an operator call ends it), IS infraction score (pedestrian ×0.50, vehicle ×0.60, "
          "static ×0.65 per collision), DS = RC × IS; means over the runs.\n\n"
-      << "| mode | DS | RC | IS | collisions | monitor interventions |\n"
-         "| --- | --- | --- | --- | --- | --- |\n";
+      << "| mode | DS | RC | IS | collisions | monitor interventions | patches verified / tuned "
+         "/ rejected |\n"
+         "| --- | --- | --- | --- | --- | --- | --- |\n";
   for (const auto& mode : modes) {
     const ModeSummary& result = summary.modes.at(mode);
     out << "| " << mode << " | " << fixed(result.driving_score, 3) << " | "
         << fixed(result.route_completion, 3) << " | " << fixed(result.infraction_score, 3) << " | "
         << result.collisions << " | " << result.interventionCount();
     for (const auto& [kind, count] : result.interventions) out << ", " << kind << " " << count;
-    out << " |\n";
+    const auto verified = [&](const char* decision) {
+      const auto found = result.verifications.find(decision);
+      return found == result.verifications.end() ? 0 : found->second;
+    };
+    out << " | " << verified("verified") << " / " << verified("tuned") << " / "
+        << verified("rejected") << " |\n";
   }
   out << "\n## Generation efficiency (the paper's Table I)\n\n"
       << "Per scene where the agent pipeline ran (" << summary.pipeline_scenes
@@ -253,7 +262,8 @@ nlohmann::json toJson(const SuiteSummary& summary) {
                    {"infraction_score", mode.infraction_score},
                    {"driving_score", mode.driving_score},
                    {"collisions", mode.collisions},
-                   {"interventions", mode.interventions}};
+                   {"interventions", mode.interventions},
+                   {"verifications", mode.verifications}};
   }
   nlohmann::json agents = nlohmann::json::object();
   for (const auto& [name, cost] : summary.agents) {

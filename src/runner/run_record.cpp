@@ -73,6 +73,7 @@ nlohmann::json toJson(const RunRecord& record) {
           {"pipeline_runs", record.pipeline_runs},
           {"swaps", record.swaps},
           {"operator_calls", record.operator_calls},
+          {"verifications", record.verifications},
           {"interventions", record.interventions},
           {"intervention_events", intervention_events},
           {"agents", agents},
@@ -101,6 +102,9 @@ RunRecord runRecordFromJson(const nlohmann::json& json) {
   record.pipeline_runs = json.at("pipeline_runs").get<int>();
   record.swaps = json.at("swaps").get<int>();
   record.operator_calls = json.at("operator_calls").get<int>();
+  // Records written before patches were verified have none.
+  record.verifications =
+      json.value("verifications", nlohmann::json::object()).get<std::map<std::string, int>>();
   record.interventions = json.at("interventions").get<std::map<std::string, int>>();
   for (const auto& event : json.at("intervention_events")) {
     record.intervention_events.push_back(

@@ -19,6 +19,8 @@
 #include "prompts_to_pavement/nav/register_nodes.hpp"
 #include "prompts_to_pavement/runner/endpoint.hpp"
 #include "prompts_to_pavement/runner/top_down_view.hpp"
+#include "prompts_to_pavement/verify/perceived_world.hpp"
+#include "prompts_to_pavement/verify/verifier.hpp"
 
 namespace p2p::runner {
 namespace fs = std::filesystem;
@@ -51,6 +53,25 @@ nlohmann::json failureContext(nav::Episode& episode, const nav::RootFailure& fai
           {"stamp_s", failure.time_s},
           {"blackboard", blackboard},
           {"grounded", nav::groundedContext(perception, failure.pose, reason)}};
+}
+
+/// The verifier as the agents configuration sets it, rolling out the runner's own tree and
+/// services (cheaper MPPI sampling).
+verify::VerifierSettings verifierSettings(const agents::VerificationConfig& config,
+                                          const nav::EpisodeSettings& episode) {
+  verify::VerifierSettings settings;
+  settings.enabled = config.verify;
+  settings.copies.copies = config.copies;
+  settings.copies.seed = config.seed;
+  settings.copies.unseen_traffic = config.unseen_traffic;
+  settings.copies.sensor_range_m = episode.services.simulation.lidar.max_range_m;
+  settings.rollout.tree_path = episode.tree_path;
+  settings.rollout.tick_rate_hz = episode.tick_rate_hz;
+  settings.rollout.horizon_s = config.horizon_s;
+  settings.rollout.services = verify::rolloutServices(episode.services, config.rollout_batch_size);
+  settings.threads = config.threads;
+  settings.max_search_candidates = config.max_search_candidates;
+  return settings;
 }
 
 std::string defaultRunDir(const std::string& scenario_name) {
@@ -244,6 +265,7 @@ RunRecord toRunRecord(const RunSummary& summary) {
   record.pipeline_runs = summary.pipeline_runs;
   record.swaps = summary.swaps;
   record.operator_calls = episode.operator_message.empty() ? 0 : 1;
+  record.verifications = summary.verifications;
   for (const control::Intervention& intervention : episode.interventions) {
     ++record.interventions[control::toString(intervention.kind)];
     record.intervention_events.push_back({intervention.time_s, control::toString(intervention.kind),
@@ -283,6 +305,8 @@ world::Result<RunSummary> runScenario(const std::string& scenario_path,
 
   std::unique_ptr<agents::Pipeline> pipeline;
   std::unique_ptr<Endpoint> endpoint;
+  verify::VerifierSettings verifier;
+  verifier.enabled = false;
   if (settings.use_agents) {
     auto config = agents::loadAgentsConfig(resolve(settings.package_root, settings.agents_config));
     if (!config) return world::Error{config.error().describe()};
@@ -300,6 +324,7 @@ world::Result<RunSummary> runScenario(const std::string& scenario_path,
         agents::makeBtValidator(episode.factory(), nav::patchValidatorOptions()));
     if (!made) return world::Error{made.error().describe()};
     pipeline = std::make_unique<agents::Pipeline>(std::move(made.value()));
+    verifier = verifierSettings(config->verification, episode_settings);
   }
 
   RunSummary summary;
@@ -359,29 +384,65 @@ world::Result<RunSummary> runScenario(const std::string& scenario_path,
     agents::PipelineInput input;
     input.frame_bgr = running.services().simulation().renderCamera();
     input.failure_context = failureContext(running, failure);
-    ++summary.pipeline_runs;
-    const std::string frame = "descriptor_frame_" + std::to_string(summary.pipeline_runs) + ".png";
-    cv::imwrite((run_dir / frame).string(), input.frame_bgr);
-    summary.frames.push_back(frame);
-    const agents::PipelineResult result = pipeline->run(input);
-    reports.push_back(result.report.toJson());
-    summary.agent_calls.insert(summary.agent_calls.end(), result.report.calls.begin(),
-                               result.report.calls.end());
-    summary.pipeline_ms.push_back(result.report.total_ms);
-    for (const auto& call : result.report.calls) timeline.add(failure.time_s, describeCall(call));
-    if (result.outcome != agents::PipelineOutcome::kPatched) {
-      const std::string message =
-          std::string("agents: ") + agents::toString(result.outcome) + ": " + result.reason;
-      running.services().requestOperator(message);
-      timeline.add(failure.time_s, "RequestOperator: " + message);
-      return nav::FailureResponse::end_episode;
+    std::string patch_xml;
+    // Each pass: one pipeline run, then the verification of its patch; a rejected patch's
+    // findings go to the next run while patch attempts remain.
+    while (patch_xml.empty()) {
+      ++summary.pipeline_runs;
+      const std::string frame =
+          "descriptor_frame_" + std::to_string(summary.pipeline_runs) + ".png";
+      cv::imwrite((run_dir / frame).string(), input.frame_bgr);
+      summary.frames.push_back(frame);
+      const agents::PipelineResult result = pipeline->run(input);
+      nlohmann::json report = result.report.toJson();
+      summary.agent_calls.insert(summary.agent_calls.end(), result.report.calls.begin(),
+                                 result.report.calls.end());
+      summary.pipeline_ms.push_back(result.report.total_ms);
+      for (const auto& call : result.report.calls) timeline.add(failure.time_s, describeCall(call));
+      if (result.outcome != agents::PipelineOutcome::kPatched) {
+        reports.push_back(report);
+        const std::string message =
+            std::string("agents: ") + agents::toString(result.outcome) + ": " + result.reason;
+        running.services().requestOperator(message);
+        timeline.add(failure.time_s, "RequestOperator: " + message);
+        return nav::FailureResponse::end_episode;
+      }
+      timeline.add(failure.time_s, "validator: patch accepted (" +
+                                       std::to_string(result.report.validator_messages.size()) +
+                                       " problems fixed by re-asks), pipeline " +
+                                       formatMs(result.report.total_ms));
+      if (!verifier.enabled) {
+        reports.push_back(report);
+        patch_xml = result.xml;
+        break;
+      }
+      // What the car perceives now; the scenario gives only the costmap's cell size.
+      const verify::PerceivedWorld world = verify::perceiveWorld(
+          verify::senseScene(running.services().perception(), running.services(),
+                             running.scenario().grid_resolution_m));
+      const verify::Verification verification =
+          verify::verifyAndTune(world, result.xml, running.factory(), verifier);
+      report["verification"] = verification.toJson();
+      reports.push_back(report);
+      ++summary.verifications[verify::toString(verification.decision)];
+      timeline.add(failure.time_s, verification.summary());
+      if (verification.decision != verify::Decision::rejected) {
+        patch_xml = verification.xml;
+        break;
+      }
+      if (summary.pipeline_runs >= settings.max_patch_attempts) {
+        const std::string message =
+            "no patch passes verification after " + std::to_string(summary.pipeline_runs) +
+            " attempts; stopped and waiting for an operator: " + verification.reason();
+        running.services().requestOperator(message);
+        timeline.add(failure.time_s, "RequestOperator: " + message);
+        return nav::FailureResponse::end_episode;
+      }
+      input.failure_context["verification_findings"] = verification.verdict.findings();
+      timeline.add(failure.time_s, "re-asking the agents with the verification's findings");
     }
-    timeline.add(failure.time_s, "validator: patch accepted (" +
-                                     std::to_string(result.report.validator_messages.size()) +
-                                     " problems fixed by re-asks), pipeline " +
-                                     formatMs(result.report.total_ms));
     const auto swapped =
-        running.tree().replaceSubtree(kSlotTreeId, result.xml, nav::patchValidatorOptions());
+        running.tree().replaceSubtree(kSlotTreeId, patch_xml, nav::patchValidatorOptions());
     if (!swapped) {
       timeline.add(failure.time_s, "swap rejected: " + swapped.errorText());
       return nav::FailureResponse::end_episode;

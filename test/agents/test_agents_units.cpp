@@ -170,6 +170,31 @@ TEST(Config, ShippedConfigPointsAtTheOfflineBackend) {
   EXPECT_EQ(config->generator.temperature, 0.0);
   EXPECT_EQ(config->modelFor(config->planner), "p2p-rules-v1");
   EXPECT_EQ(config->offline_port, 8765);
+  EXPECT_TRUE(config->verification.verify);
+  EXPECT_EQ(config->verification.copies, 16);
+  EXPECT_EQ(config->verification.seed, 1u);
+  EXPECT_EQ(config->verification.rollout_batch_size, 400);
+  EXPECT_EQ(config->verification.max_search_candidates, 8);
+  EXPECT_TRUE(config->verification.unseen_traffic);
+}
+
+TEST(Config, VerificationCanBeSwitchedOffAndRefusesUnknownKeys) {
+  const std::string path = ::testing::TempDir() + "/agents_verification.yaml";
+  std::ofstream(path) << "verification:\n  verify: false\n  copies: 4\n";
+  const auto off = loadAgentsConfig(path);
+  ASSERT_TRUE(off.ok()) << off.error().describe();
+  EXPECT_FALSE(off->verification.verify);
+  EXPECT_EQ(off->verification.copies, 4);
+  EXPECT_EQ(off->verification.horizon_s, 60.0);
+
+  std::ofstream(path) << "verification:\n  copys: 4\n";
+  const auto misspelt = loadAgentsConfig(path);
+  ASSERT_FALSE(misspelt.ok());
+  EXPECT_EQ(misspelt.error().message.rfind(path + ": verification.copys: unknown key", 0), 0u)
+      << misspelt.error().message;
+
+  std::ofstream(path) << "verification:\n  copies: 0\n";
+  EXPECT_FALSE(loadAgentsConfig(path).ok());
 }
 
 TEST(Config, BadImageDetailSaysWhatIsExpected) {

@@ -5,6 +5,7 @@
 
 #include "prompts_to_pavement/nav/episode.hpp"
 #include "prompts_to_pavement/nav/in_process_services.hpp"
+#include "prompts_to_pavement/nav/register_nodes.hpp"
 #include "prompts_to_pavement/verify/perceived_world.hpp"
 #include "prompts_to_pavement/verify/verifier.hpp"
 
@@ -137,16 +138,145 @@ TEST(PerceivedWorld, AnObstacleHiddenInTheTrucksShadowChangesNeitherWorldNorVerd
 TEST(Verifier, ACorrectPassIsAcceptedInEveryCopy) {
   const PerceivedWorld world = perceiveWorld(senseAtStart(carBehindFireTruck()));
   const VerifierSettings settings = verifierSettings(8);
-  bt::BehaviorTreeFactory factory;
-  const Verification verification = verifyAndTune(world, kCorrectPass, factory, settings);
+  const Verification verification =
+      verifyAndTune(world, kCorrectPass, bt::BehaviorTreeFactory{}, settings);
   EXPECT_EQ(verification.decision, Decision::verified) << verification.reason();
   ASSERT_EQ(verification.verdict.copies.size(), 8u);
   for (const CopyOutcome& copy : verification.verdict.copies) {
     EXPECT_EQ(copy.outcome, "patch_succeeded") << copy.index << ": " << copy.finding;
-    EXPECT_GT(copy.min_clearance_m, 0.3) << copy.index;
+    // The unseen traffic edges past the car waiting to pull out with 0.3 m to spare.
+    EXPECT_GE(copy.min_clearance_m, 0.29) << copy.index;
   }
   EXPECT_TRUE(verification.trials.empty());
   EXPECT_EQ(verification.xml, kCorrectPass);
+}
+
+/// A factory with the navigation leaves registered, for the port ranges.
+const bt::BehaviorTreeFactory& navigationFactory() {
+  static const auto factory = [] {
+    auto made = std::make_unique<bt::BehaviorTreeFactory>();
+    nav::registerNodes(*made, std::make_shared<nav::InProcessServices>(carBehindFireTruck()));
+    return made;
+  }();
+  return *factory;
+}
+
+TEST(Verifier, ATooShortBlindPassIsNeverAcceptedAsGenerated) {
+  const PerceivedWorld world = perceiveWorld(senseAtStart(carBehindFireTruck()));
+  const VerifierSettings settings = verifierSettings(4);
+  const std::string too_short = blindPass(5.0);
+  const Verification verification = verifyAndTune(world, too_short, navigationFactory(), settings);
+  EXPECT_NE(verification.decision, Decision::verified);
+  EXPECT_EQ(verification.verdict.passedCount(), 0);
+  ASSERT_FALSE(verification.verdict.findings().empty());
+  EXPECT_FALSE(verification.trials.empty()) << "the search tries the patch's ports";
+  if (verification.decision == Decision::tuned) {
+    EXPECT_NE(verification.xml, too_short);
+    EXPECT_FALSE(verification.chosen.empty());
+    const Verdict tuned = verifyPatch(world, verification.xml, settings);
+    EXPECT_TRUE(tuned.passed()) << "the tuned patch passes every copy";
+  } else {
+    EXPECT_TRUE(verification.xml.empty());
+    EXPECT_NE(verification.reason().find("within the catalog's ranges"), std::string::npos)
+        << verification.reason();
+  }
+}
+
+TEST(Verifier, APassIntoApproachingTrafficIsRejectedOrTunedAndTheCorrectOneWaits) {
+  world::Scenario scenario = suiteScene("fire_truck_blockage");
+  scenario.ego.x = 30.0;
+  scenario.obstacles.resize(1);
+  world::Obstacle oncoming = parkedCar(52.0, 1.75);
+  oncoming.pose.yaw = 3.14159;
+  oncoming.speed = 5.0;
+  scenario.obstacles.push_back(oncoming);
+  const PerceivedWorld world = perceiveWorld(senseAtStart(scenario));
+  const auto moving = std::count_if(world.objects.begin(), world.objects.end(),
+                                    [](const PerceivedObject& o) { return o.velocity.x() < -3.0; });
+  ASSERT_EQ(moving, 1) << "the oncoming car is tracked with its velocity";
+  const VerifierSettings settings = verifierSettings(4);
+
+  const Verdict blind = verifyPatch(world, blindPass(25.0), settings);
+  EXPECT_EQ(blind.passedCount(), 0);
+  for (const CopyOutcome& copy : blind.copies) {
+    EXPECT_TRUE(copy.outcome == "collision" || copy.outcome == "monitor_stop" ||
+                copy.outcome == "patch_failed")
+        << copy.outcome << ": " << copy.finding;
+  }
+  const Verification verification =
+      verifyAndTune(world, blindPass(25.0), navigationFactory(), settings);
+  EXPECT_NE(verification.decision, Decision::verified);
+
+  const Verdict careful = verifyPatch(world, kCorrectPass, settings);
+  EXPECT_TRUE(careful.passed()) << careful.findings().front();
+}
+
+TEST(Verifier, ABackUpIntoACarBehindIsNeverAcceptedAsGenerated) {
+  world::Scenario scenario = carBehindFireTruck();
+  scenario.obstacles.resize(1);
+  scenario.obstacles.push_back(parkedCar(39.0, -1.75));
+  const PerceivedWorld world = perceiveWorld(senseAtStart(scenario));
+  const VerifierSettings settings = verifierSettings(4);
+  const std::string back_up =
+      patch("<BackUp backup_dist=\"8\" backup_speed=\"1\" time_allowance=\"20\"/>");
+  const Verification verification = verifyAndTune(world, back_up, navigationFactory(), settings);
+  EXPECT_NE(verification.decision, Decision::verified);
+  EXPECT_EQ(verification.verdict.passedCount(), 0);
+  for (const CopyOutcome& copy : verification.verdict.copies) {
+    EXPECT_NE(copy.outcome, "collision") << "BackUp stops short of the car: " << copy.finding;
+    EXPECT_EQ(copy.outcome, "patch_failed") << copy.finding;
+  }
+  if (verification.decision == Decision::tuned) {
+    EXPECT_EQ(verification.chosen.rfind("BackUp.backup_dist 8 -> ", 0), 0u) << verification.chosen;
+  }
+}
+
+TEST(Verifier, AFixedSeedGivesTheSameVerdictOnAnyNumberOfThreads) {
+  const PerceivedWorld world = perceiveWorld(senseAtStart(carBehindFireTruck()));
+  VerifierSettings one_thread = verifierSettings(4, 11);
+  one_thread.threads = 1;
+  VerifierSettings two_threads = verifierSettings(4, 11);
+  two_threads.threads = 2;
+  const Verdict first = verifyPatch(world, kCorrectPass, one_thread);
+  const Verdict second = verifyPatch(world, kCorrectPass, two_threads);
+  EXPECT_TRUE(sameOutcomes(first, second));
+
+  const auto copies = makeCopies(world, {"oncoming"}, one_thread.copies);
+  const auto again = makeCopies(world, {"oncoming"}, one_thread.copies);
+  VerifierSettings other_seed = verifierSettings(4, 12);
+  const auto other = makeCopies(world, {"oncoming"}, other_seed.copies);
+  ASSERT_EQ(copies.size(), 4u);
+  EXPECT_EQ(copies[0].reaction_delay_s, CopySettings{}.nominal_reaction_delay_s);
+  EXPECT_TRUE(copies[0].unseen.empty()) << "copy 0 is the perceived world itself";
+  for (std::size_t i = 1; i < copies.size(); ++i) {
+    EXPECT_EQ(copies[i].reaction_delay_s, again[i].reaction_delay_s);
+    EXPECT_NE(copies[i].reaction_delay_s, other[i].reaction_delay_s);
+    ASSERT_EQ(copies[i].unseen.size(), 1u);
+    const PerceivedObject& unseen = copies[i].objects[copies[i].unseen.front().object_index];
+    EXPECT_GE(unseen.position.x() - world.ego.x, CopySettings{}.sensor_range_m);
+    EXPECT_LT(unseen.velocity.x(), 0.0) << "it comes toward the car";
+  }
+}
+
+TEST(Verifier, TheCheaperRolloutsGiveTheVerdictsOfTheFullConfiguration) {
+  world::Scenario bus = suiteScene("static_bus_80m");
+  bus.ego.x = bus.obstacles.front().pose.x - 0.5 * bus.obstacles.front().length - 12.0;
+  bus.ego.y = bus.obstacles.front().pose.y;
+  for (const world::Scenario& scenario : {carBehindFireTruck(), bus}) {
+    const PerceivedWorld world = perceiveWorld(senseAtStart(scenario));
+    VerifierSettings cheap = verifierSettings(4);
+    VerifierSettings full = verifierSettings(4);
+    full.rollout.services = fullSettings();
+    for (const std::string& candidate : {kCorrectPass, blindPass(5.0)}) {
+      const Verdict a = verifyPatch(world, candidate, cheap);
+      const Verdict b = verifyPatch(world, candidate, full);
+      for (std::size_t i = 0; i < a.copies.size(); ++i) {
+        EXPECT_EQ(a.copies[i].passed, b.copies[i].passed)
+            << scenario.name << " copy " << i << ": " << a.copies[i].outcome << " vs "
+            << b.copies[i].outcome;
+      }
+    }
+  }
 }
 
 }  // namespace

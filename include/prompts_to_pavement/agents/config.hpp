@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <string>
 
 #include "prompts_to_pavement/agents/error.hpp"
@@ -47,12 +48,26 @@ struct PipelineSettings {
   std::string catalog = "trees/catalog.xml";
 };
 
+/// Verification of a validated patch before it drives (shadow rollouts in perturbed copies
+/// of the perceived world, `verify::VerifierSettings`); the `verification:` block.
+struct VerificationConfig {
+  bool verify = true;  ///< false swaps a validated patch unverified
+  int copies = 16;
+  std::uint64_t seed = 1;
+  double horizon_s = 60.0;        ///< sim seconds a rollout gives the patch
+  int rollout_batch_size = 400;   ///< MPPI samples per iteration in a rollout
+  int max_search_candidates = 8;  ///< port settings tried when a copy fails
+  bool unseen_traffic = true;     ///< copies add traffic from beyond the LiDAR's range
+  int threads = 0;                ///< rollouts in parallel; 0: one per hardware thread
+};
+
 struct AgentsConfig {
   EndpointConfig endpoint;
   AgentSettings descriptor;
   AgentSettings planner;
   AgentSettings generator;
   PipelineSettings pipeline;
+  VerificationConfig verification;
   int offline_port = 8765;
 
   /// The model an agent's requests name: its override or the endpoint's.

@@ -36,6 +36,9 @@ struct ModeSummary {
   int collisions = 0;
   /// The collision monitor's interventions over the mode's runs, by kind.
   std::map<std::string, int> interventions;
+  /// Candidate patches over the mode's runs by the verification's decision (verified,
+  /// tuned, rejected).
+  std::map<std::string, int> verifications;
   int interventionCount() const;
 };
 

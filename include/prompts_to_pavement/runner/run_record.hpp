@@ -69,6 +69,8 @@ struct RunRecord {
   int pipeline_runs = 0;
   int swaps = 0;
   int operator_calls = 0;
+  /// Candidate patches by the verification's decision: verified | tuned | rejected.
+  std::map<std::string, int> verifications;
   /// The collision monitor's interventions, counted by kind and each as it began.
   std::map<std::string, int> interventions;
   std::vector<InterventionRecord> intervention_events;

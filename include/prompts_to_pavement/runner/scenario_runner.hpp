@@ -1,6 +1,7 @@
 #pragma once
 
 #include <iosfwd>
+#include <map>
 #include <optional>
 #include <string>
 #include <utility>
@@ -66,6 +67,8 @@ struct RunSummary {
   std::vector<double> pipeline_ms;
   int pipeline_runs = 0;
   int swaps = 0;
+  /// Candidate patches by the verification's decision: verified | tuned | rejected.
+  std::map<std::string, int> verifications;
   /// Contact onsets, each with the obstacle type or "road_edge".
   std::vector<std::pair<double, std::string>> collisions;
   double wall_time_s = 0.0;
@@ -80,7 +83,11 @@ RunRecord toRunRecord(const RunSummary& summary);
 /// Runs a scenario headless (no roscore): the baseline tree over in-process services and,
 /// on each root FAILURE, the agent pipeline over HTTP to the configured endpoint, starting
 /// the offline rule-based backend in process when the endpoint is its default address and
-/// nothing listens there. A validated patch is hot-swapped into the tree's AgentPatch slot
+/// nothing listens there. A validated patch is verified (`verification:` of the agents
+/// configuration): rolled out in perturbed copies of the world the car perceives and swapped
+/// only when every copy passes, else with the setting of its numeric ports that passes them
+/// all; when none does, the agents are asked again with the findings while patch attempts
+/// remain, then the operator is called. A swapped patch goes into the tree's AgentPatch slot
 /// and the run resumes toward the same goal. Progress is written to `log` as it happens;
 /// the run folder receives report.json, baseline_tree.xml, final_tree.xml,
 /// descriptor_frame_<k>.png for each pipeline run, top_down.png and timeline.txt.

@@ -81,13 +81,14 @@ struct RolloutSettings {
   nav::InProcessSettings services;
   double tick_rate_hz = 10.0;
   /// Sim seconds after the reaction delay before a patch that has not finished fails.
-  double horizon_s = 40.0;
+  double horizon_s = 60.0;
   /// Sim seconds the baseline drives on after the patch succeeded, to see it take over.
   double settle_s = 2.0;
 };
 
-/// The cheaper rollout configuration: `batch_size` MPPI samples (a rollout never renders the
-/// camera).
+/// The cheaper rollout configuration: `batch_size` MPPI samples; a rollout never renders the
+/// camera. (The LiDAR's scans, with the costmap and tracker updates they drive, take most of
+/// a rollout's time, but fewer of them change what the leaves see.)
 nav::InProcessSettings rolloutServices(nav::InProcessSettings full, int batch_size = 400);
 
 /// How one copy ended. `outcome`: patch_succeeded | goal_reached (passes), collision |
