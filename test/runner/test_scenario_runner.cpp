@@ -31,13 +31,17 @@ std::string scenarioVariant(const std::string& name, const std::string& from,
   return path.string();
 }
 
-/// The shipped agents configuration pointed at another endpoint.
-std::string agentsConfigFor(const std::string& base_url) {
+/// The shipped agents configuration pointed at another endpoint; `verify` false swaps
+/// validated patches unverified.
+std::string agentsConfigFor(const std::string& base_url, bool verify = true) {
   std::ifstream shipped(std::string(P2P_SOURCE_DIR) + "/config/agents.yaml");
   std::string config((std::istreambuf_iterator<char>(shipped)), {});
   const std::string default_url = "http://127.0.0.1:8765/v1";
   EXPECT_NE(config.find(default_url), std::string::npos);
   config.replace(config.find(default_url), default_url.size(), base_url);
+  const std::string verify_on = "verify: true";
+  EXPECT_NE(config.find(verify_on), std::string::npos);
+  if (!verify) config.replace(config.find(verify_on), verify_on.size(), "verify: false");
   const fs::path path = fs::temp_directory_path() / "p2p_runner_test_agents.yaml";
   std::ofstream(path) << config;
   return path.string();
@@ -208,7 +212,8 @@ TEST(ScenarioRunner, ACarThatDoesNotStartWhollyOnTheRoadIsUnusableInput) {
       << run.error();
 }
 
-TEST(ScenarioRunner, APatchThatFailsIsReportedAsThePatchsFailureAndEachRunKeepsItsFrame) {
+/// A model that answers every scene with a patch that fails at once.
+std::vector<agents::testing::ScriptedReply> failingPatchScript() {
   using agents::testing::completionBody;
   const std::string scene =
       R"({"objects": [{"symbol": "T", "track": "T1", "type": "truck", "lane": "ego", "distance_m": 5,
@@ -218,14 +223,16 @@ TEST(ScenarioRunner, APatchThatFailsIsReportedAsThePatchsFailureAndEachRunKeepsI
   const std::string plan = R"({"reasoning": "try", "subgoals": ["Fail at once."]})";
   const std::string patch =
       R"({"xml": "<BehaviorTree ID='FailAtOnce'><AlwaysFailure/></BehaviorTree>"})";
-  agents::testing::FakeChatServer server({{200, completionBody(scene, "stop", 10, 10)},
-                                          {200, completionBody(plan, "stop", 10, 10)},
-                                          {200, completionBody(patch, "stop", 10, 10)},
-                                          {200, completionBody(scene, "stop", 10, 10)},
-                                          {200, completionBody(plan, "stop", 10, 10)},
-                                          {200, completionBody(patch, "stop", 10, 10)}});
+  return {
+      {200, completionBody(scene, "stop", 10, 10)}, {200, completionBody(plan, "stop", 10, 10)},
+      {200, completionBody(patch, "stop", 10, 10)}, {200, completionBody(scene, "stop", 10, 10)},
+      {200, completionBody(plan, "stop", 10, 10)},  {200, completionBody(patch, "stop", 10, 10)}};
+}
+
+TEST(ScenarioRunner, APatchThatFailsIsReportedAsThePatchsFailureAndEachRunKeepsItsFrame) {
+  agents::testing::FakeChatServer server(failingPatchScript());
   RunnerSettings settings = settingsFor("failing_patch", true);
-  settings.agents_config = agentsConfigFor(server.baseUrl());
+  settings.agents_config = agentsConfigFor(server.baseUrl(), false);
   std::ostringstream log;
   const auto run = runScenario(scenarioPath("fire_truck_blockage"), settings, log);
   ASSERT_TRUE(run.ok()) << run.error();
@@ -249,6 +256,46 @@ TEST(ScenarioRunner, APatchThatFailsIsReportedAsThePatchsFailureAndEachRunKeepsI
   EXPECT_EQ(record.agents.at("generator").calls, 2);
   EXPECT_EQ(record.agents.at("descriptor").token_source, "usage");
   EXPECT_EQ(record.operator_calls, 1);
+}
+
+TEST(ScenarioRunner, APatchThatFailsVerificationIsNeverSwappedAndTheOperatorIsToldWhy) {
+  agents::testing::FakeChatServer server(failingPatchScript());
+  RunnerSettings settings = settingsFor("rejected_patch", true);
+  settings.agents_config = agentsConfigFor(server.baseUrl());
+  std::ostringstream log;
+  const auto run = runScenario(scenarioPath("fire_truck_blockage"), settings, log);
+  ASSERT_TRUE(run.ok()) << run.error();
+  EXPECT_EQ(run->outcome, world::ExpectedOutcome::operator_request) << log.str();
+  EXPECT_EQ(run->swaps, 0);
+  EXPECT_EQ(run->pipeline_runs, 2) << "a second run is asked with the findings";
+  EXPECT_EQ(run->verifications, (std::map<std::string, int>{{"rejected", 2}}));
+  ASSERT_EQ(run->failures.size(), 1u);
+  EXPECT_EQ(run->episode.operator_message.rfind("no patch passes verification after 2 attempts", 0),
+            0u)
+      << run->episode.operator_message;
+  EXPECT_NE(run->episode.operator_message.find("the patch fails at t = "), std::string::npos)
+      << run->episode.operator_message;
+  EXPECT_NE(log.str().find("verification: rejected, as generated 0/16 copies pass"),
+            std::string::npos)
+      << log.str();
+  // The second pipeline run hears the findings of the first.
+  const auto requests = server.requests();
+  ASSERT_EQ(requests.size(), 6u);
+  EXPECT_EQ(requests[0].dump().find("verification_findings"), std::string::npos);
+  EXPECT_NE(requests[3].dump().find("verification_findings"), std::string::npos);
+
+  std::ifstream report_file(fs::path(run->run_dir) / "report.json");
+  const nlohmann::json report = nlohmann::json::parse(report_file);
+  ASSERT_EQ(report.size(), 2u);
+  const nlohmann::json& verification = report[0].at("verification");
+  EXPECT_EQ(verification.at("decision"), "rejected");
+  EXPECT_EQ(verification.at("copies"), 16);
+  EXPECT_EQ(verification.at("seed"), 1);
+  EXPECT_EQ(verification.at("passed"), 0);
+  ASSERT_EQ(verification.at("outcomes").size(), 16u);
+  EXPECT_EQ(verification.at("outcomes")[0].at("outcome"), "patch_failed");
+  EXPECT_TRUE(verification.at("search").empty()) << "AlwaysFailure has no port to tune";
+  EXPECT_EQ(toRunRecord(run.value()).verifications.at("rejected"), 2);
 }
 
 }  // namespace
