@@ -79,6 +79,18 @@ TEST(Simulation, SpawnedObstacleStartsWhereItIsPutNow) {
   EXPECT_DOUBLE_EQ(sim.time(), 0.0);
 }
 
+TEST(Simulation, AnObstacleGivenANewPathFollowsItFromNow) {
+  Simulation sim(fireTruck(), world::VehicleParams{});
+  sim.advance(2.5);  // the oncoming car is at x = 130 m, driving at 8 m/s
+  sim.setObstaclePath(1, {{130.0, 1.75, 2.5}, {126.0, 1.75, 4.5}});
+  sim.advance(1.0);
+  EXPECT_NEAR(sim.obstacleFootprints()[1].center.x(), 128.0, 1e-3);
+  sim.advance(2.0);
+  EXPECT_NEAR(sim.obstacleFootprints()[1].center.x(), 126.0, 1e-9) << "it holds its last waypoint";
+  sim.reset();
+  EXPECT_NEAR(sim.obstacleFootprints()[1].center.x(), 150.0, 1e-9) << "reset restores the scenario";
+}
+
 TEST(Simulation, IsDeterministicForASeed) {
   SimulationConfig config;
   config.lidar.noise_std_m = 0.05;
