@@ -214,8 +214,7 @@ std::vector<std::string> lanesUsedBy(const std::string& patch_xml, const Perceiv
   if (document.Parse(patch_xml.c_str()) != tinyxml2::XML_SUCCESS) return {};
   const nav::RoadPerception road(world.road, world.own_direction, world::VehicleParams{}, 0.0);
   std::set<std::string> lanes;
-  const auto* own =
-      road.currentLane(world.ego) ? world.road.findLane(road.currentLane(world.ego)->id) : nullptr;
+  const std::optional<nav::LaneInfo> own = road.currentLane(world.ego);
   std::vector<const tinyxml2::XMLElement*> stack{document.RootElement()};
   while (!stack.empty()) {
     const tinyxml2::XMLElement* element = stack.back();
@@ -301,7 +300,8 @@ std::vector<WorldCopy> makeCopies(const PerceivedWorld& world,
       car.width_m = 1.8;
       car.velocity = travelSign(lane->direction) * speed * along(car.heading_rad);
       copy.unseen.push_back({copy.objects.size(), lane->id, speed, settings.unseen_reaction_s,
-                             settings.unseen_decel_m_s2, settings.unseen_margin_m});
+                             settings.unseen_decel_m_s2, settings.unseen_margin_m,
+                             settings.unseen_sight_m});
       copy.objects.push_back(car);
     }
     copies.push_back(std::move(copy));
@@ -375,8 +375,12 @@ CopyOutcome rollout(const PerceivedWorld& world, const WorldCopy& copy,
       const double speed = (at - before).norm() / 0.25;
       const double station = road.locate(at).station_m;
       const double v = rules.speed_m_s;
-      const double reach = v * rules.reaction_s + v * v / (2.0 * rules.decel_m_s2) +
-                           rules.margin_m + 0.5 * copy.objects[index].length_m;
+      // A car coming head-on in its lane closes the gap from both sides: a driver reacts to it
+      // as soon as it sees it, not at its own stopping distance.
+      const double reach =
+          std::max(rules.sight_m,
+                   v * rules.reaction_s + v * v / (2.0 * rules.decel_m_s2) + rules.margin_m) +
+          0.5 * copy.objects[index].length_m;
       // Until its rear is past the car, with room to steer back into its lane.
       const double behind = 0.5 * copy.objects[index].length_m + 5.0;
       const auto line = lineAround(road, *driver.lane, copy.objects[index].width_m,

@@ -30,8 +30,9 @@ struct CopySettings {
   /// beyond the LiDAR's range, `sensor_range_m` plus up to `unseen_extra_distance_m` along
   /// the lane (ahead in a lane of the other direction, behind in one of ours), driving
   /// toward the car at a speed drawn from the plausible range. Like a driver it keeps its
-  /// lane and brakes at `unseen_decel_m_s2`, `unseen_reaction_s` after the car blocks its
-  /// lane within its stopping distance plus `unseen_margin_m`.
+  /// lane, edges past a car that sticks part-way into it and, `unseen_reaction_s` after it
+  /// sees a car that leaves it no room within `unseen_sight_m` (or its stopping distance
+  /// plus `unseen_margin_m`, when farther), brakes at `unseen_decel_m_s2`.
   bool unseen_traffic = true;
   double sensor_range_m = 100.0;
   double unseen_extra_distance_m = 40.0;
@@ -40,6 +41,7 @@ struct CopySettings {
   double unseen_reaction_s = 1.0;
   double unseen_decel_m_s2 = 3.0;
   double unseen_margin_m = 5.0;
+  double unseen_sight_m = 60.0;
 };
 
 /// A car of the unseen traffic: which object of the copy it is, the lane it keeps, its speed
@@ -51,6 +53,7 @@ struct UnseenVehicle {
   double reaction_s = 1.0;
   double decel_m_s2 = 3.0;
   double margin_m = 5.0;
+  double sight_m = 60.0;
 };
 
 /// One perturbed copy of the perceived world.
