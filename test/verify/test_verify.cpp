@@ -38,6 +38,14 @@ std::string blindPass(double drive_m) {
       "<ChangeLane lane=\"ego\" distance=\"20\"/><SetLanePolicy policy=\"keep_lane\"/></Sequence>");
 }
 
+/// Out into the oncoming lane and straight back before the end of the truck in its way.
+const std::string kTooShortPass = patch(
+    "<Sequence><SetLanePolicy policy=\"allow_oncoming\"/>"
+    "<ChangeLane lane=\"oncoming\" distance=\"10\"/>"
+    "<DriveOnHeading dist_to_travel=\"1\" speed=\"3\"/>"
+    "<ChangeLane lane=\"ego\" distance=\"8\"/><SetLanePolicy policy=\"keep_lane\"/>"
+    "</Sequence>");
+
 world::Scenario suiteScene(const std::string& name) {
   auto scenario =
       world::loadScenario(std::string(P2P_SOURCE_DIR) + "/config/scenarios/" + name + ".yaml");
@@ -161,10 +169,10 @@ const bt::BehaviorTreeFactory& navigationFactory() {
   return *factory;
 }
 
-TEST(Verifier, ATooShortBlindPassIsNeverAcceptedAsGenerated) {
+TEST(Verifier, APassTooShortForTheTruckIsNeverAcceptedAsGenerated) {
   const PerceivedWorld world = perceiveWorld(senseAtStart(carBehindFireTruck()));
   const VerifierSettings settings = verifierSettings(4);
-  const std::string too_short = blindPass(5.0);
+  const std::string& too_short = kTooShortPass;
   const Verification verification = verifyAndTune(world, too_short, navigationFactory(), settings);
   EXPECT_NE(verification.decision, Decision::verified);
   EXPECT_EQ(verification.verdict.passedCount(), 0);
@@ -267,7 +275,7 @@ TEST(Verifier, TheCheaperRolloutsGiveTheVerdictsOfTheFullConfiguration) {
     VerifierSettings cheap = verifierSettings(4);
     VerifierSettings full = verifierSettings(4);
     full.rollout.services = fullSettings();
-    for (const std::string& candidate : {kCorrectPass, blindPass(5.0)}) {
+    for (const std::string& candidate : {kCorrectPass, kTooShortPass}) {
       const Verdict a = verifyPatch(world, candidate, cheap);
       const Verdict b = verifyPatch(world, candidate, full);
       for (std::size_t i = 0; i < a.copies.size(); ++i) {
