@@ -117,7 +117,6 @@ struct VerifierSettings {
   bool enabled = true;
   CopySettings copies;
   RolloutSettings rollout;
-  PerceptionAssumptions perception;
   /// Rollouts in parallel; 0: one per hardware thread. Verdicts do not depend on it.
   int threads = 0;
   /// Settings of the patch's numeric ports tried when it fails some copy (each costs one
