@@ -287,5 +287,31 @@ TEST(Verifier, TheCheaperRolloutsGiveTheVerdictsOfTheFullConfiguration) {
   }
 }
 
+TEST(Verifier, FindsTheLanesAPatchDrivesInAndTheNumericPortsItMayTune) {
+  const PerceivedWorld world = perceiveWorld(senseAtStart(carBehindFireTruck()));
+  EXPECT_EQ(lanesUsedBy(patch("<PassObstacle/>"), world), (std::vector<std::string>{"oncoming"}))
+      << "PassObstacle's default lane is the one left of the car's";
+  EXPECT_TRUE(lanesUsedBy(patch("<ChangeLane lane=\"ego\"/>"), world).empty());
+  EXPECT_EQ(lanesUsedBy(patch("<SetLanePolicy policy=\"allow_oncoming\"/>"), world),
+            (std::vector<std::string>{"oncoming"}));
+
+  const auto ports = tunablePorts(kTooShortPass, navigationFactory());
+  std::vector<std::string> labels;
+  for (const TunablePort& port : ports) labels.push_back(port.label());
+  EXPECT_EQ(labels,
+            (std::vector<std::string>{"ChangeLane.distance", "DriveOnHeading.dist_to_travel",
+                                      "DriveOnHeading.speed", "DriveOnHeading.time_allowance",
+                                      "ChangeLane.distance"}));
+  const TunablePort& drive = ports[1];
+  EXPECT_EQ(drive.value, 1.0);
+  EXPECT_EQ(drive.min, 0.05);
+  EXPECT_EQ(drive.max, 200.0);
+  EXPECT_EQ(ports[3].value, 20.0) << "an unwritten port has its default";
+  const std::string longer = withPortValue(kTooShortPass, drive, 12.5);
+  EXPECT_NE(longer.find("dist_to_travel=\"12.5\""), std::string::npos) << longer;
+  EXPECT_EQ(tunablePorts(longer, navigationFactory())[1].value, 12.5);
+  EXPECT_EQ(tunablePorts(longer, navigationFactory())[0].value, 10.0);
+}
+
 }  // namespace
 }  // namespace p2p::verify
