@@ -195,7 +195,7 @@ std::string toMarkdown(const SuiteSummary& summary) {
          "an operator call ends it), IS infraction score (pedestrian ×0.50, vehicle ×0.60, "
          "static ×0.65 per collision), DS = RC × IS; means over the runs.\n\n"
       << "| mode | DS | RC | IS | collisions | monitor interventions | patches verified / tuned "
-         "/ rejected |\n"
+         "/ unresolved / rejected |\n"
          "| --- | --- | --- | --- | --- | --- | --- |\n";
   for (const auto& mode : modes) {
     const ModeSummary& result = summary.modes.at(mode);
@@ -208,7 +208,7 @@ std::string toMarkdown(const SuiteSummary& summary) {
       return found == result.verifications.end() ? 0 : found->second;
     };
     out << " | " << verified("verified") << " / " << verified("tuned") << " / "
-        << verified("rejected") << " |\n";
+        << verified("unresolved") << " / " << verified("rejected") << " |\n";
   }
   out << "\n## Generation efficiency (the paper's Table I)\n\n"
       << "Per scene where the agent pipeline ran (" << summary.pipeline_scenes

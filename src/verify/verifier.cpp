@@ -460,6 +460,10 @@ CopyOutcome rollout(const PerceivedWorld& world, const WorldCopy& copy,
   }
   const Vec2 end =
       geometry::position(result.trajectory.empty() ? world.ego : result.trajectory.back().pose);
+  outcome.stood_still = std::all_of(result.trajectory.begin(), result.trajectory.end(),
+                                    [&](const nav::TrajectorySample& sample) {
+                                      return geometry::planarDistance(sample.pose, world.ego) < 0.5;
+                                    });
   switch (result.outcome) {
     case nav::EpisodeOutcome::goal_reached:
       outcome.passed = true;
@@ -493,6 +497,13 @@ CopyOutcome rollout(const PerceivedWorld& world, const WorldCopy& copy,
 
 bool Verdict::passed() const {
   return !copies.empty() && passedCount() == static_cast<int>(copies.size());
+}
+
+bool Verdict::onlyWaited() const {
+  return !passed() && std::all_of(copies.begin(), copies.end(), [](const CopyOutcome& c) {
+    return c.passed ||
+           (c.stood_still && (c.outcome == "patch_failed" || c.outcome == "patch_unfinished"));
+  });
 }
 
 int Verdict::passedCount() const {
@@ -614,6 +625,8 @@ const char* toString(Decision decision) {
       return "verified";
     case Decision::tuned:
       return "tuned";
+    case Decision::unresolved:
+      return "unresolved";
     case Decision::rejected:
       return "rejected";
   }
@@ -669,6 +682,7 @@ nlohmann::json Verification::toJson() const {
                         {"outcome", copy.outcome},
                         {"finding", copy.finding},
                         {"min_clearance_m", copy.min_clearance_m},
+                        {"stood_still", copy.stood_still},
                         {"end_time_s", copy.end_time_s}});
   }
   nlohmann::json search = nlohmann::json::array();
@@ -705,6 +719,11 @@ Verification verifyAndTune(const PerceivedWorld& world, const std::string& patch
   };
   if (verification.verdict.passed()) {
     verification.decision = Decision::verified;
+    verification.xml = patch_xml;
+    return finish();
+  }
+  if (verification.verdict.onlyWaited()) {
+    verification.decision = Decision::unresolved;
     verification.xml = patch_xml;
     return finish();
   }

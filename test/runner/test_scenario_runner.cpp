@@ -212,8 +212,10 @@ TEST(ScenarioRunner, ACarThatDoesNotStartWhollyOnTheRoadIsUnusableInput) {
       << run.error();
 }
 
-/// A model that answers every scene with a patch that fails at once.
-std::vector<agents::testing::ScriptedReply> failingPatchScript() {
+/// A model that answers every scene with a patch that fails: by default at once.
+std::vector<agents::testing::ScriptedReply> failingPatchScript(
+    const std::string& patch =
+        R"({"xml": "<BehaviorTree ID='FailAtOnce'><AlwaysFailure/></BehaviorTree>"})") {
   using agents::testing::completionBody;
   const std::string scene =
       R"({"objects": [{"symbol": "T", "track": "T1", "type": "truck", "lane": "ego", "distance_m": 5,
@@ -221,8 +223,6 @@ std::vector<agents::testing::ScriptedReply> failingPatchScript() {
           "verification": "seen", "confidence": 90, "isCritical": true,
           "issueExplanation": "the lane is blocked", "sceneDescription": "a truck ahead"})";
   const std::string plan = R"({"reasoning": "try", "subgoals": ["Fail at once."]})";
-  const std::string patch =
-      R"({"xml": "<BehaviorTree ID='FailAtOnce'><AlwaysFailure/></BehaviorTree>"})";
   return {
       {200, completionBody(scene, "stop", 10, 10)}, {200, completionBody(plan, "stop", 10, 10)},
       {200, completionBody(patch, "stop", 10, 10)}, {200, completionBody(scene, "stop", 10, 10)},
@@ -259,7 +259,9 @@ TEST(ScenarioRunner, APatchThatFailsIsReportedAsThePatchsFailureAndEachRunKeepsI
 }
 
 TEST(ScenarioRunner, APatchThatFailsVerificationIsNeverSwappedAndTheOperatorIsToldWhy) {
-  agents::testing::FakeChatServer server(failingPatchScript());
+  // Straight on into the fire truck: the drive stops short of it, blocked, in every copy.
+  agents::testing::FakeChatServer server(failingPatchScript(
+      R"({"xml": "<BehaviorTree ID='IntoTheTruck'><DriveOnHeading dist_to_travel='30' speed='2'/></BehaviorTree>"})"));
   RunnerSettings settings = settingsFor("rejected_patch", true);
   settings.agents_config = agentsConfigFor(server.baseUrl());
   std::ostringstream log;
@@ -294,7 +296,7 @@ TEST(ScenarioRunner, APatchThatFailsVerificationIsNeverSwappedAndTheOperatorIsTo
   EXPECT_EQ(verification.at("passed"), 0);
   ASSERT_EQ(verification.at("outcomes").size(), 16u);
   EXPECT_EQ(verification.at("outcomes")[0].at("outcome"), "patch_failed");
-  EXPECT_TRUE(verification.at("search").empty()) << "AlwaysFailure has no port to tune";
+  EXPECT_EQ(verification.at("search").size(), 8u) << "every setting tried is reported";
   EXPECT_EQ(toRunRecord(run.value()).verifications.at("rejected"), 2);
 }
 

@@ -313,5 +313,26 @@ TEST(Verifier, FindsTheLanesAPatchDrivesInAndTheNumericPortsItMayTune) {
   EXPECT_EQ(tunablePorts(longer, navigationFactory())[0].value, 10.0);
 }
 
+TEST(Verifier, APatchThatOnlyWaitsForWhatThePerceivedWorldNeverChangesIsUnresolved) {
+  const PerceivedWorld world = perceiveWorld(senseAtStart(carBehindFireTruck()));
+  const std::string wait_for_the_lane = patch(
+      "<RetryUntilSuccessful num_attempts=\"3\"><Sequence><Wait wait_duration=\"1\"/>"
+      "<IsLaneClear lane=\"ego\" distance_ahead=\"30\"/></Sequence></RetryUntilSuccessful>");
+  const Verification verification =
+      verifyAndTune(world, wait_for_the_lane, navigationFactory(), verifierSettings(4));
+  EXPECT_EQ(verification.decision, Decision::unresolved) << verification.reason();
+  EXPECT_EQ(verification.xml, wait_for_the_lane) << "swapped as it would be unverified";
+  EXPECT_TRUE(verification.trials.empty());
+  for (const CopyOutcome& copy : verification.verdict.copies) {
+    EXPECT_EQ(copy.outcome, "patch_failed") << copy.finding;
+    EXPECT_TRUE(copy.stood_still);
+  }
+  // Driving into the truck is not waiting: it stops short of it, blocked, having moved.
+  const Verdict blocked = verifyPatch(
+      world, patch("<DriveOnHeading dist_to_travel=\"30\" speed=\"2\"/>"), verifierSettings(4));
+  EXPECT_FALSE(blocked.onlyWaited());
+  EXPECT_FALSE(blocked.copies.front().stood_still) << blocked.copies.front().finding;
+}
+
 }  // namespace
 }  // namespace p2p::verify

@@ -107,6 +107,9 @@ struct CopyOutcome {
   std::string finding;
   /// Smallest gap between the car's footprint and any obstacle's over the rollout, m.
   double min_clearance_m = 0.0;
+  /// The patch failed or did not finish with the car never 0.5 m from where it stood: it
+  /// only waited.
+  bool stood_still = false;
   double end_time_s = 0.0;
 };
 
@@ -131,6 +134,8 @@ struct Verdict {
 
   bool passed() const;
   int passedCount() const;
+  /// Some copy failed, and in every failed copy the car only stood and waited.
+  bool onlyWaited() const;
   /// The distinct findings of the failed copies, most frequent first, each with its count.
   std::vector<std::string> findings() const;
   double minClearance() const;
@@ -168,7 +173,11 @@ struct SearchTrial {
   double min_clearance_m = 0.0;
 };
 
-enum class Decision { verified, tuned, rejected };
+/// verified: every copy passes; tuned: a port setting passes every copy; unresolved: the
+/// patch only waits, standing, where it does not finish (the perceived world keeps a
+/// standing object standing, so nothing it waits for ever happens there) and is swapped as
+/// it would be unverified; rejected: neither.
+enum class Decision { verified, tuned, unresolved, rejected };
 const char* toString(Decision decision);
 
 /// The verification of one candidate patch: the verdict on it as generated, the settings the
