@@ -259,9 +259,10 @@ TEST(ScenarioRunner, APatchThatFailsIsReportedAsThePatchsFailureAndEachRunKeepsI
 }
 
 TEST(ScenarioRunner, APatchThatFailsVerificationIsNeverSwappedAndTheOperatorIsToldWhy) {
-  // Straight on into the fire truck: the drive stops short of it, blocked, in every copy.
+  // Back, then straight on into the fire truck: the drive stops short of it, blocked, in
+  // every copy, having moved (a patch that only stood and waited would be unresolved).
   agents::testing::FakeChatServer server(failingPatchScript(
-      R"({"xml": "<BehaviorTree ID='IntoTheTruck'><DriveOnHeading dist_to_travel='30' speed='2'/></BehaviorTree>"})"));
+      R"({"xml": "<BehaviorTree ID='IntoTheTruck'><Sequence><BackUp backup_dist='3' backup_speed='1'/><DriveOnHeading dist_to_travel='30' speed='2'/></Sequence></BehaviorTree>"})"));
   RunnerSettings settings = settingsFor("rejected_patch", true);
   settings.agents_config = agentsConfigFor(server.baseUrl());
   std::ostringstream log;
