@@ -1,0 +1,338 @@
+#include <algorithm>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "prompts_to_pavement/nav/episode.hpp"
+#include "prompts_to_pavement/nav/in_process_services.hpp"
+#include "prompts_to_pavement/nav/register_nodes.hpp"
+#include "prompts_to_pavement/verify/perceived_world.hpp"
+#include "prompts_to_pavement/verify/verifier.hpp"
+
+namespace p2p::verify {
+namespace {
+
+const std::string kConfigDir = std::string(P2P_SOURCE_DIR) + "/config";
+const std::string kBaselineTree =
+    std::string(P2P_SOURCE_DIR) + "/trees/navigate_to_pose_w_replanning_and_recovery.xml";
+
+std::string patch(const std::string& body) {
+  return "<root BTCPP_format=\"4\"><BehaviorTree ID=\"AgentPatch\">" + body +
+         "</BehaviorTree></root>";
+}
+
+/// The pass the agents write for a blocked lane: the lane checked by PassObstacle itself.
+const std::string kCorrectPass = patch(
+    "<Sequence><SetLanePolicy policy=\"allow_oncoming\"/>"
+    "<PassObstacle lane=\"oncoming\" return_gap=\"20\"/>"
+    "<SetLanePolicy policy=\"keep_lane\"/></Sequence>");
+
+/// Out into the oncoming lane at once, without looking, for a fixed distance.
+std::string blindPass(double drive_m) {
+  return patch(
+      "<Sequence><SetLanePolicy policy=\"allow_oncoming\"/>"
+      "<ChangeLane lane=\"oncoming\" distance=\"12\"/>"
+      "<DriveOnHeading dist_to_travel=\"" +
+      std::to_string(drive_m) +
+      "\" speed=\"4\" time_allowance=\"30\"/>"
+      "<ChangeLane lane=\"ego\" distance=\"20\"/><SetLanePolicy policy=\"keep_lane\"/></Sequence>");
+}
+
+/// Out into the oncoming lane and straight back before the end of the truck in its way.
+const std::string kTooShortPass = patch(
+    "<Sequence><SetLanePolicy policy=\"allow_oncoming\"/>"
+    "<ChangeLane lane=\"oncoming\" distance=\"10\"/>"
+    "<DriveOnHeading dist_to_travel=\"1\" speed=\"3\"/>"
+    "<ChangeLane lane=\"ego\" distance=\"8\"/><SetLanePolicy policy=\"keep_lane\"/>"
+    "</Sequence>");
+
+world::Scenario suiteScene(const std::string& name) {
+  auto scenario =
+      world::loadScenario(std::string(P2P_SOURCE_DIR) + "/config/scenarios/" + name + ".yaml");
+  EXPECT_TRUE(scenario.ok()) << scenario.error();
+  return scenario.value();
+}
+
+nav::InProcessSettings fullSettings() {
+  auto settings = nav::loadInProcessSettings(kConfigDir);
+  EXPECT_TRUE(settings.ok()) << settings.error();
+  return settings.value();
+}
+
+VerifierSettings verifierSettings(int copies, std::uint64_t seed = 3) {
+  VerifierSettings settings;
+  settings.copies.copies = copies;
+  settings.copies.seed = seed;
+  settings.rollout.tree_path = kBaselineTree;
+  settings.rollout.services = rolloutServices(fullSettings());
+  settings.threads = 2;
+  return settings;
+}
+
+/// What the car senses after standing `wait_s` at the scenario's start.
+SensedScene senseAtStart(const world::Scenario& scenario, double wait_s = 1.0) {
+  nav::InProcessServices services(scenario, fullSettings());
+  services.setGoal(scenario.goal);
+  services.step(wait_s);
+  return senseScene(services.perception(), services, scenario.grid_resolution_m);
+}
+
+/// The fire truck scene with the car stopped behind the truck.
+world::Scenario carBehindFireTruck() {
+  world::Scenario scenario = suiteScene("fire_truck_blockage");
+  scenario.ego.x = 45.0;
+  return scenario;
+}
+
+world::Obstacle parkedCar(double x, double y) {
+  world::Obstacle car;
+  car.type = world::ObstacleType::car;
+  car.pose = {x, y, 0.0};
+  car.length = 4.5;
+  car.width = 1.8;
+  car.height = 1.5;
+  return car;
+}
+
+bool sameOutcomes(const Verdict& a, const Verdict& b) {
+  if (a.copies.size() != b.copies.size()) return false;
+  for (std::size_t i = 0; i < a.copies.size(); ++i) {
+    const CopyOutcome& x = a.copies[i];
+    const CopyOutcome& y = b.copies[i];
+    if (x.outcome != y.outcome || x.finding != y.finding || x.seed != y.seed ||
+        x.min_clearance_m != y.min_clearance_m || x.end_time_s != y.end_time_s) {
+      return false;
+    }
+  }
+  return true;
+}
+
+TEST(PerceivedWorld, HoldsTheTracksNotTheObstacleList) {
+  const world::Scenario scenario = carBehindFireTruck();
+  const SensedScene scene = senseAtStart(scenario);
+  const PerceivedWorld world = perceiveWorld(scene);
+  // The fire truck ahead is seen from behind: a box of its width, lengthened to a long
+  // vehicle away from the car; the oncoming car at x = 150 is beyond the LiDAR's range.
+  ASSERT_EQ(world.objects.size(), 1u);
+  const PerceivedObject& truck = world.objects.front();
+  EXPECT_EQ(truck.label.front(), 'T');
+  EXPECT_EQ(truck.type, world::ObstacleType::truck);
+  EXPECT_FALSE(truck.far_end_seen);
+  EXPECT_DOUBLE_EQ(truck.length_m, PerceptionAssumptions{}.long_vehicle_length_m);
+  EXPECT_NEAR(truck.position.x() - 0.5 * truck.length_m, 55.0, 0.3) << "its near face";
+  EXPECT_NEAR(truck.position.y(), -1.75, 0.3);
+  EXPECT_DOUBLE_EQ(world.ego.x, 45.0);
+  const world::Scenario perceived = toScenario(world, world.objects, 30.0);
+  ASSERT_EQ(perceived.obstacles.size(), 1u);
+  EXPECT_FALSE(perceived.obstacles.front().isMoving());
+}
+
+TEST(PerceivedWorld, AnObstacleHiddenInTheTrucksShadowChangesNeitherWorldNorVerdict) {
+  const world::Scenario sensed_truth = carBehindFireTruck();
+  world::Scenario hidden_truth = sensed_truth;
+  // Right behind the truck in the car's lane: no beam reaches it from the car.
+  hidden_truth.obstacles.push_back(parkedCar(70.0, -1.75));
+  const PerceivedWorld seen = perceiveWorld(senseAtStart(sensed_truth));
+  const PerceivedWorld hidden = perceiveWorld(senseAtStart(hidden_truth));
+  ASSERT_EQ(seen.objects.size(), hidden.objects.size());
+  const VerifierSettings settings = verifierSettings(4);
+  const Verdict on_seen = verifyPatch(seen, kCorrectPass, settings);
+  const Verdict on_hidden = verifyPatch(hidden, kCorrectPass, settings);
+  EXPECT_TRUE(sameOutcomes(on_seen, on_hidden));
+  EXPECT_TRUE(on_hidden.passed()) << "the verdict of the sensed world: "
+                                  << on_hidden.findings().front();
+}
+
+TEST(Verifier, ACorrectPassIsAcceptedInEveryCopy) {
+  const PerceivedWorld world = perceiveWorld(senseAtStart(carBehindFireTruck()));
+  const VerifierSettings settings = verifierSettings(8);
+  const Verification verification =
+      verifyAndTune(world, kCorrectPass, bt::BehaviorTreeFactory{}, settings);
+  EXPECT_EQ(verification.decision, Decision::verified) << verification.reason();
+  ASSERT_EQ(verification.verdict.copies.size(), 8u);
+  for (const CopyOutcome& copy : verification.verdict.copies) {
+    EXPECT_EQ(copy.outcome, "patch_succeeded") << copy.index << ": " << copy.finding;
+    // The unseen traffic edges past the car waiting to pull out with 0.3 m to spare.
+    EXPECT_GE(copy.min_clearance_m, 0.29) << copy.index;
+  }
+  EXPECT_TRUE(verification.trials.empty());
+  EXPECT_EQ(verification.xml, kCorrectPass);
+}
+
+/// A factory with the navigation leaves registered, for the port ranges.
+const bt::BehaviorTreeFactory& navigationFactory() {
+  static const auto factory = [] {
+    auto made = std::make_unique<bt::BehaviorTreeFactory>();
+    nav::registerNodes(*made, std::make_shared<nav::InProcessServices>(carBehindFireTruck()));
+    return made;
+  }();
+  return *factory;
+}
+
+TEST(Verifier, APassTooShortForTheTruckIsNeverAcceptedAsGenerated) {
+  const PerceivedWorld world = perceiveWorld(senseAtStart(carBehindFireTruck()));
+  const VerifierSettings settings = verifierSettings(4);
+  const std::string& too_short = kTooShortPass;
+  const Verification verification = verifyAndTune(world, too_short, navigationFactory(), settings);
+  EXPECT_NE(verification.decision, Decision::verified);
+  EXPECT_EQ(verification.verdict.passedCount(), 0);
+  ASSERT_FALSE(verification.verdict.findings().empty());
+  EXPECT_FALSE(verification.trials.empty()) << "the search tries the patch's ports";
+  if (verification.decision == Decision::tuned) {
+    EXPECT_NE(verification.xml, too_short);
+    EXPECT_FALSE(verification.chosen.empty());
+    const Verdict tuned = verifyPatch(world, verification.xml, settings);
+    EXPECT_TRUE(tuned.passed()) << "the tuned patch passes every copy";
+  } else {
+    EXPECT_TRUE(verification.xml.empty());
+    EXPECT_NE(verification.reason().find("within the catalog's ranges"), std::string::npos)
+        << verification.reason();
+  }
+}
+
+TEST(Verifier, APassIntoApproachingTrafficIsRejectedOrTunedAndTheCorrectOneWaits) {
+  world::Scenario scenario = suiteScene("fire_truck_blockage");
+  scenario.ego.x = 30.0;
+  scenario.obstacles.resize(1);
+  world::Obstacle oncoming = parkedCar(52.0, 1.75);
+  oncoming.pose.yaw = 3.14159;
+  oncoming.speed = 5.0;
+  scenario.obstacles.push_back(oncoming);
+  const PerceivedWorld world = perceiveWorld(senseAtStart(scenario));
+  const auto moving = std::count_if(world.objects.begin(), world.objects.end(),
+                                    [](const PerceivedObject& o) { return o.velocity.x() < -3.0; });
+  ASSERT_EQ(moving, 1) << "the oncoming car is tracked with its velocity";
+  const VerifierSettings settings = verifierSettings(4);
+
+  const Verdict blind = verifyPatch(world, blindPass(25.0), settings);
+  EXPECT_EQ(blind.passedCount(), 0);
+  for (const CopyOutcome& copy : blind.copies) {
+    EXPECT_TRUE(copy.outcome == "collision" || copy.outcome == "monitor_stop" ||
+                copy.outcome == "patch_failed")
+        << copy.outcome << ": " << copy.finding;
+  }
+  const Verification verification =
+      verifyAndTune(world, blindPass(25.0), navigationFactory(), settings);
+  EXPECT_NE(verification.decision, Decision::verified);
+
+  const Verdict careful = verifyPatch(world, kCorrectPass, settings);
+  EXPECT_TRUE(careful.passed()) << careful.findings().front();
+}
+
+TEST(Verifier, ABackUpIntoACarBehindIsNeverAcceptedAsGenerated) {
+  world::Scenario scenario = carBehindFireTruck();
+  scenario.obstacles.resize(1);
+  scenario.obstacles.push_back(parkedCar(39.0, -1.75));
+  const PerceivedWorld world = perceiveWorld(senseAtStart(scenario));
+  const VerifierSettings settings = verifierSettings(4);
+  const std::string back_up =
+      patch("<BackUp backup_dist=\"8\" backup_speed=\"1\" time_allowance=\"20\"/>");
+  const Verification verification = verifyAndTune(world, back_up, navigationFactory(), settings);
+  EXPECT_NE(verification.decision, Decision::verified);
+  EXPECT_EQ(verification.verdict.passedCount(), 0);
+  for (const CopyOutcome& copy : verification.verdict.copies) {
+    EXPECT_NE(copy.outcome, "collision") << "BackUp stops short of the car: " << copy.finding;
+    EXPECT_EQ(copy.outcome, "patch_failed") << copy.finding;
+  }
+  if (verification.decision == Decision::tuned) {
+    EXPECT_EQ(verification.chosen.rfind("BackUp.backup_dist 8 -> ", 0), 0u) << verification.chosen;
+  }
+}
+
+TEST(Verifier, AFixedSeedGivesTheSameVerdictOnAnyNumberOfThreads) {
+  const PerceivedWorld world = perceiveWorld(senseAtStart(carBehindFireTruck()));
+  VerifierSettings one_thread = verifierSettings(4, 11);
+  one_thread.threads = 1;
+  VerifierSettings two_threads = verifierSettings(4, 11);
+  two_threads.threads = 2;
+  const Verdict first = verifyPatch(world, kCorrectPass, one_thread);
+  const Verdict second = verifyPatch(world, kCorrectPass, two_threads);
+  EXPECT_TRUE(sameOutcomes(first, second));
+
+  const auto copies = makeCopies(world, {"oncoming"}, one_thread.copies);
+  const auto again = makeCopies(world, {"oncoming"}, one_thread.copies);
+  VerifierSettings other_seed = verifierSettings(4, 12);
+  const auto other = makeCopies(world, {"oncoming"}, other_seed.copies);
+  ASSERT_EQ(copies.size(), 4u);
+  EXPECT_EQ(copies[0].reaction_delay_s, CopySettings{}.nominal_reaction_delay_s);
+  EXPECT_TRUE(copies[0].unseen.empty()) << "copy 0 is the perceived world itself";
+  for (std::size_t i = 1; i < copies.size(); ++i) {
+    EXPECT_EQ(copies[i].reaction_delay_s, again[i].reaction_delay_s);
+    EXPECT_NE(copies[i].reaction_delay_s, other[i].reaction_delay_s);
+    ASSERT_EQ(copies[i].unseen.size(), 1u);
+    const PerceivedObject& unseen = copies[i].objects[copies[i].unseen.front().object_index];
+    EXPECT_GE(unseen.position.x() - world.ego.x, CopySettings{}.sensor_range_m);
+    EXPECT_LT(unseen.velocity.x(), 0.0) << "it comes toward the car";
+  }
+}
+
+TEST(Verifier, TheCheaperRolloutsGiveTheVerdictsOfTheFullConfiguration) {
+  world::Scenario bus = suiteScene("static_bus_80m");
+  bus.ego.x = bus.obstacles.front().pose.x - 0.5 * bus.obstacles.front().length - 12.0;
+  bus.ego.y = bus.obstacles.front().pose.y;
+  for (const world::Scenario& scenario : {carBehindFireTruck(), bus}) {
+    const PerceivedWorld world = perceiveWorld(senseAtStart(scenario));
+    VerifierSettings cheap = verifierSettings(4);
+    VerifierSettings full = verifierSettings(4);
+    full.rollout.services = fullSettings();
+    for (const std::string& candidate : {kCorrectPass, kTooShortPass}) {
+      const Verdict a = verifyPatch(world, candidate, cheap);
+      const Verdict b = verifyPatch(world, candidate, full);
+      for (std::size_t i = 0; i < a.copies.size(); ++i) {
+        EXPECT_EQ(a.copies[i].passed, b.copies[i].passed)
+            << scenario.name << " copy " << i << ": " << a.copies[i].outcome << " vs "
+            << b.copies[i].outcome;
+      }
+    }
+  }
+}
+
+TEST(Verifier, FindsTheLanesAPatchDrivesInAndTheNumericPortsItMayTune) {
+  const PerceivedWorld world = perceiveWorld(senseAtStart(carBehindFireTruck()));
+  EXPECT_EQ(lanesUsedBy(patch("<PassObstacle/>"), world), (std::vector<std::string>{"oncoming"}))
+      << "PassObstacle's default lane is the one left of the car's";
+  EXPECT_TRUE(lanesUsedBy(patch("<ChangeLane lane=\"ego\"/>"), world).empty());
+  EXPECT_EQ(lanesUsedBy(patch("<SetLanePolicy policy=\"allow_oncoming\"/>"), world),
+            (std::vector<std::string>{"oncoming"}));
+
+  const auto ports = tunablePorts(kTooShortPass, navigationFactory());
+  std::vector<std::string> labels;
+  for (const TunablePort& port : ports) labels.push_back(port.label());
+  EXPECT_EQ(labels,
+            (std::vector<std::string>{"ChangeLane.distance", "DriveOnHeading.dist_to_travel",
+                                      "DriveOnHeading.speed", "DriveOnHeading.time_allowance",
+                                      "ChangeLane.distance"}));
+  const TunablePort& drive = ports[1];
+  EXPECT_EQ(drive.value, 1.0);
+  EXPECT_EQ(drive.min, 0.05);
+  EXPECT_EQ(drive.max, 200.0);
+  EXPECT_EQ(ports[3].value, 20.0) << "an unwritten port has its default";
+  const std::string longer = withPortValue(kTooShortPass, drive, 12.5);
+  EXPECT_NE(longer.find("dist_to_travel=\"12.5\""), std::string::npos) << longer;
+  EXPECT_EQ(tunablePorts(longer, navigationFactory())[1].value, 12.5);
+  EXPECT_EQ(tunablePorts(longer, navigationFactory())[0].value, 10.0);
+}
+
+TEST(Verifier, APatchThatOnlyWaitsForWhatThePerceivedWorldNeverChangesIsUnresolved) {
+  const PerceivedWorld world = perceiveWorld(senseAtStart(carBehindFireTruck()));
+  const std::string wait_for_the_lane = patch(
+      "<RetryUntilSuccessful num_attempts=\"3\"><Sequence><Wait wait_duration=\"1\"/>"
+      "<IsLaneClear lane=\"ego\" distance_ahead=\"30\"/></Sequence></RetryUntilSuccessful>");
+  const Verification verification =
+      verifyAndTune(world, wait_for_the_lane, navigationFactory(), verifierSettings(4));
+  EXPECT_EQ(verification.decision, Decision::unresolved) << verification.reason();
+  EXPECT_EQ(verification.xml, wait_for_the_lane) << "swapped as it would be unverified";
+  EXPECT_TRUE(verification.trials.empty());
+  for (const CopyOutcome& copy : verification.verdict.copies) {
+    EXPECT_EQ(copy.outcome, "patch_failed") << copy.finding;
+    EXPECT_TRUE(copy.stood_still);
+  }
+  // Driving into the truck is not waiting: it stops short of it, blocked, having moved.
+  const Verdict blocked = verifyPatch(
+      world, patch("<DriveOnHeading dist_to_travel=\"30\" speed=\"2\"/>"), verifierSettings(4));
+  EXPECT_FALSE(blocked.onlyWaited());
+  EXPECT_FALSE(blocked.copies.front().stood_still) << blocked.copies.front().finding;
+}
+
+}  // namespace
+}  // namespace p2p::verify
