@@ -37,11 +37,14 @@ agents:
     temperature: 0
     max_tokens: 900
 
-# A validated patch is rolled out in perturbed copies of the world the car perceives before
-# it drives; it is swapped only when every copy passes, else its numeric ports are searched,
-# then the agents are asked again with the findings, then the operator is called.
+# With verify: true, a validated patch is rolled out in perturbed copies of the world the car
+# perceives before it drives; it is swapped only when every copy passes, else its numeric
+# ports are searched, then the agents are asked again with the findings, then the operator
+# is called. Off by default (headless runner only): a verification takes 10 s and more of
+# wall time, and its cheaper rollouts reject passes that drive well (README, "Verifying a
+# patch before it drives").
 verification:
-  verify: true                    # false swaps a validated patch unverified
+  verify: false                   # true verifies each validated patch before the swap
   copies: 16                      # copy 0 is the perceived world itself
   seed: 1                         # equal seeds give equal verdicts
   horizon_s: 60                   # sim seconds a rollout gives the patch to finish (a pass

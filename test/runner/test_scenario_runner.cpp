@@ -33,17 +33,17 @@ std::string scenarioVariant(const std::string& name, const std::string& from,
   return path.string();
 }
 
-/// The shipped agents configuration pointed at another endpoint; `verify` false swaps
-/// validated patches unverified.
-std::string agentsConfigFor(const std::string& base_url, bool verify = true) {
+/// The shipped agents configuration pointed at another endpoint; `verify` true verifies
+/// validated patches before the swap.
+std::string agentsConfigFor(const std::string& base_url, bool verify = false) {
   std::ifstream shipped(std::string(P2P_SOURCE_DIR) + "/config/agents.yaml");
   std::string config((std::istreambuf_iterator<char>(shipped)), {});
   const std::string default_url = "http://127.0.0.1:8765/v1";
   EXPECT_NE(config.find(default_url), std::string::npos);
   config.replace(config.find(default_url), default_url.size(), base_url);
-  const std::string verify_on = "verify: true";
-  EXPECT_NE(config.find(verify_on), std::string::npos);
-  if (!verify) config.replace(config.find(verify_on), verify_on.size(), "verify: false");
+  const std::string verify_off = "verify: false";
+  EXPECT_NE(config.find(verify_off), std::string::npos);
+  if (verify) config.replace(config.find(verify_off), verify_off.size(), "verify: true");
   const fs::path path = fs::temp_directory_path() / "p2p_runner_test_agents.yaml";
   std::ofstream(path) << config;
   return path.string();
@@ -264,7 +264,7 @@ std::vector<agents::testing::ScriptedReply> failingPatchScript(
 TEST(ScenarioRunner, APatchThatFailsIsReportedAsThePatchsFailureAndEachRunKeepsItsFrame) {
   agents::testing::FakeChatServer server(failingPatchScript());
   RunnerSettings settings = settingsFor("failing_patch", true);
-  settings.agents_config = agentsConfigFor(server.baseUrl(), false);
+  settings.agents_config = agentsConfigFor(server.baseUrl());
   std::ostringstream log;
   const auto run = runScenario(scenarioPath("fire_truck_blockage"), settings, log);
   ASSERT_TRUE(run.ok()) << run.error();
@@ -296,7 +296,7 @@ TEST(ScenarioRunner, APatchThatFailsVerificationIsNeverSwappedAndTheOperatorIsTo
   agents::testing::FakeChatServer server(failingPatchScript(
       R"({"xml": "<BehaviorTree ID='IntoTheTruck'><Sequence><BackUp backup_dist='3' backup_speed='1'/><DriveOnHeading dist_to_travel='30' speed='2'/></Sequence></BehaviorTree>"})"));
   RunnerSettings settings = settingsFor("rejected_patch", true);
-  settings.agents_config = agentsConfigFor(server.baseUrl());
+  settings.agents_config = agentsConfigFor(server.baseUrl(), /*verify=*/true);
   std::ostringstream log;
   const auto run = runScenario(scenarioPath("fire_truck_blockage"), settings, log);
   ASSERT_TRUE(run.ok()) << run.error();
