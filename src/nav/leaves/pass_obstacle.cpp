@@ -342,37 +342,26 @@ class PassObstacle : public MotionAction {
   /// lane it goes where it likes; from the pass lane's edge on, it goes on while it sees enough of
   /// the pass lane to back out of what may come into view (kBackOutSeconds of traffic at
   /// unseen_speed), and beside the blockage only when it sees the pass lane free for the
-  /// whole pass (passLaneUnseen).
+  /// whole pass.
   std::optional<std::string> viewTooShortToGoOn() const {
-    if (!atTheLaneEdge()) return std::nullopt;
+    if (!atTheLaneEdge() || unseen_speed_m_s_ <= 0.0) return std::nullopt;
+    const double ahead = aheadOf(target_);
+    const double needed = ahead + unseen_speed_m_s_ * passSeconds(ahead);
+    const double seen = services().laneSeenFree(pass_lane_, 0.0, needed).value_or(0.0);
+    if (seen >= needed) return std::nullopt;
     // Stopped there, the car still counts as just before the blockage.
     const double speed = std::max(std::abs(services().velocity().speed_m_s), kLookingSpeed_m_s);
     const bool before_beside = besideTheBlockage(stoppingDistance(speed, kPeekBraking_m_s2, 0.0));
-    auto unseen = passLaneUnseen();
-    if (!unseen || before_beside) return unseen;
-    const double back_out_m = unseen_speed_m_s_ * kBackOutSeconds;
-    const auto seen = services().laneSeenFree(pass_lane_, 0.0, back_out_m);
-    if (seen && *seen >= back_out_m) return std::nullopt;
-    return unseen;
+    if (!before_beside && seen >= unseen_speed_m_s_ * kBackOutSeconds) return std::nullopt;
+    return "lane " + pass_lane_ + " is seen free only " + bt::convertToString(std::round(seen)) +
+           " m ahead; the pass needs " + bt::convertToString(std::round(needed)) +
+           " m, as far as traffic at " + bt::convertToString(unseen_speed_m_s_) +
+           " m/s comes in the " + bt::convertToString(std::round(passSeconds(ahead))) +
+           " s of the pass";
   }
 
   /// Seconds the pass is assumed to take over `ahead_m` to the return point, margin included.
   static double passSeconds(double ahead_m) { return ahead_m / kPassSpeed_m_s + kPassTimeMargin_s; }
-
-  /// Why the pass lane is not seen free for as far as unseen traffic would come during the
-  /// pass, or nullopt when it is (or unseen_speed is 0).
-  std::optional<std::string> passLaneUnseen() const {
-    if (unseen_speed_m_s_ <= 0.0) return std::nullopt;
-    const double ahead = aheadOf(target_);
-    const double needed = ahead + unseen_speed_m_s_ * passSeconds(ahead);
-    const auto seen = services().laneSeenFree(pass_lane_, 0.0, needed);
-    if (seen && *seen >= needed) return std::nullopt;
-    return "lane " + pass_lane_ + " is seen free only " +
-           bt::convertToString(std::round(seen.value_or(0.0))) + " m ahead; the pass needs " +
-           bt::convertToString(std::round(needed)) + " m, as far as traffic at " +
-           bt::convertToString(unseen_speed_m_s_) + " m/s comes in the " +
-           bt::convertToString(std::round(passSeconds(ahead))) + " s of the pass";
-  }
 
   /// Backs the car into the centre of its own lane (its side is over the lane line while
   /// traffic comes), then waits there.
