@@ -4,6 +4,9 @@ curb_margin: 0.3        # returns this close to the road edge are the curb, not 
 corridor_margin: 0.3    # added to the car's half-width for IsObstacleAhead and straight drives
 obstacle_decay: 3.0     # costmap obstacle cells no beam has hit for this long are forgotten
                         # (cells in a LiDAR shadow are never cleared by a beam)
+moving_speed: 1.5       # tracks at least this fast go to the controller and the collision
+                        # monitor as moving boxes; slower ones are left to the scan returns
+moving_hits: 8          # ... once returns held them in this many scans, the latest included
 tracker:
   cluster_gap: 1.0      # returns closer than this are one object
   hits_to_confirm: 3    # scans in a row before a track is reported

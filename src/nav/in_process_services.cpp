@@ -204,6 +204,8 @@ struct InProcessServices::Impl {
 
   void control() {
     applyNewScan();
+    moving_obstacles = perception.movingObstacles(sim.time());
+    controller->setMovingObstacles(moving_obstacles);
     sim::VelocityCommand command;
     if (current && current->state.status == MotionStatus::running) {
       switch (current->kind) {
@@ -230,6 +232,7 @@ struct InProcessServices::Impl {
     input.command = {command.v_m_s, command.omega_rad_s};
     input.time_s = sim.time();
     input.scan_points = scan_points;
+    input.moving_obstacles = moving_obstacles;
     const control::Command limited = monitor.limit(input);
     return {limited.v_m_s, limited.omega_rad_s};
   }
@@ -246,6 +249,8 @@ struct InProcessServices::Impl {
   RoadPerception perception;
   /// Every return of the latest scan, the curb included: the collision monitor's input.
   std::vector<Vec2> scan_points;
+  /// The moving tracks at the current control time: the critic's and the monitor's input.
+  std::vector<control::MovingObstacle> moving_obstacles;
 
   std::optional<Motion> current;
   std::map<MotionId, MotionState> history;

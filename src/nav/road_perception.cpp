@@ -21,13 +21,22 @@ namespace {
 /// wanders by a few cm/s, which over a long manoeuvre would carry it into the next lane.
 constexpr double kStandingSpeed_m_s = 0.5;
 
+/// A track whose box never grew past this was only ever given one return per scan. The side
+/// of a parked vehicle seen at a grazing angle returns points farther apart than the cluster
+/// gap; each is its own cluster, and their sequence looks like a fast object. A vehicle close
+/// enough to matter to the controller gives several returns.
+constexpr double kSingleReturnExtent_m = 0.1;
+
 PerceptionSettings readPerception(const YAML::Node& document) {
-  const world::yaml_reader::MapReader top(
-      document, "", 1, {"curb_margin", "corridor_margin", "obstacle_decay", "tracker"});
+  const world::yaml_reader::MapReader top(document, "", 1,
+                                          {"curb_margin", "corridor_margin", "obstacle_decay",
+                                           "moving_speed", "moving_hits", "tracker"});
   PerceptionSettings settings;
   settings.curb_margin_m = top.nonNegativeNumber("curb_margin", settings.curb_margin_m);
   settings.corridor_margin_m = top.nonNegativeNumber("corridor_margin", settings.corridor_margin_m);
   settings.obstacle_decay_s = top.nonNegativeNumber("obstacle_decay", settings.obstacle_decay_s);
+  settings.moving_speed_m_s = top.positiveNumber("moving_speed", settings.moving_speed_m_s);
+  settings.moving_hits = top.positiveInteger("moving_hits", settings.moving_hits);
   if (const auto tracker =
           top.section("tracker", {"cluster_gap", "hits_to_confirm", "misses_to_delete", "gate"})) {
     perception::TrackerSettings& t = settings.tracker;
@@ -127,6 +136,24 @@ void RoadPerception::setScanHits(const Vec2& sensor, const std::vector<Vec2>& hi
   if (tracker_.lastStamp() && stamp_s < *tracker_.lastStamp()) tracker_.reset();
   tracker_.update(sensor, obstacle_points_, stamp_s);
   tracks_ = tracker_.tracks();
+}
+
+std::vector<control::MovingObstacle> RoadPerception::movingObstacles(double time_s) const {
+  std::vector<control::MovingObstacle> moving;
+  for (const perception::Track& track : tracks_) {
+    const bool fast = track.speed() >= settings_.moving_speed_m_s;
+    const bool held = track.misses == 0 && track.hits >= settings_.moving_hits;
+    const bool solid = std::max(track.length_m, track.width_m) >= kSingleReturnExtent_m;
+    if (!fast || !held || !solid) continue;
+    control::MovingObstacle obstacle;
+    obstacle.position = perception::predictedPosition(track, time_s - track.stamp_s);
+    obstacle.velocity = track.velocity;
+    obstacle.length_m = track.length_m;
+    obstacle.width_m = track.width_m;
+    obstacle.yaw_rad = track.heading_rad;
+    moving.push_back(obstacle);
+  }
+  return moving;
 }
 
 std::optional<LaneInfo> RoadPerception::currentLane(const Pose2D& car) const {

@@ -249,6 +249,30 @@ TEST(InProcessServices, DriveTowardsTheTruckEndsBlockedWithoutCollision) {
   EXPECT_GT(front, 50.0) << "it drove up to the truck";
 }
 
+TEST(InProcessServices, ACarComingTowardTheCarInItsLaneIsTrackedIntoTheControllerAndTheMonitor) {
+  world::Scenario scenario = loadScenario("open_road");
+  world::Obstacle wrong_way;
+  wrong_way.type = world::ObstacleType::car;
+  wrong_way.pose = {90.0, -1.75, M_PI};
+  wrong_way.length = 4.5;
+  wrong_way.width = 1.8;
+  wrong_way.height = 1.5;
+  wrong_way.speed = 8.0;
+  scenario.obstacles.push_back(wrong_way);
+  InProcessServices services(scenario);
+  const MotionId id = services.drive({60.0, 5.0, 60.0});
+  // The wrong-way car comes on until it stands in front of the car: the drive ends blocked.
+  EXPECT_EQ(runUntilFinished(services, id, 20.0), MotionStatus::blocked);
+  // The controller's dynamic-obstacle critic stops the car where the tracked car's predicted
+  // box would meet it, short of where its scan returns end the drive.
+  EXPECT_LT(services.pose().x, 21.0) << "the drive alone would stop at about x = 25";
+  ASSERT_FALSE(services.interventions().empty());
+  EXPECT_EQ(services.interventions().front().reason.rfind(
+                "the commanded path meets moving obstacle 0", 0),
+            0u)
+      << services.interventions().front().reason;
+}
+
 TEST(InProcessServices, DriveFailsWhenTheTimeAllowanceRunsOut) {
   InProcessServices services(loadScenario("open_road"));
   const MotionId id = services.drive({50.0, 1.0, 2.0});

@@ -133,6 +133,41 @@ TEST(RoadPerception, ALaneIsNotClearWhenATrackedCarWillEnterTheStretchWithinTheT
   EXPECT_TRUE(perception.isLaneClear("ego", 50.0, 10.0, 8.0, car)->clear) << "it stays in its lane";
 }
 
+TEST(RoadPerception, AnApproachingCarIsAMovingObstaclePredictedToTheControlTime) {
+  RoadPerception perception = perceptionFor(world::LaneDirection::forward, 200.0);
+  scanOncomingCar(perception, 108.0, 7);
+  EXPECT_TRUE(perception.movingObstacles(0.6).empty()) << "7 scans: not yet held long enough";
+  perception = perceptionFor(world::LaneDirection::forward, 200.0);
+  scanOncomingCar(perception, 108.0, 11);
+  const auto moving = perception.movingObstacles(1.5);
+  ASSERT_EQ(moving.size(), 1u);
+  // The last scan, at t = 1.0 s, saw the face at x = 100; the box centre lies half its length
+  // beyond the face, and 0.5 s later 4 m nearer.
+  const perception::Track& track = perception.tracks()[0];
+  EXPECT_NEAR(moving[0].position.x(), track.position.x() - 4.0, 0.3);
+  EXPECT_NEAR(moving[0].velocity.x(), -8.0, 0.5);
+  EXPECT_NEAR(moving[0].width_m, 1.7, 1e-9);
+  EXPECT_NEAR(moving[0].yaw_rad, 0.0, 1e-9);
+}
+
+TEST(RoadPerception, StandingObjectsAndSingleReturnsAreNoMovingObstacles) {
+  RoadPerception standing = perceptionFor(world::LaneDirection::forward);
+  for (int scan = 0; scan < 20; ++scan) {
+    standing.setScanHits(kSensor, {{45.0, -2.0}, {45.0, -1.5}}, 0.1 * scan, kRange_m);
+  }
+  ASSERT_EQ(standing.tracks().size(), 1u);
+  EXPECT_TRUE(standing.movingObstacles(2.0).empty());
+  // One return per scan, stepping 1.5 m along a truck's side each scan as a grazing beam's
+  // hit does while the car drives: it looks like 15 m/s.
+  RoadPerception grazing = perceptionFor(world::LaneDirection::forward);
+  for (int scan = 0; scan < 20; ++scan) {
+    grazing.setScanHits(kSensor, {{45.0 + 1.5 * scan, -0.5}}, 0.1 * scan, kRange_m);
+  }
+  ASSERT_EQ(grazing.tracks().size(), 1u);
+  EXPECT_GT(grazing.tracks()[0].speed(), 10.0);
+  EXPECT_TRUE(grazing.movingObstacles(2.0).empty());
+}
+
 TEST(RoadPerception, AClockThatGoesBackStartsTheTracksAfresh) {
   RoadPerception perception = perceptionFor(world::LaneDirection::forward);
   for (int scan = 0; scan < 5; ++scan) {

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "prompts_to_pavement/control/moving_obstacle.hpp"
 #include "prompts_to_pavement/nav/services.hpp"
 #include "prompts_to_pavement/perception/tracker.hpp"
 #include "prompts_to_pavement/planning/costmap.hpp"
@@ -23,6 +24,13 @@ struct PerceptionSettings {
   double blockage_merge_gap_m = 15.0;
   /// The costmaps' obstacle cells no beam has hit for this long are forgotten (0: never).
   double obstacle_decay_s = 3.0;
+  /// A track at least this fast is a moving obstacle to the controller and the collision
+  /// monitor; slower ones (parked, standing) are left to the scan returns.
+  double moving_speed_m_s = 1.5;
+  /// ... once it was given returns in this many scans, the latest included. The side of a
+  /// parked truck coming into view at a grazing angle gives short-lived single-return
+  /// clusters whose first few scans look like 10-15 m/s; a real car keeps its returns.
+  int moving_hits = 8;
   perception::TrackerSettings tracker;
 };
 
@@ -62,6 +70,11 @@ class RoadPerception {
   const std::vector<geometry::Vec2>& obstaclePoints() const { return obstacle_points_; }
   /// The tracked objects as of the latest scan.
   const std::vector<perception::Track>& tracks() const { return tracks_; }
+  /// The tracks that move, as the controller's critic and the collision monitor take them:
+  /// predicted from the latest scan to `time_s` at their tracked velocity. Only tracks that
+  /// meet PerceptionSettings::moving_speed_m_s and moving_hits and were given more than one
+  /// return in a scan; the others stay with the scan returns, which already hold them.
+  std::vector<control::MovingObstacle> movingObstacles(double time_s) const;
 
   std::optional<LaneInfo> currentLane(const Pose2D& car) const;
   std::optional<std::string> resolveLane(const std::string& lane, const Pose2D& car) const;
