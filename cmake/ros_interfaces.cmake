@@ -4,7 +4,8 @@ set(P2P_CATKIN_COMPONENTS
   actionlib actionlib_msgs move_base_msgs tf2 tf2_ros message_generation)
 find_package(catkin REQUIRED COMPONENTS ${P2P_CATKIN_COMPONENTS})
 
-add_message_files(DIRECTORY msg FILES BtFailure.msg CollisionMonitorIntervention.msg)
+add_message_files(DIRECTORY msg FILES BtFailure.msg CollisionMonitorIntervention.msg
+                  MovingObstacle.msg MovingObstacles.msg)
 add_service_files(DIRECTORY srv FILES LoadSubtree.srv SpawnObstacle.srv)
 add_action_files(DIRECTORY action FILES ComputePathToPose.action FollowPath.action)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs nav_msgs actionlib_msgs)

@@ -69,5 +69,5 @@
   </node>
 
   <node if="$(arg record)" pkg="rosbag" type="record" name="record"
-        args="-o p2p --lz4 /clock /tf /tf_static /odom /scan /cmd_vel_raw /cmd_vel /collision_monitor/intervention /plan /local_plan /footprint /obstacles /tracks /map /bt/status /bt/tree /bt/failure /agents/report /sim/collisions /camera/image_raw"/>
+        args="-o p2p --lz4 /clock /tf /tf_static /odom /scan /cmd_vel_raw /cmd_vel /collision_monitor/intervention /plan /local_plan /footprint /obstacles /tracks /moving_obstacles /map /bt/status /bt/tree /bt/failure /agents/report /sim/collisions /camera/image_raw"/>
 </launch>

@@ -146,6 +146,7 @@ std::vector<control::MovingObstacle> RoadPerception::movingObstacles(double time
     const bool solid = std::max(track.length_m, track.width_m) >= kSingleReturnExtent_m;
     if (!fast || !held || !solid) continue;
     control::MovingObstacle obstacle;
+    obstacle.track_id = track.id;
     obstacle.position = perception::predictedPosition(track, time_s - track.stamp_s);
     obstacle.velocity = track.velocity;
     obstacle.length_m = track.length_m;

@@ -33,12 +33,19 @@ CollisionMonitorNode::CollisionMonitorNode(::ros::NodeHandle nh, ::ros::NodeHand
   command_sub_ = nh_.subscribe("cmd_vel_raw", 5, &CollisionMonitorNode::onCommand, this);
   odom_sub_ = nh_.subscribe("odom", 5, &CollisionMonitorNode::onOdom, this);
   scan_sub_ = nh_.subscribe("scan", 5, &CollisionMonitorNode::onScan, this);
+  moving_sub_ =
+      nh_.subscribe("moving_obstacles", 1, &CollisionMonitorNode::onMovingObstacles, this);
   ROS_INFO("collision_monitor: /cmd_vel_raw -> /cmd_vel, slowdown ratio %.2f, approach over %.1f s",
            monitor_.settings().slowdown_ratio, monitor_.settings().horizon_s);
 }
 
 void CollisionMonitorNode::onOdom(const nav_msgs::Odometry& odom) {
   odom_ = odom;
+}
+
+void CollisionMonitorNode::onMovingObstacles(
+    const prompts_to_pavement::MovingObstacles::ConstPtr& msg) {
+  moving_obstacles_ = msg;
 }
 
 void CollisionMonitorNode::onScan(const sensor_msgs::LaserScan::ConstPtr& scan) {
@@ -74,6 +81,9 @@ void CollisionMonitorNode::onCommand(const geometry_msgs::Twist& twist) {
   input.command = {requested.v_m_s, requested.omega_rad_s};
   input.time_s = now.toSec();
   input.scan_points = scan_points_;
+  if (moving_obstacles_) {
+    input.moving_obstacles = fromMovingObstaclesMsg(*moving_obstacles_, now, source_timeout_s_);
+  }
   const std::size_t before = monitor_.interventions().size();
   const control::Command limited = monitor_.limit(input);
   command_pub_.publish(toTwist({limited.v_m_s, limited.omega_rad_s}));

@@ -23,6 +23,9 @@ constexpr std::uint8_t kNoProgress = 2;
 constexpr std::uint8_t kCancelled = 3;
 constexpr std::uint8_t kInvalidPath = 4;
 
+/// Moving obstacles not renewed for this long are dropped: the navigator's scans stopped.
+constexpr double kMovingObstaclesMaxAge_s = 1.0;
+
 std::unique_ptr<control::Controller> makeController(const ::ros::NodeHandle& private_nh) {
   auto settings = control::loadMppiSettings(requiredParam(private_nh, "mppi"));
   if (!settings) throw std::runtime_error(settings.error());
@@ -54,6 +57,7 @@ ControllerServer::ControllerServer(::ros::NodeHandle nh, ::ros::NodeHandle priva
   candidates_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("mppi/candidates", 1);
   odom_sub_ = nh_.subscribe("odom", 5, &ControllerServer::onOdom, this);
   speed_sub_ = nh_.subscribe("speed_limit", 1, &ControllerServer::onSpeedLimit, this);
+  moving_sub_ = nh_.subscribe("moving_obstacles", 1, &ControllerServer::onMovingObstacles, this);
   server_.start();
   ROS_INFO("controller_server: MPPI with %d samples x %d steps at %.0f Hz",
            controller_->settings().batch_size, controller_->settings().time_steps,
@@ -68,6 +72,12 @@ void ControllerServer::onOdom(const nav_msgs::Odometry& odom) {
 void ControllerServer::onSpeedLimit(const std_msgs::Float64& limit) {
   std::lock_guard<std::mutex> lock(state_mutex_);
   speed_limit_m_s_ = limit.data > 0.0 ? limit.data : 0.0;
+}
+
+void ControllerServer::onMovingObstacles(
+    const prompts_to_pavement::MovingObstacles::ConstPtr& msg) {
+  std::lock_guard<std::mutex> lock(state_mutex_);
+  moving_obstacles_ = msg;
 }
 
 void ControllerServer::publishStop() {
@@ -126,14 +136,20 @@ void ControllerServer::onGoal(const prompts_to_pavement::FollowPathGoalConstPtr&
     }
     double speed = 0.0;
     double cap = reference;
+    prompts_to_pavement::MovingObstacles::ConstPtr moving;
     {
       std::lock_guard<std::mutex> lock(state_mutex_);
       speed = speed_m_s_;
       if (speed_limit_m_s_ > 0.0) cap = std::min(cap, speed_limit_m_s_);
+      moving = moving_obstacles_;
     }
     if (goal->max_speed > 0.0F) cap = std::min(cap, static_cast<double>(goal->max_speed));
     controller_->setSpeedLimit(cap);
-    const double now_s = ::ros::Time::now().toSec();
+    const ::ros::Time now = ::ros::Time::now();
+    const double now_s = now.toSec();
+    controller_->setMovingObstacles(
+        moving ? fromMovingObstaclesMsg(*moving, now, kMovingObstaclesMaxAge_s)
+               : std::vector<control::MovingObstacle>{});
     const control::ControllerOutput output =
         costmap_.withCostmap([&](const planning::Costmap& costmap) {
           return controller_->computeCommand(*pose, speed, costmap, now_s);

@@ -343,6 +343,44 @@ visualization_msgs::MarkerArray toObstacleMarkers(const std::vector<world::Obsta
   return array;
 }
 
+prompts_to_pavement::MovingObstacles toMovingObstaclesMsg(
+    const std::vector<control::MovingObstacle>& obstacles, const ::ros::Time& stamp) {
+  prompts_to_pavement::MovingObstacles msg;
+  msg.header.stamp = stamp;
+  msg.header.frame_id = kMapFrame;
+  for (const control::MovingObstacle& obstacle : obstacles) {
+    prompts_to_pavement::MovingObstacle entry;
+    entry.track_id = obstacle.track_id;
+    entry.x = obstacle.position.x();
+    entry.y = obstacle.position.y();
+    entry.vx = obstacle.velocity.x();
+    entry.vy = obstacle.velocity.y();
+    entry.length = obstacle.length_m;
+    entry.width = obstacle.width_m;
+    entry.yaw = obstacle.yaw_rad;
+    msg.obstacles.push_back(entry);
+  }
+  return msg;
+}
+
+std::vector<control::MovingObstacle> fromMovingObstaclesMsg(
+    const prompts_to_pavement::MovingObstacles& msg, const ::ros::Time& time, double max_age_s) {
+  std::vector<control::MovingObstacle> obstacles;
+  const double age_s = (time - msg.header.stamp).toSec();
+  if (age_s > max_age_s) return obstacles;
+  for (const prompts_to_pavement::MovingObstacle& entry : msg.obstacles) {
+    control::MovingObstacle obstacle;
+    obstacle.track_id = entry.track_id;
+    obstacle.velocity = {entry.vx, entry.vy};
+    obstacle.position = geometry::Vec2(entry.x, entry.y) + age_s * obstacle.velocity;
+    obstacle.length_m = entry.length;
+    obstacle.width_m = entry.width;
+    obstacle.yaw_rad = entry.yaw;
+    obstacles.push_back(obstacle);
+  }
+  return obstacles;
+}
+
 visualization_msgs::MarkerArray toTrackMarkers(const std::vector<perception::Track>& tracks,
                                                const ::ros::Time& stamp, const std::string& frame) {
   constexpr double kBoxHeight_m = 1.5;

@@ -89,6 +89,7 @@ RosServices::RosServices(::ros::NodeHandle nh, const world::Scenario& scenario,
   cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel_raw", 1);
   operator_pub_ = nh_.advertise<std_msgs::String>("operator_request", 1, /*latch=*/true);
   tracks_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("tracks", 1);
+  moving_pub_ = nh_.advertise<prompts_to_pavement::MovingObstacles>("moving_obstacles", 1);
   plan_pub_ = nh_.advertise<nav_msgs::Path>("plan", 1, /*latch=*/true);
   odom_sub_ = nh_.subscribe("odom", 5, &RosServices::onOdom, this);
   setLanePolicy(nav::LanePolicy::keep_lane);
@@ -124,12 +125,15 @@ void RosServices::clearOperatorRequest() {
 void RosServices::onScan(const geometry::Pose2D& sensor, const std::vector<Vec2>& hits,
                          double stamp_s, double range_max_m) {
   std::vector<perception::Track> tracks;
+  std::vector<control::MovingObstacle> moving;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     perception_.setScanHits(geometry::position(sensor), hits, stamp_s, range_max_m);
     tracks = perception_.tracks();
+    moving = perception_.movingObstacles(stamp_s);
   }
   tracks_pub_.publish(toTrackMarkers(tracks, ::ros::Time(stamp_s)));
+  moving_pub_.publish(toMovingObstaclesMsg(moving, ::ros::Time(stamp_s)));
 }
 
 void RosServices::onOdom(const nav_msgs::Odometry& odom) {

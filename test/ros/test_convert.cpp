@@ -133,5 +133,29 @@ TEST(TrackMarkers, ABoxAVelocityArrowAndALabelPerTrackAfterADeleteAll) {
   EXPECT_EQ(markers.markers[3].text, "T4 8.0 m/s");
 }
 
+TEST(MovingObstaclesMsg, ArePredictedFromTheirStampToTheTimeOfUseAndDroppedWhenStale) {
+  control::MovingObstacle car;
+  car.track_id = 7;
+  car.position = {80.0, 1.75};
+  car.velocity = {-10.0, 0.5};
+  car.length_m = 4.5;
+  car.width_m = 1.8;
+  car.yaw_rad = M_PI;
+  const auto msg = toMovingObstaclesMsg({car}, ::ros::Time(20.0));
+  EXPECT_EQ(msg.header.frame_id, "map");
+  ASSERT_EQ(msg.obstacles.size(), 1u);
+
+  const auto later = fromMovingObstaclesMsg(msg, ::ros::Time(20.4), 1.0);
+  ASSERT_EQ(later.size(), 1u);
+  EXPECT_EQ(later[0].track_id, 7);
+  EXPECT_NEAR(later[0].position.x(), 76.0, 1e-9);
+  EXPECT_NEAR(later[0].position.y(), 1.95, 1e-9);
+  EXPECT_EQ(later[0].velocity, car.velocity);
+  EXPECT_EQ(later[0].length_m, 4.5);
+  EXPECT_EQ(later[0].width_m, 1.8);
+  EXPECT_EQ(later[0].yaw_rad, M_PI);
+  EXPECT_TRUE(fromMovingObstaclesMsg(msg, ::ros::Time(21.5), 1.0).empty());
+}
+
 }  // namespace
 }  // namespace p2p::ros

@@ -22,6 +22,9 @@
 //   ~kill_nodes           "name;name": shut down (as `rosnode kill` does) at that moment too
 //   ~reset_sim            true: call /sim/reset at that moment too; the scenario must still
 //                         end as expected
+//   ~min_moving_speed     m/s: some /moving_obstacles message must hold an obstacle at
+//                         least this fast (the tracked traffic reaches the controller
+//                         and the collision monitor); 0: unchecked
 // In every test /clock must never go back.
 //   ~refused_goals        "x,y,yaw;...": once the scenario ends as expected, each is sent
 //                         through the move_base action and must be aborted with a reason
@@ -59,6 +62,7 @@
 #include <xmlrpcpp/XmlRpcClient.h>
 
 #include "prompts_to_pavement/BtFailure.h"
+#include "prompts_to_pavement/MovingObstacles.h"
 #include "prompts_to_pavement/world/scenario.hpp"
 #include "prompts_to_pavement/world/vehicle.hpp"
 
@@ -160,7 +164,8 @@ struct Observed {
   int reports = 0;
   std::string status;
   std::optional<std::string> operator_request;
-  std::size_t plan_poses = 0;  // of the latest /plan
+  std::size_t plan_poses = 0;       // of the latest /plan
+  double fastest_moving_m_s = 0.0;  // over every /moving_obstacles message
   double last_clock_s = 0.0;
   std::optional<std::pair<double, double>> clock_went_back;  // the first such step: from, to
 };
@@ -215,6 +220,14 @@ class StackOutcome : public ::testing::Test {
       std::lock_guard<std::mutex> lock(seen_.mutex);
       seen_.plan_poses = msg->poses.size();
     }));
+    subs_.push_back(nh.subscribe<prompts_to_pavement::MovingObstacles>(
+        "moving_obstacles", 10, [this](const auto& msg) {
+          std::lock_guard<std::mutex> lock(seen_.mutex);
+          for (const auto& obstacle : msg->obstacles) {
+            seen_.fastest_moving_m_s =
+                std::max(seen_.fastest_moving_m_s, std::hypot(obstacle.vx, obstacle.vy));
+          }
+        }));
     replan_pub_ = nh.advertise<std_msgs::String>("agents/replan", 200);
     failure_pub_ = nh.advertise<prompts_to_pavement::BtFailure>("bt/failure", 200);
     spinner_.start();
@@ -266,6 +279,7 @@ TEST_F(StackOutcome, EndsAsTheScenarioExpects) {
   const int fake_failures = private_nh.param("fake_failures", 0);
   const int oversize_chars = private_nh.param("oversize_instruction_chars", 0);
   const bool reset_sim = private_nh.param("reset_sim", false);
+  const double min_moving_speed = private_nh.param("min_moving_speed", 0.0);
   const auto refused_goals =
       parseGoals(private_nh.param<std::string>("refused_goals", ""), /*third_is_yaw=*/true);
   const auto extra_goals =
@@ -378,6 +392,7 @@ TEST_F(StackOutcome, EndsAsTheScenarioExpects) {
                           << " s of sim time; last status: " << seen_.status << "; car at ("
                           << position.x << ", " << position.y << ")";
     EXPECT_EQ(seen_.collisions, 0);
+    EXPECT_GE(seen_.fastest_moving_m_s, min_moving_speed) << "fastest on /moving_obstacles";
     if (expect == "goal_reached") {
       EXPECT_LE(std::hypot(position.x - scenario->goal.x, position.y - scenario->goal.y), 1.0);
     }

@@ -9,6 +9,7 @@ namespace p2p::control {
 /// controller computes its next command; the box is `length_m` along `yaw_rad` and
 /// `width_m` across it.
 struct MovingObstacle {
+  int track_id = 0;  ///< the obstacle tracker's id; 0 when it does not come from a tracker
   geometry::Vec2 position = geometry::Vec2::Zero();
   geometry::Vec2 velocity = geometry::Vec2::Zero();  ///< m/s
   double length_m = 0.0;

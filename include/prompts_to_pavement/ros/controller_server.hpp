@@ -11,6 +11,7 @@
 #include <tf2_ros/transform_listener.h>
 
 #include "prompts_to_pavement/FollowPathAction.h"
+#include "prompts_to_pavement/MovingObstacles.h"
 #include "prompts_to_pavement/control/controller.hpp"
 #include "prompts_to_pavement/ros/scan_costmap.hpp"
 #include "prompts_to_pavement/world/scenario.hpp"
@@ -33,6 +34,7 @@ class ControllerServer {
   void onGoal(const prompts_to_pavement::FollowPathGoalConstPtr& goal);
   void onOdom(const nav_msgs::Odometry& odom);
   void onSpeedLimit(const std_msgs::Float64& limit);
+  void onMovingObstacles(const prompts_to_pavement::MovingObstacles::ConstPtr& msg);
   /// Ends the goal with `code` and stops the car.
   void finish(std::uint8_t code, const std::string& message, bool succeeded);
   /// Ends the goal with `code` (succeeded, preempted for kCancelled, else aborted) only.
@@ -54,8 +56,9 @@ class ControllerServer {
   std::mutex state_mutex_;  ///< guards the fields below (odom and speed callbacks)
   double speed_m_s_ = 0.0;
   double speed_limit_m_s_ = 0.0;  ///< 0: none
+  prompts_to_pavement::MovingObstacles::ConstPtr moving_obstacles_;
 
-  ::ros::Subscriber odom_sub_, speed_sub_;
+  ::ros::Subscriber odom_sub_, speed_sub_, moving_sub_;
   ::ros::Publisher cmd_pub_, local_plan_pub_, candidates_pub_;
   actionlib::SimpleActionServer<prompts_to_pavement::FollowPathAction> server_;
 };

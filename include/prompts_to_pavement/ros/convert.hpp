@@ -18,6 +18,9 @@
 #include <sensor_msgs/LaserScan.h>
 #include <visualization_msgs/MarkerArray.h>
 
+#include "prompts_to_pavement/MovingObstacles.h"
+
+#include "prompts_to_pavement/control/moving_obstacle.hpp"
 #include "prompts_to_pavement/geometry/oriented_box.hpp"
 #include "prompts_to_pavement/geometry/pose2d.hpp"
 #include "prompts_to_pavement/geometry/vec2.hpp"
@@ -118,6 +121,14 @@ geometry_msgs::PolygonStamped toPolygonMsg(const geometry::OrientedBox& box,
 /// size, at least 0.3 m, 1.5 m high), its velocity over one second as an arrow
 /// ("track_velocity") and "T<id> <speed> m/s" as text ("track_labels"); a DELETEALL marker
 /// first so dropped tracks disappear.
+/// The moving obstacles as they stand at `stamp` (map frame).
+prompts_to_pavement::MovingObstacles toMovingObstaclesMsg(
+    const std::vector<control::MovingObstacle>& obstacles, const ::ros::Time& stamp);
+/// The obstacles of `msg` predicted from its stamp to `time` at their velocities. None when
+/// the message is older than `max_age_s` (its tracks were not renewed: the scans stopped).
+std::vector<control::MovingObstacle> fromMovingObstaclesMsg(
+    const prompts_to_pavement::MovingObstacles& msg, const ::ros::Time& time, double max_age_s);
+
 visualization_msgs::MarkerArray toTrackMarkers(const std::vector<perception::Track>& tracks,
                                                const ::ros::Time& stamp,
                                                const std::string& frame = kMapFrame);

@@ -40,7 +40,9 @@ struct RosServicesSettings {
 /// their obstacle layers. Each path the planner returns is published latched on /plan
 /// (nav_msgs/Path), the one publisher of it, so that clearPlan() is the last word. Perception
 /// queries (nav::RoadPerception) use /scan and the road of the HD map, and the LiDAR tracks are
-/// published on /tracks (visualization_msgs/MarkerArray, map frame) with every scan; the pose comes
+/// published on /tracks (visualization_msgs/MarkerArray, map frame) with every scan, the moving
+/// ones also on /moving_obstacles (MovingObstacles) for the controller and the collision
+/// monitor; the pose comes
 /// from tf (map -> base_link) and the velocity from /odom. Straight drives are follow_path goals
 /// along a straight path. RequestOperator is published latched on /operator_request
 /// (std_msgs/String). A server that is gone fails the plan or motion with "planner_server
@@ -114,7 +116,8 @@ class RosServices : public nav::Services {
     std::optional<nav::StraightDrive> drive;
   };
 
-  /// Feeds the perception (and its tracker) and publishes the tracks on /tracks.
+  /// Feeds the perception (and its tracker) and publishes the tracks on /tracks and
+  /// /moving_obstacles.
   void onScan(const geometry::Pose2D& sensor, const std::vector<geometry::Vec2>& hits,
               double stamp_s, double range_max_m);
   void onOdom(const nav_msgs::Odometry& odom);
@@ -134,7 +137,7 @@ class RosServices : public nav::Services {
   FollowClient follow_client_;
   ::ros::Subscriber odom_sub_;
   ::ros::Publisher policy_pub_, speed_pub_, clear_pub_, cmd_pub_, operator_pub_, tracks_pub_,
-      plan_pub_;
+      moving_pub_, plan_pub_;
 
   ScanCostmap costmap_;
   mutable std::mutex mutex_;
