@@ -47,7 +47,7 @@
         </Condition>
         <Control ID="IfThenElse" description="If the first child succeeds runs the second, otherwise the third."/>
         <Decorator ID="Inverter" description="Swaps the child&apos;s SUCCESS and FAILURE."/>
-        <Condition ID="IsLaneClear" description="Succeeds when the sensors see nothing in lane from distance_behind to distance_ahead and no tracked object will enter that stretch within time_needed.">
+        <Condition ID="IsLaneClear" description="Succeeds when the sensors see nothing in lane from distance_behind to distance_ahead and no tracked object will enter that stretch within time_needed. As the first child of a ReactiveSequence it guards a motion: its FAILURE halts the motion and stops the car (PassObstacle watches its pass lane itself).">
             <input_port name="lane" type="std::string" default="left">A lane id of the road map (e.g. oncoming), or left / right of the current lane.</input_port>
             <input_port name="distance_ahead" type="double" default="40" min="0" max="100">Stretch to check ahead of the car, m.</input_port>
             <input_port name="distance_behind" type="double" default="10" min="0" max="50">Stretch to check behind the car, m.</input_port>

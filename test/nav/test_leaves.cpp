@@ -262,6 +262,25 @@ TEST_F(LeafTest, IsLaneClearResolvesTheLaneAndPassesTheStretch) {
   EXPECT_EQ(lastFailure(), "Main/IsLaneClear: lane 'oncoming' is not clear: track 2 ...");
 }
 
+TEST_F(LeafTest, IsLaneClearAsAReactiveSequenceGuardStopsTheDriveWhenTrafficAppears) {
+  services_->lane_names = {{"oncoming", "oncoming"}};
+  services_->lane_clear = {{"oncoming", {true, ""}}};
+  auto tree = build(R"(<ReactiveSequence>
+        <IsLaneClear lane="oncoming" distance_ahead="60" time_needed="8"/>
+        <DriveOnHeading dist_to_travel="30" speed="4"/>
+      </ReactiveSequence>)");
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
+  const MotionId drive = services_->current_motion;
+  EXPECT_EQ(services_->drive_requests.size(), 1u) << "the running drive is not restarted";
+  services_->lane_clear["oncoming"] = {false, "lane 'oncoming' is not clear: track 3 ..."};
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::FAILURE);
+  EXPECT_EQ(services_->cancelled, std::vector<MotionId>{drive});
+  EXPECT_EQ(services_->motionState(drive).status, MotionStatus::cancelled);
+  EXPECT_EQ(lastFailure(),
+            "Main/ReactiveSequence/IsLaneClear: lane 'oncoming' is not clear: track 3 ...");
+}
+
 TEST_F(LeafTest, IsLaneClearNeedsTheDistanceAtTheCruiseSpeedOrTheSpeedLimitByDefault) {
   services_->lane_names = {{"oncoming", "oncoming"}};
   services_->lane_clear = {{"oncoming", {true, ""}}};

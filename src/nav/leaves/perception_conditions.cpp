@@ -93,7 +93,9 @@ void registerPerceptionConditions(bt::BehaviorTreeFactory& factory, const Servic
   factory.registerNodeType<IsLaneClear>(
       "IsLaneClear",
       "Succeeds when the sensors see nothing in lane from distance_behind to distance_ahead "
-      "and no tracked object will enter that stretch within time_needed.",
+      "and no tracked object will enter that stretch within time_needed. As the first child of "
+      "a ReactiveSequence it guards a motion: its FAILURE halts the motion and stops the car "
+      "(PassObstacle watches its pass lane itself).",
       services);
 }
 
