@@ -362,6 +362,30 @@ json describeScene(const SceneGeometry& scene, const json& grounded, const RuleS
           {"sceneDescription", description.str()}};
 }
 
+/// The lanes a static object closes, from its LiDAR track's extent across the road in the
+/// grounded context: each lane in which it leaves no stretch `pass_width_m` wide. Just the
+/// object's own lane when the track is not there.
+std::set<std::string> lanesClosedBy(const json& object, const json& grounded, const RoadFacts& road,
+                                    double pass_width_m) {
+  const std::string track_id = object.value("track", "");
+  const json tracks =
+      grounded.is_object() ? grounded.value("tracks", json::array()) : json::array();
+  for (const auto& track : tracks) {
+    if (!track.is_object() || track_id.empty() || track.value("id", "") != track_id) continue;
+    const double right = track.value("right_edge_left_of_car_lane_centre_m", 0.0);
+    const double left = track.value("left_edge_left_of_car_lane_centre_m", 0.0);
+    std::set<std::string> closed;
+    for (const LaneFact& lane : road.lanes) {
+      if (!lane.overlaps(right, left)) continue;
+      const double free_right = right - (lane.centre_m - 0.5 * lane.width_m);
+      const double free_left = lane.centre_m + 0.5 * lane.width_m - left;
+      if (std::max(free_right, free_left) < pass_width_m) closed.insert(lane.id);
+    }
+    return closed;
+  }
+  return {object.value("lane", "")};
+}
+
 json planFromScene(const json& descriptor_answer, const json& grounded,
                    const std::string& operator_instruction, const RuleSettings& settings) {
   const std::string instruction = lower(operator_instruction);
@@ -385,9 +409,14 @@ json planFromScene(const json& descriptor_answer, const json& grounded,
       }
       continue;
     }
-    if (lane == our_lane) blockers.push_back(object);
-    if (lane != our_lane) beside.push_back(object);
-    if (isStaticObstacle(type) || lane == our_lane) closed_lanes.insert(lane);
+    // A barrier or cone closes every lane it leaves too narrow; anything else the lane it is in.
+    const std::set<std::string> closed =
+        isStaticObstacle(type) ? lanesClosedBy(object, grounded, road, settings.pass_width_m)
+                               : std::set<std::string>{lane};
+    const bool blocks_ours = lane == our_lane || closed.count(our_lane) != 0;
+    (blocks_ours ? blockers : beside).push_back(object);
+    if (blocks_ours) closed_lanes.insert(our_lane);
+    if (isStaticObstacle(type)) closed_lanes.insert(closed.begin(), closed.end());
   }
   auto stop_plan = [](const std::string& why) {
     return json{{"reasoning", why}, {"subgoals", {"Stop the car.", "Request an operator: " + why}}};
@@ -454,9 +483,11 @@ json planFromScene(const json& descriptor_answer, const json& grounded,
     far_end = std::max(far_end,
                        object.value("distance_m", 0.0) + typicalLength(object.value("type", "")));
   }
-  // A lane of our direction that is taken beside the blockage too is no pass lane: the pass
-  // goes on across it, into the next lane (the oncoming one, waiting for it to be clear).
-  std::set<std::string> taken;
+  // A lane of our direction that is taken beside the blockage too, or closed by it, is no pass
+  // lane: the pass goes on across it, into the next lane (the oncoming one, waiting for it to
+  // be clear).
+  std::set<std::string> taken = closed_lanes;
+  taken.erase(our_lane);
   for (const auto& object : beside) {
     const double along = object.value("distance_m", 0.0);
     if (along >= distance - settings.pass_margin_m && along <= far_end + settings.pass_margin_m) {

@@ -299,6 +299,26 @@ TEST(OfflineRules, ARoadClosedInEveryLaneCallsTheOperator) {
       << subgoals[1];
 }
 
+TEST(OfflineRules, ABarrierTrackedAcrossEveryLaneClosesThemAllButOneThatLeavesALaneOpenDoesNot) {
+  // The car in r1 (lane centres r1 0, r2 3, o1 6; 3 m wide): one track of a barrier row.
+  auto barrier = object("barrier", "r2", 15.0, 2.5);
+  barrier["track"] = "T1";
+  const auto across = threeLaneRoad("r1", "ours", {track("T1", 15.0, 2.5, 9.0)});
+  const auto closed = subgoalsOf(planFromScene(sceneWith({barrier}), across, ""));
+  ASSERT_EQ(closed.size(), 2u);
+  EXPECT_EQ(closed[1].rfind("Request an operator: the road is closed in every lane", 0), 0u)
+      << closed[1];
+  // Reaching 1 m into o1 leaves 2 m of it: closed too.
+  const auto narrow = threeLaneRoad("r1", "ours", {track("T1", 15.0, 2.5, 7.0)});
+  EXPECT_EQ(subgoalsOf(planFromScene(sceneWith({barrier}), narrow, "")).size(), 2u);
+  // 0.2 m into o1 leaves it open, while r2 is closed too: the pass goes through o1.
+  const auto open = threeLaneRoad("r1", "ours", {track("T1", 15.0, 1.9, 5.6)});
+  const auto pass = subgoalsOf(planFromScene(sceneWith({barrier}), open, ""));
+  ASSERT_EQ(pass.size(), 3u);
+  EXPECT_EQ(pass[0], "Set the lane policy to allow_oncoming.");
+  EXPECT_EQ(pass[1].rfind("Pass the barrier through the o1 lane", 0), 0u) << pass[1];
+}
+
 TEST(OfflineRules, ConesNarrowingOurLaneArePassedSlowlyInTheNextLaneOfOurs) {
   const auto grounded = threeLaneRoad("r1", "ours", nlohmann::json::array());
   const auto plan = planFromScene(

@@ -26,6 +26,9 @@ struct RuleSettings {
   double slow_vehicle_wait_s = 10.0;  ///< bound on waiting for a vehicle ahead to move on
   double cone_pass_speed_mps = 2.0;
   double pass_lane_wait_s = 60.0;  ///< bound on waiting for the pass lane to clear
+  /// Free width a car needs to drive through a lane: a barrier or cone that leaves less of a
+  /// lane closes it.
+  double pass_width_m = 2.5;
 };
 
 /// Descriptor answer (the agents' Descriptor contract). With the request's grounded context
@@ -39,9 +42,11 @@ nlohmann::json describeScene(const SceneGeometry& scene, const nlohmann::json& g
 /// Planner answer from a Descriptor answer, the grounded context (null when absent) and an
 /// optional operator instruction. Rules, in order: the operator's pull over / stop; a car
 /// outside a lane of its direction returns first; a road closed in every lane calls the
-/// operator; a pedestrian or cyclist who may leave gets a bounded wait; otherwise the blocker
-/// is passed in the lane left of ours (a vehicle that may move on gets a bounded wait first,
-/// cones are passed slowly).
+/// operator (a barrier or cone closes each lane its LiDAR track leaves narrower than
+/// pass_width_m, anything else the lane it is in); a pedestrian or cyclist who may leave gets a
+/// bounded wait; otherwise the blocker is passed in the lane left of ours, past lanes of ours
+/// closed or taken beside it (a vehicle that may move on gets a bounded wait first, cones are
+/// passed slowly).
 nlohmann::json planFromScene(const nlohmann::json& descriptor_answer,
                              const nlohmann::json& grounded,
                              const std::string& operator_instruction,
