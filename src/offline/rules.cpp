@@ -209,8 +209,11 @@ std::vector<ObjectFact> objectFacts(const SceneGeometry& scene, const json& grou
     if (!track.is_object()) continue;
     ObjectFact object;
     object.track = track.value("id", "");
-    object.distance_m = track.value("gap_ahead_m", 0.0);
-    if (object.distance_m < 0 || object.distance_m > settings.critical_range_m) continue;
+    // A track whose near end is beside the car still counts while it reaches ahead of it: it
+    // takes its lanes from here on.
+    const double gap = track.value("gap_ahead_m", 0.0);
+    if (gap + track.value("visible_length_m", 0.0) < 0 || gap > settings.critical_range_m) continue;
+    object.distance_m = std::max(gap, 0.0);
     object.lateral_m = track.value("left_of_car_lane_centre_m", 0.0);
     object.right_m = track.value("right_edge_left_of_car_lane_centre_m", object.lateral_m);
     object.left_m = track.value("left_edge_left_of_car_lane_centre_m", object.lateral_m);
@@ -362,11 +365,11 @@ json describeScene(const SceneGeometry& scene, const json& grounded, const RuleS
           {"sceneDescription", description.str()}};
 }
 
-/// The lanes a static object closes, from its LiDAR track's extent across the road in the
-/// grounded context: each lane in which it leaves no stretch `pass_width_m` wide. Just the
-/// object's own lane when the track is not there.
-std::set<std::string> lanesClosedBy(const json& object, const json& grounded, const RoadFacts& road,
-                                    double pass_width_m) {
+/// The lanes an object takes, from its LiDAR track's extent across the road in the grounded
+/// context: each lane in which it leaves no stretch `pass_width_m` wide. Just the object's own
+/// lane when the track is not there.
+std::set<std::string> lanesTakenBy(const json& object, const json& grounded, const RoadFacts& road,
+                                   double pass_width_m) {
   const std::string track_id = object.value("track", "");
   const json tracks =
       grounded.is_object() ? grounded.value("tracks", json::array()) : json::array();
@@ -409,14 +412,13 @@ json planFromScene(const json& descriptor_answer, const json& grounded,
       }
       continue;
     }
-    // A barrier or cone closes every lane it leaves too narrow; anything else the lane it is in.
-    const std::set<std::string> closed =
-        isStaticObstacle(type) ? lanesClosedBy(object, grounded, road, settings.pass_width_m)
-                               : std::set<std::string>{lane};
-    const bool blocks_ours = lane == our_lane || closed.count(our_lane) != 0;
+    // What leaves a lane too narrow takes it; a barrier or cone closes it, anything else
+    // closes the lane it is in (it may move on).
+    const std::set<std::string> lanes = lanesTakenBy(object, grounded, road, settings.pass_width_m);
+    const bool blocks_ours = lane == our_lane || lanes.count(our_lane) != 0;
     (blocks_ours ? blockers : beside).push_back(object);
     if (blocks_ours) closed_lanes.insert(our_lane);
-    if (isStaticObstacle(type)) closed_lanes.insert(closed.begin(), closed.end());
+    if (isStaticObstacle(type)) closed_lanes.insert(lanes.begin(), lanes.end());
   }
   auto stop_plan = [](const std::string& why) {
     return json{{"reasoning", why}, {"subgoals", {"Stop the car.", "Request an operator: " + why}}};
@@ -487,6 +489,10 @@ json planFromScene(const json& descriptor_answer, const json& grounded,
   // lane: the pass goes on across it, into the next lane (the oncoming one, waiting for it to
   // be clear).
   std::set<std::string> taken = closed_lanes;
+  for (const auto& object : blockers) {
+    const auto lanes = lanesTakenBy(object, grounded, road, settings.pass_width_m);
+    taken.insert(lanes.begin(), lanes.end());
+  }
   taken.erase(our_lane);
   for (const auto& object : beside) {
     const double along = object.value("distance_m", 0.0);

@@ -275,6 +275,15 @@ TEST(OfflineRules, ALaneOfOursTakenBesideTheBlockageIsCrossedToTheOncomingOne) {
   EXPECT_EQ(subgoalsOf(far)[0], "Set the lane policy to keep_lane.");
   EXPECT_NE(subgoalsOf(far)[1].find("through the r2 lane"), std::string::npos)
       << subgoalsOf(far)[1];
+  // One track over both lanes of ours (two vehicles side by side, clustered as one): r2 is
+  // taken as well.
+  auto merged = object("truck", "r1", 2.7, 0.7);
+  merged["track"] = "T1";
+  const auto wide = threeLaneRoad("r1", "ours", {track("T1", 2.7, 1.2, 5.0)});
+  const auto across = subgoalsOf(planFromScene(sceneWith({merged}), wide, ""));
+  ASSERT_EQ(across.size(), 4u);
+  EXPECT_EQ(across[1], "Set the lane policy to allow_oncoming.");
+  EXPECT_EQ(across[2].rfind("Pass the truck through the o1 lane", 0), 0u) << across[2];
   // A one-way road with both lanes taken leaves the operator.
   auto one_way = grounded;
   one_way["road"]["lanes_left_to_right"].erase(0);
@@ -297,6 +306,17 @@ TEST(OfflineRules, ARoadClosedInEveryLaneCallsTheOperator) {
   EXPECT_EQ(subgoals[0], "Stop the car.");
   EXPECT_EQ(subgoals[1].rfind("Request an operator: the road is closed in every lane", 0), 0u)
       << subgoals[1];
+}
+
+TEST(OfflineRules, ATrackFromBesideTheCarToAheadOfItIsAnObjectAtTheCarsFront) {
+  auto beside = track("T1", -2.0, 1.2, 5.0);
+  beside["visible_length_m"] = 6.8;
+  auto behind = track("T2", -9.0, 3.0, 2.0);
+  behind["visible_length_m"] = 6.8;
+  const auto answer = describeScene(SceneGeometry{}, threeLaneRoad("r1", "ours", {beside, behind}));
+  ASSERT_EQ(answer["objects"].size(), 2u) << answer.dump();
+  EXPECT_EQ(answer["objects"][1]["track"], "T1");
+  EXPECT_EQ(answer["objects"][1]["distance_m"], 0.0);
 }
 
 TEST(OfflineRules, ABarrierTrackedAcrossEveryLaneClosesThemAllButOneThatLeavesALaneOpenDoesNot) {
