@@ -49,7 +49,8 @@ verification:
   seed: 1                         # equal seeds give equal verdicts
   horizon_s: 60                   # sim seconds a rollout gives the patch to finish (a pass
                                   # that waits for oncoming traffic takes 40)
-  rollout_batch_size: 400         # MPPI samples per iteration in a rollout (config/mppi.yaml: 1500)
+  rollout_batch_size: 0           # MPPI samples per iteration in a rollout; 0: the drive's own
+                                  # (config/mppi.yaml: 1500; fewer stop at tight gaps the drive passes)
   max_search_candidates: 8        # port settings tried when a copy fails
   unseen_traffic: true            # copies add traffic from beyond the LiDAR's range
   threads: 0                      # rollouts in parallel; 0: one per hardware thread

@@ -1,7 +1,7 @@
 // BM_VerifyPatch: one verification of the fire-truck pass (SetLanePolicy, PassObstacle,
 // SetLanePolicy) as the headless runner runs it at the root FAILURE: the perceived world of
 // the car stopped behind the truck, 16 perturbed copies, one rollout of the baseline tree
-// with the patch in its slot per copy, on every hardware thread, with the cheaper rollout
+// with the patch in its slot per copy, on every hardware thread, with the shipped rollout
 // configuration. ms_per_patch is the wall time of one verification; worlds the copies.
 #include <benchmark/benchmark.h>
 
@@ -39,6 +39,8 @@ void BM_VerifyPatch(benchmark::State& state) {
 
   verify::VerifierSettings settings;
   settings.copies.copies = static_cast<int>(state.range(0));
+  // As the runner sets it: unseen traffic starts beyond what this LiDAR sees.
+  settings.copies.sensor_range_m = full->simulation.lidar.max_range_m;
   settings.rollout.tree_path = root + "/trees/navigate_to_pose_w_replanning_and_recovery.xml";
   settings.rollout.services =
       verify::rolloutServices(full.value(), static_cast<int>(state.range(1)));
@@ -57,8 +59,10 @@ void BM_VerifyPatch(benchmark::State& state) {
   state.counters["passed"] = passed / iterations;
   state.counters["threads"] = static_cast<double>(std::thread::hardware_concurrency());
 }
-// Arguments: copies, MPPI samples per iteration (the shipped rollout setting).
+// Arguments: copies, MPPI samples per iteration (0: the drive's, the shipped rollout setting;
+// 400 the earlier one, for comparison).
 BENCHMARK(BM_VerifyPatch)
+    ->Args({16, 0})
     ->Args({16, 400})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()

@@ -65,12 +65,12 @@ Result<VerificationConfig> readVerification(const YAML::Node& node, const std::s
   readIfPresent(node, "max_search_candidates", config.max_search_candidates);
   readIfPresent(node, "unseen_traffic", config.unseen_traffic);
   readIfPresent(node, "threads", config.threads);
-  if (config.copies < 1 || config.horizon_s <= 0.0 || config.rollout_batch_size < 1 ||
+  if (config.copies < 1 || config.horizon_s <= 0.0 || config.rollout_batch_size < 0 ||
       config.max_search_candidates < 0 || config.threads < 0) {
     return Error{ErrorKind::kConfig,
                  path +
-                     ": verification.copies and rollout_batch_size must be >= 1, horizon_s > "
-                     "0, max_search_candidates and threads >= 0"};
+                     ": verification.copies must be >= 1, horizon_s > 0, rollout_batch_size, "
+                     "max_search_candidates and threads >= 0"};
   }
   return config;
 }

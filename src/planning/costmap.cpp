@@ -23,6 +23,7 @@ Costmap::Costmap(GridGeometry geometry, std::vector<CellClass> cell_classes, Foo
     : geometry_(geometry),
       classes_(std::move(cell_classes)),
       obstacles_(classes_.size(), kFree),
+      decaying_(classes_.size(), 0),
       footprint_(footprint),
       settings_(settings),
       cover_(coverWithCircles(footprint, settings.footprint_circles)) {
@@ -48,6 +49,12 @@ void Costmap::CellBox::add(int ix, int iy) {
   y_max = std::max(y_max, iy);
 }
 
+void Costmap::CellBox::merge(const CellBox& other) {
+  if (other.empty()) return;
+  add(other.x_min, other.y_min);
+  add(other.x_max, other.y_max);
+}
+
 Costmap::CellBox Costmap::CellBox::grownBy(int cells, const GridGeometry& grid) const {
   if (empty()) return *this;
   return {std::max(0, x_min - cells), std::min(grid.width - 1, x_max + cells),
@@ -62,6 +69,10 @@ void Costmap::setLanePolicy(LanePolicy policy) {
 
 void Costmap::setObstacle(int index, double marked, CellBox& changed) {
   obstacles_[index] = marked;
+  if (std::isfinite(marked) && !decaying_[index]) {
+    decaying_[index] = 1;
+    decaying_cells_.push_back(index);
+  }
   const std::uint8_t lethal = isCellLethal(index);
   if (lethal == lethal_[index]) return;
   lethal_[index] = lethal;
@@ -124,13 +135,21 @@ void Costmap::applyBeams(const std::vector<int>& traced, double stamp_s) {
   }
   if (settings_.obstacle_decay_s > 0.0) {
     const double forget_before = stamp_s - settings_.obstacle_decay_s;
-    for (int index = 0; index < geometry_.cellCount(); ++index) {
-      if (obstacles_[index] < forget_before && obstacles_[index] != kFree) {
+    // Only cells marked at some time can decay; the list drops those no longer marked so.
+    std::size_t kept = 0;
+    for (const int index : decaying_cells_) {
+      if (std::isfinite(obstacles_[index]) && obstacles_[index] < forget_before) {
         setObstacle(index, kFree, changed);
       }
+      if (std::isfinite(obstacles_[index])) {
+        decaying_cells_[kept++] = index;
+      } else {
+        decaying_[index] = 0;
+      }
     }
+    decaying_cells_.resize(kept);
   }
-  refreshClearance(changed);
+  deferClearance(changed);
 }
 
 void Costmap::markObstacles(const std::vector<Eigen::Vector2d>& points) {
@@ -139,7 +158,7 @@ void Costmap::markObstacles(const std::vector<Eigen::Vector2d>& points) {
     const int index = cellIndex(point.x(), point.y());
     if (index >= 0) setObstacle(index, kKnown, changed);
   }
-  refreshClearance(changed);
+  deferClearance(changed);
 }
 
 void Costmap::markBoxes(const std::vector<geometry::OrientedBox>& boxes) {
@@ -159,7 +178,7 @@ void Costmap::markBoxes(const std::vector<geometry::OrientedBox>& boxes) {
       }
     }
   }
-  refreshClearance(changed);
+  deferClearance(changed);
 }
 
 void Costmap::clearObstacles() {
@@ -167,7 +186,7 @@ void Costmap::clearObstacles() {
   for (int index = 0; index < geometry_.cellCount(); ++index) {
     if (obstacles_[index] != kFree) setObstacle(index, kFree, changed);
   }
-  refreshClearance(changed);
+  deferClearance(changed);
 }
 
 CellClass Costmap::cellClass(double x, double y) const {
@@ -189,6 +208,7 @@ bool Costmap::isLethal(double x, double y) const {
 }
 
 float Costmap::clearance(double x, double y) const {
+  settleClearance();
   const int index = cellIndex(x, y);
   return index < 0 ? 0.0f : clearance_[index];
 }
@@ -202,6 +222,7 @@ std::uint8_t Costmap::cost(double x, double y) const {
 }
 
 double Costmap::footprintMargin(const geometry::Pose2D& pose, double extra_front_m) const {
+  settleClearance();
   return marginOver(clearance_, pose, extra_front_m);
 }
 
@@ -210,6 +231,7 @@ double Costmap::staticFootprintMargin(const geometry::Pose2D& pose) const {
 }
 
 bool Costmap::isConnected(const geometry::Pose2D& from, const geometry::Pose2D& to) const {
+  settleClearance();
   const double offset = cover_.offsets_m.front();
   const int start =
       cellIndex(from.x + offset * std::cos(from.yaw), from.y + offset * std::sin(from.yaw));
@@ -261,7 +283,17 @@ double Costmap::marginOver(const std::vector<float>& field, const geometry::Pose
   return nearest - cover_.radius_m;
 }
 
-void Costmap::refreshClearance(const CellBox& changed) {
+void Costmap::deferClearance(const CellBox& changed) {
+  pending_.merge(changed);
+}
+
+void Costmap::settleClearance() const {
+  if (pending_.empty()) return;
+  refreshClearance(pending_);
+  pending_ = {};
+}
+
+void Costmap::refreshClearance(const CellBox& changed) const {
   if (changed.empty()) return;
   // Cells farther than the influence from every flip keep their clearance; the nearest
   // lethal cell of a cell that may change lies within the influence of it.
@@ -295,7 +327,7 @@ void Costmap::refreshStaticClearance() {
   lethal_.resize(classes_.size());
   for (int index = 0; index < geometry_.cellCount(); ++index) lethal_[index] = isCellLethal(index);
   clearance_.resize(classes_.size());
-  refreshClearance(wholeGrid());
+  deferClearance(wholeGrid());
 }
 
 std::vector<float> Costmap::clearanceOver(const std::vector<std::uint8_t>& lethal,
@@ -315,6 +347,11 @@ std::vector<float> Costmap::clearanceOver(const std::vector<std::uint8_t>& letha
                                            : std::max(0.0f, value * cell - discretisation);
   }
   return field;
+}
+
+const std::vector<float>& Costmap::clearanceField() const {
+  settleClearance();
+  return clearance_;
 }
 
 int Costmap::cellIndex(double x, double y) const {

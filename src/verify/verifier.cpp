@@ -310,12 +310,13 @@ std::vector<WorldCopy> makeCopies(const PerceivedWorld& world,
 }
 
 nav::InProcessSettings rolloutServices(nav::InProcessSettings full, int batch_size) {
-  full.mppi.batch_size = batch_size;
+  if (batch_size > 0) full.mppi.batch_size = batch_size;
   return full;
 }
 
 CopyOutcome rollout(const PerceivedWorld& world, const WorldCopy& copy,
-                    const std::string& patch_xml, const RolloutSettings& settings) {
+                    const std::string& patch_xml, const RolloutSettings& settings,
+                    const std::function<bool()>& cancelled) {
   CopyOutcome outcome;
   outcome.index = copy.index;
   outcome.seed = copy.seed;
@@ -409,6 +410,7 @@ CopyOutcome rollout(const PerceivedWorld& world, const WorldCopy& copy,
   double min_clearance = std::numeric_limits<double>::infinity();
   bool monitor_stop = false;
   const auto observe = [&](nav::Episode& running, bt::NodeStatus) {
+    if (cancelled && cancelled()) return false;
     const geometry::OrientedBox car = simulation.vehicleFootprint();
     for (const geometry::OrientedBox& box : simulation.obstacleFootprints()) {
       min_clearance = std::min(min_clearance, boxDistance(car, box));
@@ -499,10 +501,13 @@ bool Verdict::passed() const {
   return !copies.empty() && passedCount() == static_cast<int>(copies.size());
 }
 
+bool CopyOutcome::onlyWaited() const {
+  return !passed && stood_still && (outcome == "patch_failed" || outcome == "patch_unfinished");
+}
+
 bool Verdict::onlyWaited() const {
   return !passed() && std::all_of(copies.begin(), copies.end(), [](const CopyOutcome& c) {
-    return c.passed ||
-           (c.stood_still && (c.outcome == "patch_failed" || c.outcome == "patch_unfinished"));
+    return c.passed || c.onlyWaited() || !c.ran();
   });
 }
 
@@ -511,13 +516,18 @@ int Verdict::passedCount() const {
       std::count_if(copies.begin(), copies.end(), [](const CopyOutcome& c) { return c.passed; }));
 }
 
+int Verdict::ranCount() const {
+  return static_cast<int>(
+      std::count_if(copies.begin(), copies.end(), [](const CopyOutcome& c) { return c.ran(); }));
+}
+
 std::vector<std::string> Verdict::findings() const {
   // Grouped by what happened and with what, so "collides with T1" in five copies at
   // slightly different times reads as one finding.
   std::map<std::string, std::pair<int, std::string>> groups;
   std::vector<std::string> order;
   for (const CopyOutcome& copy : copies) {
-    if (copy.passed) continue;
+    if (copy.passed || !copy.ran()) continue;
     const std::string key = copy.finding.substr(0, copy.finding.find(" at t = "));
     auto [it, inserted] = groups.try_emplace(key, 0, copy.finding);
     if (inserted) order.push_back(key);
@@ -529,15 +539,17 @@ std::vector<std::string> Verdict::findings() const {
   std::vector<std::string> findings;
   for (const std::string& key : order) {
     const auto& [count, first] = groups[key];
-    findings.push_back(first + " (" + std::to_string(count) + " of " +
-                       std::to_string(copies.size()) + " copies)");
+    findings.push_back(first + " (" + std::to_string(count) + " of " + std::to_string(ranCount()) +
+                       " copies)");
   }
   return findings;
 }
 
 double Verdict::minClearance() const {
   double least = std::numeric_limits<double>::infinity();
-  for (const CopyOutcome& copy : copies) least = std::min(least, copy.min_clearance_m);
+  for (const CopyOutcome& copy : copies) {
+    if (copy.ran()) least = std::min(least, copy.min_clearance_m);
+  }
   return std::isfinite(least) ? least : 0.0;
 }
 
@@ -549,9 +561,19 @@ Verdict verifyPatch(const PerceivedWorld& world, const std::string& patch_xml,
       makeCopies(world, lanesUsedBy(patch_xml, world), settings.copies);
   verdict.copies.resize(copies.size());
   std::atomic<std::size_t> next{0};
+  // The lowest index of a copy that decided the verdict; copies after it are not needed.
+  std::atomic<std::size_t> deciding{copies.size()};
   const auto work = [&] {
     for (std::size_t i = next++; i < copies.size(); i = next++) {
-      verdict.copies[i] = rollout(world, copies[i], patch_xml, settings.rollout);
+      const auto not_needed = [&, i] { return i > deciding.load(); };
+      if (not_needed()) continue;
+      CopyOutcome outcome = rollout(world, copies[i], patch_xml, settings.rollout, not_needed);
+      if (settings.stop_at_first_failure && !outcome.passed && !outcome.onlyWaited()) {
+        std::size_t lowest = deciding.load();
+        while (i < lowest && !deciding.compare_exchange_weak(lowest, i)) {
+        }
+      }
+      verdict.copies[i] = std::move(outcome);
     }
   };
   const int hardware = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -561,6 +583,13 @@ Verdict verifyPatch(const PerceivedWorld& world, const std::string& patch_xml,
   for (std::size_t i = 1; i < threads; ++i) helpers.emplace_back(work);
   work();
   for (std::thread& helper : helpers) helper.join();
+  for (std::size_t i = deciding.load() + 1; i < copies.size(); ++i) {
+    verdict.copies[i] = CopyOutcome{};
+    verdict.copies[i].index = copies[i].index;
+    verdict.copies[i].seed = copies[i].seed;
+    verdict.copies[i].reaction_delay_s = copies[i].reaction_delay_s;
+    verdict.copies[i].outcome = "not_run";
+  }
   return verdict;
 }
 
@@ -638,6 +667,7 @@ std::string Verification::summary() const {
   std::ostringstream out;
   out << "verification: " << toString(decision) << ", as generated " << verdict.passedCount() << "/"
       << copies << " copies pass";
+  if (verdict.ranCount() < copies) out << " (" << verdict.ranCount() << " rolled out)";
   if (decision == Decision::verified) {
     out << " (min clearance " << fixed1(verdict.minClearance()) << " m)";
   }
@@ -654,8 +684,8 @@ std::string Verification::summary() const {
 
 std::string Verification::reason() const {
   std::ostringstream out;
-  out << "the patch fails verification in " << verdict.copies.size() - verdict.passedCount()
-      << " of " << verdict.copies.size() << " copies of the perceived world: ";
+  out << "the patch fails verification in " << verdict.ranCount() - verdict.passedCount() << " of "
+      << verdict.ranCount() << " copies of the perceived world rolled out: ";
   const auto findings = verdict.findings();
   for (std::size_t i = 0; i < findings.size(); ++i) out << (i ? "; " : "") << findings[i];
   if (!trials.empty()) {
@@ -698,6 +728,7 @@ nlohmann::json Verification::toJson() const {
           {"copies", verdict.copies.size()},
           {"seed", seed},
           {"passed", verdict.passedCount()},
+          {"rolled_out", verdict.ranCount()},
           {"outcomes", outcomes},
           {"findings", verdict.findings()},
           {"search", search},
@@ -748,7 +779,7 @@ Verification verifyAndTune(const PerceivedWorld& world, const std::string& patch
       tried.push_back(value);
       Verdict trial = verifyPatch(world, withPortValue(patch_xml, port, value), settings);
       verification.trials.push_back({port.label(), port.value, value, trial.passedCount(),
-                                     static_cast<int>(trial.copies.size()), trial.minClearance()});
+                                     trial.ranCount(), trial.minClearance()});
       if (trial.passed() && (!best || trial.minClearance() > best->minClearance())) {
         verification.chosen =
             port.label() + " " + formatValue(port.value) + " -> " + formatValue(value);

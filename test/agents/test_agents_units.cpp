@@ -173,7 +173,7 @@ TEST(Config, ShippedConfigPointsAtTheOfflineBackend) {
   EXPECT_FALSE(config->verification.verify) << "off by default";
   EXPECT_EQ(config->verification.copies, 16);
   EXPECT_EQ(config->verification.seed, 1u);
-  EXPECT_EQ(config->verification.rollout_batch_size, 400);
+  EXPECT_EQ(config->verification.rollout_batch_size, 0) << "the drive's own controller";
   EXPECT_EQ(config->verification.max_search_candidates, 8);
   EXPECT_TRUE(config->verification.unseen_traffic);
 }

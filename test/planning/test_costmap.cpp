@@ -134,6 +134,27 @@ TEST(Costmap, ObstaclesNotSeenAgainDecayWhenDecayIsSet) {
   EXPECT_TRUE(costmap.isObstacle(80.0, -1.75)) << "known boxes never decay";
 }
 
+TEST(Costmap, ACellMarkedAgainAfterABeamClearedItDecaysFromItsLastMark) {
+  const world::Road road = test::makeTwoLaneRoad(100.0);
+  CostmapSettings settings;
+  settings.obstacle_decay_s = 3.0;
+  Costmap costmap = makeRoadCostmap(road, 0.2, Footprint{}, settings);
+  costmap.setLanePolicy(LanePolicy::allow_oncoming);
+  const Eigen::Vector2d sensor(20.0, -1.75);
+  const Eigen::Vector2d cell(30.0, 1.75);
+  costmap.updateObstacles(sensor, {cell}, 50.0, 10.0);
+  // A beam to a point beyond it passes through the cell and clears it.
+  costmap.updateObstacles(sensor, {sensor + 1.5 * (cell - sensor)}, 50.0, 11.0);
+  EXPECT_FALSE(costmap.isObstacle(cell.x(), cell.y()));
+  costmap.updateObstacles(sensor, {cell}, 50.0, 12.0);
+  costmap.updateObstacles(sensor, {{20.0, -3.0}}, 50.0, 14.9);
+  EXPECT_TRUE(costmap.isObstacle(cell.x(), cell.y())) << "3 s after its last mark, not its first";
+  EXPECT_LT(costmap.clearance(cell.x(), cell.y()), 0.1f);
+  costmap.updateObstacles(sensor, {{20.0, -3.0}}, 50.0, 15.1);
+  EXPECT_FALSE(costmap.isObstacle(cell.x(), cell.y()));
+  EXPECT_GT(costmap.clearance(cell.x(), cell.y()), 1.0f) << "the clearance follows the decay";
+}
+
 TEST(Costmap, ClearObstaclesKeepsTheStaticLayer) {
   const world::Road road = test::makeTwoLaneRoad(100.0);
   Costmap costmap = test::makeTwoLaneCostmap(road);

@@ -207,6 +207,7 @@ TEST(Verifier, APassIntoApproachingTrafficIsRejectedOrTunedAndTheCorrectOneWaits
   const Verdict blind = verifyPatch(world, blindPass(25.0), settings);
   EXPECT_EQ(blind.passedCount(), 0);
   for (const CopyOutcome& copy : blind.copies) {
+    if (!copy.ran()) continue;
     EXPECT_TRUE(copy.outcome == "collision" || copy.outcome == "monitor_stop" ||
                 copy.outcome == "patch_failed")
         << copy.outcome << ": " << copy.finding;
@@ -231,6 +232,7 @@ TEST(Verifier, ABackUpIntoACarBehindIsNeverAcceptedAsGenerated) {
   EXPECT_NE(verification.decision, Decision::verified);
   EXPECT_EQ(verification.verdict.passedCount(), 0);
   for (const CopyOutcome& copy : verification.verdict.copies) {
+    if (!copy.ran()) continue;
     EXPECT_NE(copy.outcome, "collision") << "BackUp stops short of the car: " << copy.finding;
     EXPECT_EQ(copy.outcome, "patch_failed") << copy.finding;
   }
@@ -266,25 +268,81 @@ TEST(Verifier, AFixedSeedGivesTheSameVerdictOnAnyNumberOfThreads) {
   }
 }
 
-TEST(Verifier, TheCheaperRolloutsGiveTheVerdictsOfTheFullConfiguration) {
-  world::Scenario bus = suiteScene("static_bus_80m");
-  bus.ego.x = bus.obstacles.front().pose.x - 0.5 * bus.obstacles.front().length - 12.0;
-  bus.ego.y = bus.obstacles.front().pose.y;
-  for (const world::Scenario& scenario : {carBehindFireTruck(), bus}) {
-    const PerceivedWorld world = perceiveWorld(senseAtStart(scenario));
-    VerifierSettings cheap = verifierSettings(4);
-    VerifierSettings full = verifierSettings(4);
-    full.rollout.services = fullSettings();
-    for (const std::string& candidate : {kCorrectPass, kTooShortPass}) {
-      const Verdict a = verifyPatch(world, candidate, cheap);
-      const Verdict b = verifyPatch(world, candidate, full);
-      for (std::size_t i = 0; i < a.copies.size(); ++i) {
-        EXPECT_EQ(a.copies[i].passed, b.copies[i].passed)
-            << scenario.name << " copy " << i << ": " << a.copies[i].outcome << " vs "
-            << b.copies[i].outcome;
-      }
-    }
+TEST(Verifier, AVerdictStopsAtTheFirstFailingCopyAlikeOnAnyNumberOfThreads) {
+  const PerceivedWorld world = perceiveWorld(senseAtStart(carBehindFireTruck()));
+  VerifierSettings one_thread = verifierSettings(4);
+  one_thread.threads = 1;
+  VerifierSettings two_threads = verifierSettings(4);
+  const Verdict first = verifyPatch(world, kTooShortPass, one_thread);
+  const Verdict second = verifyPatch(world, kTooShortPass, two_threads);
+  EXPECT_TRUE(sameOutcomes(first, second));
+  ASSERT_EQ(first.copies.size(), 4u);
+  EXPECT_TRUE(first.copies[0].ran());
+  EXPECT_FALSE(first.copies[0].passed) << "the truck is not passed";
+  EXPECT_EQ(first.ranCount(), 1) << "copy 0 decided the verdict";
+  for (std::size_t i = 1; i < first.copies.size(); ++i) {
+    EXPECT_EQ(first.copies[i].outcome, "not_run");
   }
+  EXPECT_NE(first.findings().front().find("(1 of 1 copies)"), std::string::npos)
+      << first.findings().front();
+
+  VerifierSettings every_copy = verifierSettings(4);
+  every_copy.stop_at_first_failure = false;
+  EXPECT_EQ(verifyPatch(world, kTooShortPass, every_copy).ranCount(), 4);
+}
+
+/// The generated patch of truck_shifted_toward_centre: the car stands 2 m behind a truck that
+/// reaches 0.1 m over the centre line.
+const std::string kBackUpThenPass = patch(
+    "<Sequence><BackUp backup_dist=\"8.0\" backup_speed=\"1.5\"/>"
+    "<SetLanePolicy policy=\"allow_oncoming\"/>"
+    "<PassObstacle lane=\"oncoming\" assumed_length=\"12.0\" wait_timeout=\"60.0\"/>"
+    "<SetLanePolicy policy=\"keep_lane\"/></Sequence>");
+
+/// Drives `scenario` with the baseline until its first root FAILURE, then verifies `patch`
+/// in the unperturbed copy of what the car perceives there, swaps it and drives on.
+struct DriveAndCopy {
+  nav::EpisodeOutcome drive = nav::EpisodeOutcome::timeout;
+  CopyOutcome copy;
+};
+DriveAndCopy driveAndVerify(const world::Scenario& scenario, const std::string& candidate) {
+  nav::EpisodeSettings settings;
+  settings.tree_path = kBaselineTree;
+  settings.services = fullSettings();
+  auto episode = nav::Episode::create(scenario, settings);
+  EXPECT_TRUE(episode.ok()) << episode.error();
+  DriveAndCopy result;
+  bool swapped = false;
+  const nav::EpisodeResult run =
+      episode.value()->run([&](nav::Episode& running, const nav::RootFailure&) {
+        if (swapped) return nav::FailureResponse::end_episode;
+        swapped = true;
+        const PerceivedWorld world = perceiveWorld(senseScene(
+            running.services().perception(), running.services(), scenario.grid_resolution_m));
+        VerifierSettings copy_zero = verifierSettings(1);
+        copy_zero.copies.unseen_traffic = false;
+        result.copy = verifyPatch(world, candidate, copy_zero).copies.front();
+        const auto loaded =
+            running.tree().replaceSubtree("AgentPatch", candidate, nav::patchValidatorOptions());
+        EXPECT_TRUE(loaded) << loaded.errorText();
+        return nav::FailureResponse::resume;
+      });
+  EXPECT_TRUE(swapped) << "the baseline did not fail";
+  result.drive = run.outcome;
+  return result;
+}
+
+TEST(Verifier, TheUnperturbedCopyPassesTheShiftedTruckAsTheDriveDoes) {
+  const DriveAndCopy shifted =
+      driveAndVerify(suiteScene("truck_shifted_toward_centre"), kBackUpThenPass);
+  EXPECT_EQ(shifted.drive, nav::EpisodeOutcome::goal_reached) << nav::toString(shifted.drive);
+  EXPECT_TRUE(shifted.copy.passed) << shifted.copy.outcome << ": " << shifted.copy.finding;
+}
+
+TEST(Verifier, TheUnperturbedCopyFailsATooShortPassAsTheDriveDoes) {
+  const DriveAndCopy too_short = driveAndVerify(suiteScene("fire_truck_blockage"), kTooShortPass);
+  EXPECT_NE(too_short.drive, nav::EpisodeOutcome::goal_reached) << nav::toString(too_short.drive);
+  EXPECT_FALSE(too_short.copy.passed) << too_short.copy.outcome;
 }
 
 TEST(Verifier, FindsTheLanesAPatchDrivesInAndTheNumericPortsItMayTune) {

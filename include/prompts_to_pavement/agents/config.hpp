@@ -55,7 +55,7 @@ struct VerificationConfig {
   int copies = 16;
   std::uint64_t seed = 1;
   double horizon_s = 60.0;        ///< sim seconds a rollout gives the patch
-  int rollout_batch_size = 400;   ///< MPPI samples per iteration in a rollout
+  int rollout_batch_size = 0;     ///< MPPI samples per iteration in a rollout; 0: the drive's
   int max_search_candidates = 8;  ///< port settings tried when a copy fails
   bool unseen_traffic = true;     ///< copies add traffic from beyond the LiDAR's range
   int threads = 0;                ///< rollouts in parallel; 0: one per hardware thread

@@ -32,9 +32,10 @@ inline constexpr std::uint8_t kInscribedCost = 253;
 /// Layered costmap: a static layer from the road map (cell classes filtered by the lane
 /// policy), an obstacle layer marked by LiDAR hits and cleared by the beams that pass through,
 /// and a clearance field (metres to the nearest lethal cell) that inflates both by the car's
-/// footprint through its circle cover. Every mutation refreshes the clearance field where it
-/// can have changed (around the cells whose lethality flipped), so the const queries are
-/// always consistent.
+/// footprint through its circle cover. The first query after mutations refreshes the
+/// clearance field where it can have changed (around the cells whose lethality flipped), so
+/// the const queries are always consistent; as they may write that field, concurrent
+/// readers need the owner's lock (both stacks guard a costmap as a whole).
 class Costmap {
  public:
   Costmap(GridGeometry geometry, std::vector<CellClass> cell_classes, Footprint footprint,
@@ -96,7 +97,7 @@ class Costmap {
   /// Row-major clearance values in metres for vectorised lookups (MPPI critics). Each value is
   /// a lower bound for any point of its cell: the centre-to-centre distance to the nearest
   /// lethal cell minus the worst-case discretisation error (sqrt(2) cells).
-  const std::vector<float>& clearanceField() const { return clearance_; }
+  const std::vector<float>& clearanceField() const;
 
  private:
   /// An inclusive rectangle of cells; empty while x_min > x_max.
@@ -104,14 +105,20 @@ class Costmap {
     int x_min = 0, x_max = -1, y_min = 0, y_max = -1;
     bool empty() const { return x_min > x_max; }
     void add(int ix, int iy);
+    void merge(const CellBox& other);
     CellBox grownBy(int cells, const GridGeometry& grid) const;
   };
 
   CellBox wholeGrid() const { return {0, geometry_.width - 1, 0, geometry_.height - 1}; }
   /// Sets an obstacle cell and widens `changed` when its lethality flips.
   void setObstacle(int index, double marked, CellBox& changed);
+  /// Notes that lethality flipped inside `changed`; the clearance there is recomputed when
+  /// it is next read (a scan that no query follows costs no distance transform).
+  void deferClearance(const CellBox& changed);
+  /// Recomputes the clearance over the cells noted since the last read.
+  void settleClearance() const;
   /// Recomputes the clearance of every cell that a lethality flip inside `changed` can reach.
-  void refreshClearance(const CellBox& changed);
+  void refreshClearance(const CellBox& changed) const;
   void refreshStaticClearance();
   /// Clearance in metres over `window` from the lethal cells inside it.
   std::vector<float> clearanceOver(const std::vector<std::uint8_t>& lethal,
@@ -126,8 +133,14 @@ class Costmap {
   std::vector<CellClass> classes_;
   // Time each obstacle cell was last marked; -inf: free, +inf: known, never decays.
   std::vector<double> obstacles_;
+  // The cells that may hold a mark time (listed once each, flagged in decaying_), so that
+  // the decay visits them rather than the whole grid.
+  std::vector<std::uint8_t> decaying_;
+  std::vector<int> decaying_cells_;
   std::vector<std::uint8_t> lethal_;
-  std::vector<float> clearance_;
+  // Brought up to date by the const queries (settleClearance).
+  mutable std::vector<float> clearance_;
+  mutable CellBox pending_;
   std::vector<float> static_clearance_;
   // Obstacles only add lethal cells, so no cell is farther from one than from the nearest
   // static lethal cell: a flip changes the clearance no farther away than this many cells

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -89,13 +90,15 @@ struct RolloutSettings {
   double settle_s = 2.0;
 };
 
-/// The cheaper rollout configuration: `batch_size` MPPI samples; a rollout never renders the
-/// camera. (The LiDAR's scans, with the costmap and tracker updates they drive, take most of
-/// a rollout's time, but fewer of them change what the leaves see.)
-nav::InProcessSettings rolloutServices(nav::InProcessSettings full, int batch_size = 400);
+/// The rollout configuration: the drive's services with `batch_size` MPPI samples (0 keeps
+/// the drive's); a rollout never renders the camera. Fewer samples than the drive's 1500 end
+/// passes through tight gaps that the drive makes: at 400, 800 and 1000 the unperturbed copy
+/// of truck_shifted_toward_centre stops `blocked` at the truck's corner, at 1500 it passes.
+nav::InProcessSettings rolloutServices(nav::InProcessSettings full, int batch_size = 0);
 
 /// How one copy ended. `outcome`: patch_succeeded | goal_reached (passes), collision |
-/// road_departure | monitor_stop | patch_failed | operator_requested | patch_unfinished.
+/// road_departure | monitor_stop | patch_failed | operator_requested | patch_unfinished, or
+/// not_run (a copy of lower index had already decided the verdict).
 struct CopyOutcome {
   int index = 0;
   std::uint64_t seed = 0;
@@ -111,10 +114,17 @@ struct CopyOutcome {
   /// only waited.
   bool stood_still = false;
   double end_time_s = 0.0;
+
+  bool ran() const { return outcome != "not_run"; }
+  /// Failed, and only by standing and waiting (see Verdict::onlyWaited).
+  bool onlyWaited() const;
 };
 
+/// Rolls the patch out in one copy. `cancelled`, when given, is asked after every tick; the
+/// rollout ends at once when it says true (its outcome is then of no use).
 CopyOutcome rollout(const PerceivedWorld& world, const WorldCopy& copy,
-                    const std::string& patch_xml, const RolloutSettings& settings);
+                    const std::string& patch_xml, const RolloutSettings& settings,
+                    const std::function<bool()>& cancelled = {});
 
 struct VerifierSettings {
   bool enabled = true;
@@ -125,6 +135,10 @@ struct VerifierSettings {
   /// Settings of the patch's numeric ports tried when it fails some copy (each costs one
   /// verification).
   int max_search_candidates = 8;
+  /// Stop rolling out once a copy fails other than by only waiting: the verdict is then
+  /// decided (not passed, not only waited) whatever the other copies do. The copies after
+  /// the lowest such one are `not_run`, so the verdict still does not depend on threads.
+  bool stop_at_first_failure = true;
 };
 
 /// Every copy of one patch text.
@@ -134,6 +148,8 @@ struct Verdict {
 
   bool passed() const;
   int passedCount() const;
+  /// The copies rolled out to their end (all but the not_run ones).
+  int ranCount() const;
   /// Some copy failed, and in every failed copy the car only stood and waited.
   bool onlyWaited() const;
   /// The distinct findings of the failed copies, most frequent first, each with its count.
@@ -169,7 +185,7 @@ struct SearchTrial {
   double from = 0.0;
   double to = 0.0;
   int passed = 0;
-  int copies = 0;
+  int copies = 0;  ///< rolled out (VerifierSettings::stop_at_first_failure)
   double min_clearance_m = 0.0;
 };
 
