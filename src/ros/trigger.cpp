@@ -9,13 +9,20 @@
 #include "prompts_to_pavement/agents/config.hpp"
 #include "prompts_to_pavement/agents/prompts.hpp"
 #include "prompts_to_pavement/nav/grounded_context.hpp"
+#include "prompts_to_pavement/nav/in_process_services.hpp"
 #include "prompts_to_pavement/nav/register_nodes.hpp"
 #include "prompts_to_pavement/ros/convert.hpp"
 #include "prompts_to_pavement/ros/node_support.hpp"
+#include "prompts_to_pavement/runner/scenario_runner.hpp"
+#include "prompts_to_pavement/verify/perceived_world.hpp"
 
 namespace p2p::ros {
 
 namespace {
+
+/// Pipeline runs per request when verification rejects the first patch: the findings go to
+/// one more run, as in the headless runner (RunnerSettings::max_patch_attempts).
+constexpr int kPatchAttempts = 2;
 
 std::string underRoot(const std::string& root, const std::string& path) {
   if (path.empty() || path.front() == '/') return path;
@@ -47,6 +54,10 @@ TriggerSettings TriggerSettings::fromParams(const ::ros::NodeHandle& private_nh)
   private_nh.param<std::string>("base_url", settings.base_url, "");
   private_nh.param<std::string>("model", settings.model, "");
   private_nh.param<std::string>("navigator", settings.navigator, settings.navigator);
+  private_nh.param<std::string>(
+      "tree", settings.tree_path,
+      settings.package_root + "/trees/navigate_to_pose_w_replanning_and_recovery.xml");
+  private_nh.param("tick_rate", settings.tick_rate_hz, settings.tick_rate_hz);
   TriggerLimits& limits = settings.limits;
   private_nh.param("max_attempts", limits.max_runs_per_incident, limits.max_runs_per_incident);
   int max_chars = static_cast<int>(limits.max_instruction_chars);
@@ -73,6 +84,7 @@ Trigger::Trigger(::ros::NodeHandle nh, ::ros::NodeHandle private_nh)
       gate_(settings_.limits) {
   // The road is the map's, as for the servers; obstacles reach the trigger only through /scan.
   const world::Scenario scenario = loadScenarioParam(private_nh);
+  grid_resolution_m_ = scenario.grid_resolution_m;
   perception_ = std::make_unique<nav::RoadPerception>(
       scenario.road, world::egoLaneDirection(scenario), loadVehicleParam(private_nh),
       /*shoulder_inset_m=*/0.0,  // unused: the trigger asks for no pose on the shoulder
@@ -95,6 +107,14 @@ Trigger::Trigger(::ros::NodeHandle nh, ::ros::NodeHandle private_nh)
                                agents::makeBtValidator(factory_, nav::patchValidatorOptions()));
   if (!pipeline) throw std::runtime_error(pipeline.error().describe());
   pipeline_ = std::make_unique<agents::Pipeline>(std::move(pipeline).value());
+  if (config->verification.verify) {
+    // The rollouts drive the stack's own car, controller, monitor and perception settings.
+    auto services = nav::loadInProcessSettings(settings_.package_root + "/config");
+    if (!services) throw std::runtime_error(services.error());
+    verifier_ = runner::verifierSettings(config->verification, settings_.tree_path,
+                                         settings_.tick_rate_hz, services.value());
+  }
+  verifier_.enabled = config->verification.verify;
 
   report_pub_ = nh_.advertise<std_msgs::String>("agents/report", 5);
   operator_pub_ = nh_.advertise<std_msgs::String>("bt/request_operator", 1);
@@ -106,9 +126,11 @@ Trigger::Trigger(::ros::NodeHandle nh, ::ros::NodeHandle private_nh)
   scan_sub_ = nh_.subscribe("scan", 1, &Trigger::onScan, this);
   status_sub_ = nh_.subscribe("bt/status", 5, &Trigger::onStatus, this);
   goal_sub_ = nh_.subscribe("bt/goal", 5, &Trigger::onGoal, this);
-  ROS_INFO("trigger: agents at %s, model %s, %d runs per incident, failures only from %s",
+  odom_sub_ = nh_.subscribe("odom", 5, &Trigger::onOdom, this);
+  ROS_INFO("trigger: agents at %s, model %s, %d runs per incident, failures only from %s, %s",
            config->endpoint.base_url.c_str(), config->endpoint.model.c_str(),
-           settings_.limits.max_runs_per_incident, navigator_name_.c_str());
+           settings_.limits.max_runs_per_incident, navigator_name_.c_str(),
+           verifier_.enabled ? "patches verified before the swap" : "patches not verified");
 }
 
 Trigger::~Trigger() {
@@ -133,6 +155,20 @@ void Trigger::onScan(const sensor_msgs::LaserScan::ConstPtr& scan) {
   std::lock_guard<std::mutex> lock(mutex_);
   perception_->setScanHits({sensor->x, sensor->y}, scanHitPoints(*scan, *sensor),
                            scan->header.stamp.toSec(), scan->range_max);
+  scan_stamp_s_ = scan->header.stamp.toSec();
+}
+
+void Trigger::onOdom(const nav_msgs::Odometry& odom) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  speed_m_s_ = odom.twist.twist.linear.x;
+}
+
+std::optional<verify::PerceivedWorld> Trigger::perceivedWorld() {
+  const auto pose = lookupPose(tf_buffer_, "base_link", ::ros::Time(0));
+  if (!pose) return std::nullopt;
+  std::lock_guard<std::mutex> lock(mutex_);
+  return verify::perceiveWorld(verify::senseScene(
+      *perception_, *pose, speed_m_s_, goal_.value_or(*pose), scan_stamp_s_, grid_resolution_m_));
 }
 
 bool Trigger::fromNavigator(const std::string& publisher, const char* topic) const {
@@ -191,6 +227,7 @@ void Trigger::onStatus(const ::ros::MessageEvent<const std_msgs::String>& event)
 void Trigger::onGoal(const ::ros::MessageEvent<const geometry_msgs::PoseStamped>& event) {
   if (!fromNavigator(event.getPublisherName(), "/bt/goal")) return;
   std::lock_guard<std::mutex> lock(mutex_);
+  goal_ = fromPoseMsg(event.getConstMessage()->pose);
   gate_.reset();
   last_failure_.reset();
 }
@@ -245,8 +282,59 @@ void Trigger::run(const Request& request) {
   input.failure_context = request.failure_context;
   input.operator_instruction = request.instruction;
 
-  const agents::PipelineResult result = pipeline_->run(input);
-  for (const agents::AgentCall& call : result.report.calls) {
+  // Each pass: one pipeline run, then (when on) the verification of its patch; a rejected
+  // patch's findings go to the next run while attempts remain.
+  for (int attempt = 1;; ++attempt) {
+    const agents::PipelineResult result = pipeline_->run(input);
+    logCalls(result.report);
+    nlohmann::json report = result.report.toJson();
+    const auto publishReport = [&] {
+      std_msgs::String message;
+      message.data = report.dump();
+      report_pub_.publish(message);
+    };
+    if (result.outcome != agents::PipelineOutcome::kPatched) {
+      publishReport();
+      const std::string message =
+          std::string("agents: ") + agents::toString(result.outcome) + ": " + result.reason;
+      ROS_WARN("trigger: no patch (%s)", message.c_str());
+      if (request.from_failure) requestOperator(message);
+      return;
+    }
+    std::string xml = result.xml;
+    if (verifier_.enabled) {
+      const std::optional<verify::PerceivedWorld> world = perceivedWorld();
+      if (!world) {
+        publishReport();
+        requestOperator("the patch cannot be verified: no pose of the car in the map frame");
+        return;
+      }
+      const verify::Verification verification =
+          verify::verifyAndTune(*world, result.xml, factory_, verifier_);
+      report["verification"] = verification.toJson();
+      publishReport();
+      ROS_INFO("trigger: %s", verification.summary().c_str());
+      if (verification.decision == verify::Decision::rejected) {
+        if (attempt >= kPatchAttempts) {
+          requestOperator("no patch passes verification after " + std::to_string(attempt) +
+                          " attempts: " + verification.reason());
+          return;
+        }
+        input.failure_context["verification_findings"] = verification.verdict.findings();
+        ROS_INFO("trigger: re-asking the agents with the verification's findings");
+        continue;
+      }
+      xml = verification.xml;
+    } else {
+      publishReport();
+    }
+    load(xml, request, result.report);
+    return;
+  }
+}
+
+void Trigger::logCalls(const agents::RunReport& report) const {
+  for (const agents::AgentCall& call : report.calls) {
     ROS_INFO("trigger: %s%s: %.1f ms, %d + %d tokens%s%s%s", call.agent.c_str(),
              call.agent == "generator" ? (" [sub-goal " + std::to_string(call.subgoal_index + 1) +
                                           ", attempt " + std::to_string(call.attempt) + "]")
@@ -256,20 +344,13 @@ void Trigger::run(const Request& request) {
              call.tokens_estimated ? " (estimated)" : "",
              call.error.empty() ? "" : ", error: ", call.error.c_str());
   }
-  std_msgs::String report;
-  report.data = result.report.toJson().dump();
-  report_pub_.publish(report);
+}
 
-  if (result.outcome != agents::PipelineOutcome::kPatched) {
-    const std::string message =
-        std::string("agents: ") + agents::toString(result.outcome) + ": " + result.reason;
-    ROS_WARN("trigger: no patch (%s)", message.c_str());
-    if (request.from_failure) requestOperator(message);
-    return;
-  }
+void Trigger::load(const std::string& xml, const Request& request,
+                   const agents::RunReport& report) {
   prompts_to_pavement::LoadSubtree load;
   load.request.slot = agents::kAgentPatchTreeId;
-  load.request.xml = result.xml;
+  load.request.xml = xml;
   load.request.instruction = request.instruction;
   if (!load_client_.waitForExistence(::ros::Duration(5.0)) || !load_client_.call(load)) {
     ROS_ERROR("trigger: %s is not reachable", load_client_.getService().c_str());
@@ -281,8 +362,8 @@ void Trigger::run(const Request& request) {
     ROS_ERROR("trigger: the navigator rejected the subtree:%s", errors.c_str());
     return;
   }
-  ROS_INFO("trigger: subtree swapped in (%.0f ms pipeline, %d tokens)", result.report.total_ms,
-           result.report.totalTokens());
+  ROS_INFO("trigger: subtree swapped in (%.0f ms pipeline, %d tokens)", report.total_ms,
+           report.totalTokens());
 }
 
 void Trigger::requestOperator(const std::string& message) {

@@ -56,25 +56,6 @@ nlohmann::json failureContext(nav::Episode& episode, const nav::RootFailure& fai
           {"grounded", nav::groundedContext(perception, failure.pose, reason)}};
 }
 
-/// The verifier as the agents configuration sets it, rolling out the runner's own tree and
-/// services (cheaper MPPI sampling).
-verify::VerifierSettings verifierSettings(const agents::VerificationConfig& config,
-                                          const nav::EpisodeSettings& episode) {
-  verify::VerifierSettings settings;
-  settings.enabled = config.verify;
-  settings.copies.copies = config.copies;
-  settings.copies.seed = config.seed;
-  settings.copies.unseen_traffic = config.unseen_traffic;
-  settings.copies.sensor_range_m = episode.services.simulation.lidar.max_range_m;
-  settings.rollout.tree_path = episode.tree_path;
-  settings.rollout.tick_rate_hz = episode.tick_rate_hz;
-  settings.rollout.horizon_s = config.horizon_s;
-  settings.rollout.services = verify::rolloutServices(episode.services, config.rollout_batch_size);
-  settings.threads = config.threads;
-  settings.max_search_candidates = config.max_search_candidates;
-  return settings;
-}
-
 std::string defaultRunDir(const std::string& scenario_name) {
   const std::time_t now = std::time(nullptr);
   std::ostringstream name;
@@ -297,6 +278,24 @@ RunRecord toRunRecord(const RunSummary& summary) {
   return record;
 }
 
+verify::VerifierSettings verifierSettings(const agents::VerificationConfig& config,
+                                          const std::string& tree_path, double tick_rate_hz,
+                                          const nav::InProcessSettings& services) {
+  verify::VerifierSettings settings;
+  settings.enabled = config.verify;
+  settings.copies.copies = config.copies;
+  settings.copies.seed = config.seed;
+  settings.copies.unseen_traffic = config.unseen_traffic;
+  settings.copies.sensor_range_m = services.simulation.lidar.max_range_m;
+  settings.rollout.tree_path = tree_path;
+  settings.rollout.tick_rate_hz = tick_rate_hz;
+  settings.rollout.horizon_s = config.horizon_s;
+  settings.rollout.services = verify::rolloutServices(services, config.rollout_batch_size);
+  settings.threads = config.threads;
+  settings.max_search_candidates = config.max_search_candidates;
+  return settings;
+}
+
 world::Result<RunSummary> runScenario(const std::string& scenario_path,
                                       const RunnerSettings& settings, std::ostream& log) {
   const auto wall_start = std::chrono::steady_clock::now();
@@ -336,7 +335,8 @@ world::Result<RunSummary> runScenario(const std::string& scenario_path,
         agents::makeBtValidator(episode.factory(), nav::patchValidatorOptions()));
     if (!made) return world::Error{made.error().describe()};
     pipeline = std::make_unique<agents::Pipeline>(std::move(made.value()));
-    verifier = verifierSettings(config->verification, episode_settings);
+    verifier = verifierSettings(config->verification, episode_settings.tree_path,
+                                episode_settings.tick_rate_hz, episode_settings.services);
   }
 
   RunSummary summary;

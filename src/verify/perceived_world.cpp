@@ -51,19 +51,26 @@ bool insideInflatedBox(const PerceivedObject& object, const Vec2& point, double 
 
 }  // namespace
 
-SensedScene senseScene(const nav::RoadPerception& perception, const nav::Services& services,
+SensedScene senseScene(const nav::RoadPerception& perception, const geometry::Pose2D& pose,
+                       double speed_m_s, const geometry::Pose2D& goal, double stamp_s,
                        double grid_resolution_m) {
   SensedScene scene;
   scene.road = perception.road();
   scene.own_direction = perception.ownDirection();
   scene.grid_resolution_m = grid_resolution_m;
-  scene.pose = services.pose();
-  scene.speed_m_s = services.velocity().speed_m_s;
-  scene.goal = services.goal().value_or(services.pose());
-  scene.stamp_s = services.now();
-  scene.tracks = services.tracks();
+  scene.pose = pose;
+  scene.speed_m_s = speed_m_s;
+  scene.goal = goal;
+  scene.stamp_s = stamp_s;
+  scene.tracks = perception.tracks();
   scene.returns = perception.obstaclePoints();
   return scene;
+}
+
+SensedScene senseScene(const nav::RoadPerception& perception, const nav::Services& services,
+                       double grid_resolution_m) {
+  return senseScene(perception, services.pose(), services.velocity().speed_m_s,
+                    services.goal().value_or(services.pose()), services.now(), grid_resolution_m);
 }
 
 PerceivedWorld perceiveWorld(const SensedScene& scene, const PerceptionAssumptions& assumptions) {

@@ -7,6 +7,7 @@
 #include <thread>
 
 #include <geometry_msgs/PoseStamped.h>
+#include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
 #include <sensor_msgs/Image.h>
 #include <sensor_msgs/LaserScan.h>
@@ -21,6 +22,7 @@
 #include "prompts_to_pavement/bt/factory.hpp"
 #include "prompts_to_pavement/nav/road_perception.hpp"
 #include "prompts_to_pavement/ros/trigger_policy.hpp"
+#include "prompts_to_pavement/verify/verifier.hpp"
 
 namespace p2p::ros {
 
@@ -30,6 +32,10 @@ struct TriggerSettings {
   std::string base_url;       ///< ~base_url: overrides the endpoint's when not empty
   std::string model;          ///< ~model: overrides the endpoint's when not empty
   std::string navigator = "bt_navigator";  ///< ~navigator: serves load_subtree, publishes failures
+  /// ~tree: the navigator's tree, which verification rolls out with each candidate patch in
+  /// its slot (default <package_root>/trees/navigate_to_pose_w_replanning_and_recovery.xml)
+  std::string tree_path;
+  double tick_rate_hz = 10.0;  ///< ~tick_rate: the navigator's, for the rollouts
   TriggerLimits limits;
 
   static TriggerSettings fromParams(const ::ros::NodeHandle& private_nh);
@@ -46,6 +52,12 @@ struct TriggerSettings {
 /// /bt/request_operator. Every run's report goes to /agents/report (JSON); each agent
 /// call's latency and tokens are logged. The failure context carries the grounded context
 /// (nav::groundedContext) from the road of `~scenario` (its map only) and the newest /scan.
+/// With `verification.verify` on, each validated patch is verified first, as the headless
+/// runner does (runner::verifierSettings): rolled out with the navigator's tree in perturbed
+/// copies of what the trigger perceives (the map's road, the car's pose from tf and speed from
+/// /odom, the goal of /bt/goal, the tracks and returns of /scan), swapped only when every copy
+/// passes or a setting of its numeric ports does, else the agents are asked once more with
+/// the findings, then the operator; the report carries the `verification` section.
 class Trigger {
  public:
   Trigger(::ros::NodeHandle nh, ::ros::NodeHandle private_nh);
@@ -65,6 +77,10 @@ class Trigger {
   void onScan(const sensor_msgs::LaserScan::ConstPtr& scan);
   void onStatus(const ::ros::MessageEvent<const std_msgs::String>& event);
   void onGoal(const ::ros::MessageEvent<const geometry_msgs::PoseStamped>& event);
+  void onOdom(const nav_msgs::Odometry& odom);
+  /// What the car perceives now, for verification; nullopt (with a warning) while tf has no
+  /// pose of the car.
+  std::optional<verify::PerceivedWorld> perceivedWorld();
   /// True when the navigator published the message; logs (throttled) the refusal otherwise.
   bool fromNavigator(const std::string& publisher, const char* topic) const;
   /// Acts on the gate's decision for `request` (caller holds mutex_).
@@ -72,6 +88,9 @@ class Trigger {
   /// Runs `request`, then each follow-up the gate hands out, in the worker thread.
   void work(Request request);
   void run(const Request& request);
+  void logCalls(const agents::RunReport& report) const;
+  /// Hands `xml` to the navigator's load_subtree.
+  void load(const std::string& xml, const Request& request, const agents::RunReport& report);
   void requestOperator(const std::string& message);
 
   ::ros::NodeHandle nh_;
@@ -80,7 +99,8 @@ class Trigger {
   std::unique_ptr<agents::Pipeline> pipeline_;
 
   std::string navigator_name_;  ///< the navigator's resolved node name, e.g. /bt_navigator
-  ::ros::Subscriber failure_sub_, replan_sub_, image_sub_, scan_sub_, status_sub_, goal_sub_;
+  ::ros::Subscriber failure_sub_, replan_sub_, image_sub_, scan_sub_, status_sub_, goal_sub_,
+      odom_sub_;
   ::ros::Publisher report_pub_, operator_pub_;
   ::ros::ServiceClient load_client_;
 
@@ -90,6 +110,11 @@ class Trigger {
   std::mutex mutex_;
   cv::Mat latest_frame_;
   std::unique_ptr<nav::RoadPerception> perception_;  ///< the map's road and the newest /scan
+  double grid_resolution_m_ = 0.2;                   ///< the map's costmap cell size
+  verify::VerifierSettings verifier_;                ///< enabled by `verification.verify`
+  std::optional<geometry::Pose2D> goal_;             ///< the navigator's latest; mutex_
+  double speed_m_s_ = 0.0;                           ///< from /odom; mutex_
+  double scan_stamp_s_ = 0.0;                        ///< the newest /scan's; mutex_
   std::optional<nlohmann::json> last_failure_;
   IncidentGate gate_;                 ///< guarded by mutex_
   std::optional<Request> follow_up_;  ///< the gate's follow-up; guarded by mutex_

@@ -7,9 +7,11 @@
 #include <utility>
 #include <vector>
 
+#include "prompts_to_pavement/agents/config.hpp"
 #include "prompts_to_pavement/agents/report.hpp"
 #include "prompts_to_pavement/nav/episode.hpp"
 #include "prompts_to_pavement/runner/run_record.hpp"
+#include "prompts_to_pavement/verify/verifier.hpp"
 #include "prompts_to_pavement/world/result.hpp"
 #include "prompts_to_pavement/world/scenario.hpp"
 
@@ -96,5 +98,14 @@ RunRecord toRunRecord(const RunSummary& summary);
 /// not load, a car that starts inside an obstacle or off the road, a missing configuration.
 world::Result<RunSummary> runScenario(const std::string& scenario_path,
                                       const RunnerSettings& settings, std::ostream& log);
+
+/// The verifier as the `verification:` block of the agents configuration sets it, rolling
+/// out `tree_path` ticked at `tick_rate_hz` over in-process `services` (the stack's own
+/// vehicle, controller, monitor and perception; the LiDAR's range bounds what is seen, so
+/// the copies' unseen traffic starts beyond it). The headless runner and the ROS trigger
+/// both verify with it.
+verify::VerifierSettings verifierSettings(const agents::VerificationConfig& config,
+                                          const std::string& tree_path, double tick_rate_hz,
+                                          const nav::InProcessSettings& services);
 
 }  // namespace p2p::runner

@@ -28,8 +28,12 @@ struct SensedScene {
   std::vector<geometry::Vec2> returns;
 };
 
-/// The scene as `perception` and `services` know it now. `grid_resolution_m` is the
-/// costmap's cell size (map configuration).
+/// The scene as `perception` knows it, with the car at `pose` moving at `speed_m_s` toward
+/// `goal` at `stamp_s`. `grid_resolution_m` is the costmap's cell size (map configuration).
+SensedScene senseScene(const nav::RoadPerception& perception, const geometry::Pose2D& pose,
+                       double speed_m_s, const geometry::Pose2D& goal, double stamp_s,
+                       double grid_resolution_m);
+/// The scene as `perception` and `services` know it now.
 SensedScene senseScene(const nav::RoadPerception& perception, const nav::Services& services,
                        double grid_resolution_m);
 
