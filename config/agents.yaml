@@ -40,9 +40,10 @@ agents:
 # With verify: true, a validated patch is rolled out in perturbed copies of the world the car
 # perceives before it drives; it is swapped only when every copy passes, else its numeric
 # ports are searched, then the agents are asked again with the findings, then the operator
-# is called. Off by default (headless runner only): a verification takes 10 s and more of
-# wall time, and its cheaper rollouts reject passes that drive well (README, "Verifying a
-# patch before it drives").
+# is called; the headless runner and the ROS trigger both do it. Off by default: on the
+# suite it rejects three passes that drive well (perturbed copies of blockages over the lane
+# line), and a verification takes a median 30 s of wall time (README, "Verifying a patch
+# before it drives").
 verification:
   verify: false                   # true verifies each validated patch before the swap
   copies: 16                      # copy 0 is the perceived world itself
