@@ -40,16 +40,18 @@ agents:
 # With verify: true, a validated patch is rolled out in perturbed copies of the world the car
 # perceives before it drives; it is swapped only when every copy passes, else its numeric
 # ports are searched, then the agents are asked again with the findings, then the operator
-# is called. Off by default (headless runner only): a verification takes 10 s and more of
-# wall time, and its cheaper rollouts reject passes that drive well (README, "Verifying a
-# patch before it drives").
+# is called; the headless runner and the ROS trigger both do it. Off by default: on the
+# suite it rejects three passes that drive well (perturbed copies of blockages over the lane
+# line), and a verification takes a median 30 s of wall time (README, "Verifying a patch
+# before it drives").
 verification:
   verify: false                   # true verifies each validated patch before the swap
   copies: 16                      # copy 0 is the perceived world itself
   seed: 1                         # equal seeds give equal verdicts
   horizon_s: 60                   # sim seconds a rollout gives the patch to finish (a pass
                                   # that waits for oncoming traffic takes 40)
-  rollout_batch_size: 400         # MPPI samples per iteration in a rollout (config/mppi.yaml: 1500)
+  rollout_batch_size: 0           # MPPI samples per iteration in a rollout; 0: the drive's own
+                                  # (config/mppi.yaml: 1500; fewer stop at tight gaps the drive passes)
   max_search_candidates: 8        # port settings tried when a copy fails
   unseen_traffic: true            # copies add traffic from beyond the LiDAR's range
   threads: 0                      # rollouts in parallel; 0: one per hardware thread
