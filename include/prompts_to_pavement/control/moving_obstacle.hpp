@@ -9,12 +9,12 @@ namespace p2p::control {
 /// controller computes its next command; the box is `length_m` along `yaw_rad` and
 /// `width_m` across it.
 struct MovingObstacle {
-  int track_id = 0;  ///< the obstacle tracker's id; 0 when it does not come from a tracker
   geometry::Vec2 position = geometry::Vec2::Zero();
   geometry::Vec2 velocity = geometry::Vec2::Zero();  ///< m/s
   double length_m = 0.0;
   double width_m = 0.0;
   double yaw_rad = 0.0;
+  int track_id = 0;  ///< the obstacle tracker's id; 0 when it does not come from a tracker
 
   /// Where the box's centre is `time_s` from now under constant velocity.
   geometry::Vec2 predictedPosition(double time_s) const { return position + velocity * time_s; }
