@@ -19,6 +19,7 @@ endfunction()
 # Conversions and the helpers every node shares.
 add_library(p2p_ros
   src/ros/convert.cpp
+  src/ros/lockstep.cpp
   src/ros/node_support.cpp
   src/ros/scan_costmap.cpp)
 target_include_directories(p2p_ros SYSTEM PUBLIC ${catkin_INCLUDE_DIRS})
@@ -55,6 +56,13 @@ if(CATKIN_ENABLE_TESTING)
                         Threads::Threads)
   add_dependencies(test_stack_outcome ${PROJECT_NAME}_generate_messages_cpp)
   add_dependencies(tests test_stack_outcome)
+  # Two offline backends side by side, each on a free port.
+  add_executable(test_offline_endpoints test/ros/test_offline_endpoints.cpp)
+  target_include_directories(test_offline_endpoints SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(test_offline_endpoints ${catkin_LIBRARIES} ${GTEST_LIBRARIES}
+                        PkgConfig::CPP_HTTPLIB nlohmann_json::nlohmann_json Threads::Threads)
+  add_dependencies(tests test_offline_endpoints)
+  add_rostest(test/ros/offline_endpoints.test DEPENDENCIES test_offline_endpoints offline_agents_node)
   foreach(test fire_truck_blockage open_road replan_pull_over closed_endpoint untrusted_inputs
                three_goals server_respawn replan_flood oncoming_meets_at_truck sim_reset)
     add_rostest(test/ros/${test}.test DEPENDENCIES test_stack_outcome)

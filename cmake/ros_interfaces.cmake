@@ -5,7 +5,7 @@ set(P2P_CATKIN_COMPONENTS
 find_package(catkin REQUIRED COMPONENTS ${P2P_CATKIN_COMPONENTS})
 
 add_message_files(DIRECTORY msg FILES BtFailure.msg CollisionMonitorIntervention.msg)
-add_service_files(DIRECTORY srv FILES LoadSubtree.srv SpawnObstacle.srv)
+add_service_files(DIRECTORY srv FILES LoadSubtree.srv SpawnObstacle.srv StepReport.srv)
 add_action_files(DIRECTORY action FILES ComputePathToPose.action FollowPath.action)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs nav_msgs actionlib_msgs)
 

@@ -5,7 +5,8 @@ add_library(p2p_sim STATIC
   src/sim/lidar.cpp
   src/sim/camera.cpp
   src/sim/renderer.cpp
-  src/sim/simulation.cpp)
+  src/sim/simulation.cpp
+  src/sim/step_gate.cpp)
 target_include_directories(p2p_sim SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(p2p_sim PUBLIC p2p_world opencv_core opencv_imgproc)
 
@@ -16,5 +17,6 @@ p2p_add_gtest(test_sim_model SOURCES test/sim/test_bicycle_model.cpp test/sim/te
   LIBS p2p_sim gtest_main)
 p2p_add_gtest(test_sim_renderer SOURCES test/sim/test_renderer.cpp LIBS p2p_sim gtest_main)
 p2p_add_gtest(test_sim_simulation SOURCES test/sim/test_simulation.cpp LIBS p2p_sim gtest_main)
+p2p_add_gtest(test_sim_step_gate SOURCES test/sim/test_step_gate.cpp LIBS p2p_sim gtest_main)
 
 p2p_add_benchmark(bench_sim SOURCES bench/sim/bench_sim.cpp LIBS p2p_sim)

@@ -4,18 +4,26 @@
   <arg name="scenario" default="fire_truck_blockage" doc="name of a file in config/scenarios/"/>
   <arg name="scenario_file" default="$(find prompts_to_pavement)/config/scenarios/$(arg scenario).yaml"/>
   <arg name="use_sim_time" default="true"/>
-  <arg name="real_time_factor" default="1.0" doc="sim seconds per wall second"/>
+  <arg name="real_time_factor" default="1.0" doc="sim seconds per wall second (at most, in lockstep)"/>
+  <arg name="lockstep" default="true"
+       doc="the sim steps only when the navigator and the controller have done their cycle for
+            its time, so runs end alike on a fast and a loaded machine; false: real time (the
+            clock runs on, for demos with rviz at a steady pace)"/>
   <arg name="rviz" default="false"/>
   <arg name="auto_goal" default="true" doc="drive to the scenario's goal without waiting for one"/>
   <arg name="base_url" default="" doc="chat-completions endpoint; empty: config/agents.yaml"/>
   <arg name="model" default="" doc="model name; empty: config/agents.yaml"/>
   <arg name="offline_agents" default="true" doc="start the rule-based offline backend"/>
+  <arg name="offline_port" default="0"
+       doc="the offline backend's port; 0: a free one, so that stacks run side by side"/>
   <arg name="record" default="false" doc="rosbag the key topics to ~/.ros/p2p_*.bag"/>
 
   <include file="$(find prompts_to_pavement)/launch/sim.launch">
     <arg name="scenario_file" value="$(arg scenario_file)"/>
     <arg name="use_sim_time" value="$(arg use_sim_time)"/>
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
+    <arg name="lockstep" value="$(arg lockstep)"/>
+    <arg name="lockstep_wait_for" value="/bt_navigator"/>
     <arg name="rviz" value="$(arg rviz)"/>
   </include>
 
@@ -60,12 +68,15 @@
     <param name="vehicle" value="$(find prompts_to_pavement)/config/vehicle.yaml"/>
     <param name="perception" value="$(find prompts_to_pavement)/config/perception.yaml"/>
     <param name="base_url" value="$(arg base_url)"/>
+    <!-- Without base_url: the URL the offline backend serves, once it has bound its port. -->
+    <param if="$(arg offline_agents)" name="base_url_param" value="/offline_agents/base_url"/>
     <param name="model" value="$(arg model)"/>
   </node>
 
   <node if="$(arg offline_agents)" pkg="prompts_to_pavement" type="offline_agents"
         name="offline_agents" output="screen">
     <param name="agents_config" value="$(find prompts_to_pavement)/config/agents.yaml"/>
+    <param name="port" value="$(arg offline_port)"/>
   </node>
 
   <node if="$(arg record)" pkg="rosbag" type="record" name="record"

@@ -3,15 +3,20 @@
   <arg name="scenario" default="fire_truck_blockage" doc="name of a file in config/scenarios/"/>
   <arg name="scenario_file" default="$(find prompts_to_pavement)/config/scenarios/$(arg scenario).yaml"/>
   <arg name="use_sim_time" default="true"/>
-  <arg name="real_time_factor" default="1.0"/>
+  <arg name="real_time_factor" default="1.0" doc="sim seconds per wall second (at most, in lockstep)"/>
+  <arg name="lockstep" default="true"
+       doc="each sim step waits for the nodes that report on /sim/step_report; false: real time"/>
+  <arg name="lockstep_wait_for" default="" doc="nodes the first step waits for, e.g. /bt_navigator"/>
   <arg name="rviz" default="false"/>
 
   <param name="/use_sim_time" value="$(arg use_sim_time)"/>
+  <param name="/lockstep" value="$(arg lockstep)"/>
 
   <node pkg="prompts_to_pavement" type="sim" name="sim" output="screen" required="true">
     <param name="scenario" value="$(arg scenario_file)"/>
     <param name="vehicle" value="$(find prompts_to_pavement)/config/vehicle.yaml"/>
     <param name="real_time_factor" value="$(arg real_time_factor)"/>
+    <param name="lockstep_wait_for" value="$(arg lockstep_wait_for)"/>
   </node>
 
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz"

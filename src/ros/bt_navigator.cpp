@@ -15,6 +15,7 @@
 #include "prompts_to_pavement/nav/register_nodes.hpp"
 #include "prompts_to_pavement/nav/services_clock.hpp"
 #include "prompts_to_pavement/ros/convert.hpp"
+#include "prompts_to_pavement/ros/lockstep.hpp"
 #include "prompts_to_pavement/ros/node_support.hpp"
 #include "prompts_to_pavement/ros/trigger_policy.hpp"
 
@@ -115,6 +116,7 @@ BtNavigator::BtNavigator(::ros::NodeHandle nh, ::ros::NodeHandle private_nh)
       scenario_(loadScenarioParam(private_nh)),
       move_base_(nh, "move_base", /*auto_start=*/false) {
   RosServicesSettings services_settings;
+  services_settings.lockstep = lockstepEnabled();
   services_settings.perception = loadPerceptionParam(private_nh);
   services_ = std::make_shared<RosServices>(nh_, scenario_, loadVehicleParam(private_nh),
                                             services_settings);
@@ -160,12 +162,21 @@ void BtNavigator::spin() {
   }
   while (::ros::ok() && ::ros::Time::now().isZero()) ::ros::WallDuration(0.05).sleep();
   if (settings_.auto_goal) startGoal(scenario_.goal);
-  ::ros::Rate rate(settings_.tick_rate_hz);
-  while (::ros::ok()) {
+  // With /lockstep the sim holds each tick's sim time until the tick (its plans, the first
+  // command of each follow_path goal, its stops) is done.
+  LockstepCycle cycle(nh_, settings_.tick_rate_hz);
+  ROS_INFO("bt_navigator: ticking at %.0f Hz of sim time%s", settings_.tick_rate_hz,
+           cycle.lockstep() ? " in lockstep with the sim" : "");
+  // The first tick after the sim's next step: in lockstep the sim holds its first step until
+  // this report, and only a step sends the car's state (to every node subscribed by now).
+  cycle.start(::ros::Time::now() + ::ros::Duration(0, 1));
+  while (cycle.wait()) {
+    if (cycle.lockstep()) services_->awaitState(::ros::Time::now());
     serveMoveBase();
     tick();
     publishStatus();
-    rate.sleep();
+    cycle.commanded(services_->lastCommandStamp());
+    cycle.done();
   }
 }
 

@@ -27,7 +27,7 @@ CollisionMonitorNode::CollisionMonitorNode(::ros::NodeHandle nh, ::ros::NodeHand
       monitor_(makeMonitor(private_nh)),
       wheelbase_m_(loadVehicleParam(private_nh).wheelbase_m) {
   private_nh.param("source_timeout", source_timeout_s_, source_timeout_s_);
-  command_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel", 1);
+  command_pub_ = nh_.advertise<geometry_msgs::TwistStamped>("cmd_vel", 1);
   intervention_pub_ = nh_.advertise<prompts_to_pavement::CollisionMonitorIntervention>(
       "collision_monitor/intervention", 5, /*latch=*/true);
   command_sub_ = nh_.subscribe("cmd_vel_raw", 5, &CollisionMonitorNode::onCommand, this);
@@ -51,8 +51,8 @@ void CollisionMonitorNode::onScan(const sensor_msgs::LaserScan::ConstPtr& scan) 
   scan_stamp_ = scan->header.stamp;
 }
 
-void CollisionMonitorNode::onCommand(const geometry_msgs::Twist& twist) {
-  const sim::VelocityCommand requested = fromTwist(twist);
+void CollisionMonitorNode::onCommand(const geometry_msgs::TwistStamped& command) {
+  const sim::VelocityCommand requested = fromTwist(command.twist);
   const ::ros::Time now = ::ros::Time::now();
   const bool has_sources =
       odom_ && scan_stamp_ && (now - *scan_stamp_).toSec() <= source_timeout_s_;
@@ -61,7 +61,7 @@ void CollisionMonitorNode::onCommand(const geometry_msgs::Twist& twist) {
       ROS_WARN_THROTTLE(5.0, "collision_monitor: no odometry or no scan within %.1f s; stopping",
                         source_timeout_s_);
     }
-    command_pub_.publish(geometry_msgs::Twist());
+    command_pub_.publish(toTwistStamped({}, command.header.stamp));
     return;
   }
   control::MonitorInput input;
@@ -76,7 +76,7 @@ void CollisionMonitorNode::onCommand(const geometry_msgs::Twist& twist) {
   input.scan_points = scan_points_;
   const std::size_t before = monitor_.interventions().size();
   const control::Command limited = monitor_.limit(input);
-  command_pub_.publish(toTwist({limited.v_m_s, limited.omega_rad_s}));
+  command_pub_.publish(toTwistStamped({limited.v_m_s, limited.omega_rad_s}, command.header.stamp));
   if (monitor_.interventions().size() > before)
     publishIntervention(monitor_.interventions().back());
 }

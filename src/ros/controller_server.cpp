@@ -4,7 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include <geometry_msgs/Twist.h>
+#include <geometry_msgs/TwistStamped.h>
 #include <nav_msgs/Path.h>
 #include <visualization_msgs/MarkerArray.h>
 
@@ -22,6 +22,9 @@ constexpr std::uint8_t kBlocked = 1;
 constexpr std::uint8_t kNoProgress = 2;
 constexpr std::uint8_t kCancelled = 3;
 constexpr std::uint8_t kInvalidPath = 4;
+
+/// Wall seconds a cycle in lockstep waits for the state of its sim time to arrive.
+constexpr double kStateWait_s = 0.5;
 
 std::unique_ptr<control::Controller> makeController(const ::ros::NodeHandle& private_nh) {
   auto settings = control::loadMppiSettings(requiredParam(private_nh, "mppi"));
@@ -48,21 +51,23 @@ ControllerServer::ControllerServer(::ros::NodeHandle nh, ::ros::NodeHandle priva
           false) {
   private_nh.param("control_rate", control_rate_hz_, control_rate_hz_);
   private_nh.param("candidates", candidate_count_, candidate_count_);
+  cycle_ = std::make_unique<LockstepCycle>(nh_, control_rate_hz_);
   // The collision monitor passes it on to the car's /cmd_vel.
-  cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel_raw", 1);
+  cmd_pub_ = nh_.advertise<geometry_msgs::TwistStamped>("cmd_vel_raw", 1);
   local_plan_pub_ = nh_.advertise<nav_msgs::Path>("local_plan", 1);
   candidates_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("mppi/candidates", 1);
   odom_sub_ = nh_.subscribe("odom", 5, &ControllerServer::onOdom, this);
   speed_sub_ = nh_.subscribe("speed_limit", 1, &ControllerServer::onSpeedLimit, this);
   server_.start();
-  ROS_INFO("controller_server: MPPI with %d samples x %d steps at %.0f Hz",
-           controller_->settings().batch_size, controller_->settings().time_steps,
-           control_rate_hz_);
+  ROS_INFO("controller_server: MPPI with %d samples x %d steps at %.0f Hz%s",
+           controller_->settings().batch_size, controller_->settings().time_steps, control_rate_hz_,
+           cycle_->lockstep() ? " (lockstep: the sim waits for each cycle)" : "");
 }
 
 void ControllerServer::onOdom(const nav_msgs::Odometry& odom) {
   std::lock_guard<std::mutex> lock(state_mutex_);
   speed_m_s_ = odom.twist.twist.linear.x;
+  odom_stamp_ = odom.header.stamp;
 }
 
 void ControllerServer::onSpeedLimit(const std_msgs::Float64& limit) {
@@ -71,12 +76,16 @@ void ControllerServer::onSpeedLimit(const std_msgs::Float64& limit) {
 }
 
 void ControllerServer::publishStop() {
-  cmd_pub_.publish(geometry_msgs::Twist());
+  const ::ros::Time now = ::ros::Time::now();
+  cmd_pub_.publish(toTwistStamped({}, now));
+  cycle_->commanded(now);
 }
 
 void ControllerServer::finish(std::uint8_t code, const std::string& message, bool succeeded) {
   controller_->clearPath();
   publishStop();
+  // Before the result: whoever waits for it may report to the sim next.
+  cycle_->idle();
   endGoal(code, message, succeeded);
 }
 
@@ -106,7 +115,10 @@ void ControllerServer::onGoal(const prompts_to_pavement::FollowPathGoalConstPtr&
     controller_->setPath(path);
   }
   replan_pending_ = false;
-  ::ros::Rate rate(control_rate_hz_);
+  // A preempt ends the wait for the next cycle: a replaced path is handed over at once, so in
+  // lockstep the new goal's first command is for the state the navigator sent it from.
+  const auto preempted = [this] { return server_.isPreemptRequested(); };
+  cycle_->start(::ros::Time::now());
   while (::ros::ok()) {
     if (server_.isPreemptRequested()) {
       if (server_.isNewGoalAvailable()) {
@@ -118,10 +130,20 @@ void ControllerServer::onGoal(const prompts_to_pavement::FollowPathGoalConstPtr&
       }
       return;
     }
+    const ::ros::Time now = ::ros::Time::now();
+    if (cycle_->lockstep()) {
+      awaitWall(
+          [&] {
+            std::lock_guard<std::mutex> lock(state_mutex_);
+            return odom_stamp_ >= now && tf_buffer_.canTransform(kMapFrame, kBaseFrame, now);
+          },
+          kStateWait_s);
+    }
     const auto pose = lookupPose(tf_buffer_, kBaseFrame, ::ros::Time(0));
     if (!pose) {
       publishStop();
-      rate.sleep();
+      cycle_->done();
+      cycle_->wait(preempted);
       continue;
     }
     double speed = 0.0;
@@ -133,7 +155,7 @@ void ControllerServer::onGoal(const prompts_to_pavement::FollowPathGoalConstPtr&
     }
     if (goal->max_speed > 0.0F) cap = std::min(cap, static_cast<double>(goal->max_speed));
     controller_->setSpeedLimit(cap);
-    const double now_s = ::ros::Time::now().toSec();
+    const double now_s = now.toSec();
     const control::ControllerOutput output =
         costmap_.withCostmap([&](const planning::Costmap& costmap) {
           return controller_->computeCommand(*pose, speed, costmap, now_s);
@@ -154,14 +176,18 @@ void ControllerServer::onGoal(const prompts_to_pavement::FollowPathGoalConstPtr&
       case control::ControllerStatus::following:
         break;
     }
-    cmd_pub_.publish(toTwist({output.command.v_m_s, output.command.omega_rad_s}));
+    cmd_pub_.publish(toTwistStamped({output.command.v_m_s, output.command.omega_rad_s}, now));
+    cycle_->commanded(now);
     prompts_to_pavement::FollowPathFeedback feedback;
     const auto& end = path.poses.back();
     feedback.distance_to_goal = static_cast<float>(std::hypot(end.x - pose->x, end.y - pose->y));
     feedback.speed = static_cast<float>(speed);
-    server_.publishFeedback(feedback);
     publishTrajectories();
-    rate.sleep();
+    // The sim learns of this cycle before anyone sees its feedback (the navigator waits for
+    // a new goal's first one before it reports its own cycle).
+    cycle_->done();
+    server_.publishFeedback(feedback);
+    cycle_->wait(preempted);
   }
 }
 

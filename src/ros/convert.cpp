@@ -203,6 +203,15 @@ sim::VelocityCommand fromTwist(const geometry_msgs::Twist& twist) {
   return {twist.linear.x, twist.angular.z};
 }
 
+geometry_msgs::TwistStamped toTwistStamped(const sim::VelocityCommand& command,
+                                           const ::ros::Time& stamp) {
+  geometry_msgs::TwistStamped msg;
+  msg.header.stamp = stamp;
+  msg.header.frame_id = kBaseFrame;
+  msg.twist = toTwist(command);
+  return msg;
+}
+
 sensor_msgs::LaserScan toLaserScanMsg(const sim::LidarScan& scan, const ::ros::Time& stamp,
                                       const std::string& frame) {
   sensor_msgs::LaserScan msg;

@@ -11,7 +11,13 @@
 
 namespace p2p::ros {
 
-OfflineAgentsNode::OfflineAgentsNode(::ros::NodeHandle private_nh) {
+namespace {
+
+constexpr char kBaseUrlParam[] = "base_url";
+
+}  // namespace
+
+OfflineAgentsNode::OfflineAgentsNode(::ros::NodeHandle private_nh) : private_nh_(private_nh) {
   offline::OfflineSettings settings;
   std::string config_path;
   if (private_nh.getParam("agents_config", config_path)) {
@@ -20,15 +26,22 @@ OfflineAgentsNode::OfflineAgentsNode(::ros::NodeHandle private_nh) {
     settings.port = config->offline_port;
   }
   private_nh.param("port", settings.port, settings.port);
+  if (settings.port < 0 || settings.port > 65535) {
+    throw std::runtime_error("offline_agents: ~port must be 0 (a free port) or 1..65535, got " +
+                             std::to_string(settings.port));
+  }
   settings.log = [](const std::string& line) { ROS_INFO("offline_agents: %s", line.c_str()); };
   server_ = std::make_unique<offline::OfflineServer>(settings);
   const auto port = server_->start();
   if (!port) throw std::runtime_error("offline_agents: " + port.error().describe());
-  ROS_INFO("offline_agents: rule-based reference backend (no neural model) serving %s",
-           server_->baseUrl().c_str());
+  private_nh_.setParam(kBaseUrlParam, server_->baseUrl());
+  ROS_INFO("offline_agents: rule-based reference backend (no neural model) serving %s (%s)",
+           server_->baseUrl().c_str(), private_nh_.resolveName(kBaseUrlParam).c_str());
 }
 
 OfflineAgentsNode::~OfflineAgentsNode() {
+  // A trigger started later must not read the URL of a server that is gone.
+  private_nh_.deleteParam(kBaseUrlParam);
   server_->stop();
 }
 

@@ -10,6 +10,7 @@
 
 #include "prompts_to_pavement/geometry/angles.hpp"
 #include "prompts_to_pavement/ros/convert.hpp"
+#include "prompts_to_pavement/ros/lockstep.hpp"
 #include "prompts_to_pavement/ros/node_support.hpp"
 #include "prompts_to_pavement/ros/trigger_policy.hpp"
 
@@ -86,7 +87,7 @@ RosServices::RosServices(::ros::NodeHandle nh, const world::Scenario& scenario,
   speed_pub_ = nh_.advertise<std_msgs::Float64>("speed_limit", 1, /*latch=*/true);
   clear_pub_ = nh_.advertise<std_msgs::Empty>("costmap/clear", 1);
   // The stops go to the collision monitor too, the one publisher of the car's /cmd_vel.
-  cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel_raw", 1);
+  cmd_pub_ = nh_.advertise<geometry_msgs::TwistStamped>("cmd_vel_raw", 1);
   operator_pub_ = nh_.advertise<std_msgs::String>("operator_request", 1, /*latch=*/true);
   tracks_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("tracks", 1);
   plan_pub_ = nh_.advertise<nav_msgs::Path>("plan", 1, /*latch=*/true);
@@ -135,6 +136,21 @@ void RosServices::onScan(const geometry::Pose2D& sensor, const std::vector<Vec2>
 void RosServices::onOdom(const nav_msgs::Odometry& odom) {
   std::lock_guard<std::mutex> lock(mutex_);
   velocity_ = {odom.twist.twist.linear.x, odom.twist.twist.angular.z};
+  odom_stamp_ = odom.header.stamp;
+}
+
+void RosServices::awaitState(const ::ros::Time& stamp) const {
+  awaitWall(
+      [&] {
+        std::lock_guard<std::mutex> lock(mutex_);
+        return odom_stamp_ >= stamp && tf_buffer_.canTransform(kMapFrame, kBaseFrame, stamp);
+      },
+      0.5);
+}
+
+::ros::Time RosServices::lastCommandStamp() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return last_command_stamp_;
 }
 
 nav::PlanResult RosServices::plan(const nav::Pose2D& goal, const std::string& planner_id) {
@@ -150,13 +166,22 @@ nav::PlanResult RosServices::plan(const nav::Pose2D& goal, const std::string& pl
   request.goal = toPoseStamped(goal, ::ros::Time::now());
   request.use_start = false;
   plan_client_.sendGoal(request);
-  if (!plan_client_.waitForResult(::ros::Duration(settings_.plan_timeout_s))) {
-    plan_client_.cancelGoal();
-    if (!plan_client_.isServerConnected()) return unavailable;
-    return {{},
-            nav::PlanError::no_path_within_budget,
-            "compute_path_to_pose did not answer within " +
-                std::to_string(settings_.plan_timeout_s) + " s"};
+  // Polled in wall time: in lockstep sim time stands still until the answer is in, and a
+  // planner that goes away meanwhile is noticed at once.
+  const ::ros::Time deadline = ::ros::Time::now() + ::ros::Duration(settings_.plan_timeout_s);
+  while (!plan_client_.getState().isDone()) {
+    if (!plan_client_.isServerConnected()) {
+      plan_client_.cancelGoal();
+      return unavailable;
+    }
+    if (!::ros::ok() || ::ros::Time::now() > deadline) {
+      plan_client_.cancelGoal();
+      return {{},
+              nav::PlanError::no_path_within_budget,
+              "compute_path_to_pose did not answer within " +
+                  std::to_string(settings_.plan_timeout_s) + " s"};
+    }
+    ::ros::WallDuration(0.001).sleep();
   }
   const auto result = plan_client_.getResult();
   if (!result) {
@@ -242,46 +267,76 @@ void RosServices::refreshCurrent() const {
 }
 
 nav::MotionId RosServices::follow(const nav::Path& path, const std::string& controller_id) {
-  std::lock_guard<std::mutex> lock(mutex_);
-  Motion motion;
-  motion.kind = Motion::Kind::follow;
-  const nav::MotionId id = startMotion(motion);
-  if (!controller_id.empty() && controller_id != "FollowPath") {
-    motions_[id].state = {MotionStatus::failed, "controller_id '" + controller_id +
-                                                    "' is unknown; use '' or 'FollowPath'"};
-  } else if (path.empty()) {
-    motions_[id].state = {MotionStatus::failed, "the path is empty"};
-  } else if (!follow_client_.isServerConnected()) {
-    motions_[id].state = {MotionStatus::failed, serverUnavailableReason("controller_server")};
-  } else {
+  nav::MotionId id = nav::kNoMotion;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    Motion motion;
+    motion.kind = Motion::Kind::follow;
+    id = startMotion(motion);
+    if (!controller_id.empty() && controller_id != "FollowPath") {
+      motions_[id].state = {MotionStatus::failed, "controller_id '" + controller_id +
+                                                      "' is unknown; use '' or 'FollowPath'"};
+      return id;
+    }
+    if (path.empty()) {
+      motions_[id].state = {MotionStatus::failed, "the path is empty"};
+      return id;
+    }
+    if (!follow_client_.isServerConnected()) {
+      motions_[id].state = {MotionStatus::failed, serverUnavailableReason("controller_server")};
+      return id;
+    }
     prompts_to_pavement::FollowPathGoal goal;
     goal.path = toPathMsg(path, ::ros::Time::now());
-    follow_client_.sendGoal(goal);
+    sendFollowGoal(goal);
   }
+  awaitGoalStart();
   return id;
+}
+
+void RosServices::sendFollowGoal(const prompts_to_pavement::FollowPathGoal& goal) {
+  follow_feedbacks_ = 0;
+  follow_client_.sendGoal(
+      goal, FollowClient::SimpleDoneCallback(), FollowClient::SimpleActiveCallback(),
+      [this](const prompts_to_pavement::FollowPathFeedbackConstPtr&) { ++follow_feedbacks_; });
+}
+
+void RosServices::awaitGoalStart() {
+  if (!settings_.lockstep) return;
+  const bool started =
+      awaitWall([this] { return follow_feedbacks_ > 0 || follow_client_.getState().isDone(); },
+                settings_.goal_start_wait_s);
+  if (!started) {
+    ROS_WARN("bt_navigator: follow_path sent no feedback within %.1f s of wall time",
+             settings_.goal_start_wait_s);
+  }
 }
 
 nav::MotionId RosServices::drive(const nav::DriveRequest& request) {
   const nav::Pose2D start = pose();
-  std::lock_guard<std::mutex> lock(mutex_);
-  Motion motion;
-  motion.kind = Motion::Kind::drive;
-  motion.deadline_s = now() + request.time_allowance_s;
-  motion.drive.emplace(perception_.road(), start, request);
-  const nav::MotionId id = startMotion(motion);
-  if (request.distance_m <= 0.0 || request.speed_m_s == 0.0) {
-    motions_[id].state = {MotionStatus::failed,
-                          "a drive needs a positive distance and a non-zero speed"};
-    return id;
+  nav::MotionId id = nav::kNoMotion;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    Motion motion;
+    motion.kind = Motion::Kind::drive;
+    motion.deadline_s = now() + request.time_allowance_s;
+    motion.drive.emplace(perception_.road(), start, request);
+    id = startMotion(motion);
+    if (request.distance_m <= 0.0 || request.speed_m_s == 0.0) {
+      motions_[id].state = {MotionStatus::failed,
+                            "a drive needs a positive distance and a non-zero speed"};
+      return id;
+    }
+    if (!follow_client_.isServerConnected()) {
+      motions_[id].state = {MotionStatus::failed, serverUnavailableReason("controller_server")};
+      return id;
+    }
+    prompts_to_pavement::FollowPathGoal goal;
+    goal.path = toPathMsg(motions_[id].drive->path(), ::ros::Time::now());
+    goal.max_speed = static_cast<float>(std::abs(request.speed_m_s));
+    sendFollowGoal(goal);
   }
-  if (!follow_client_.isServerConnected()) {
-    motions_[id].state = {MotionStatus::failed, serverUnavailableReason("controller_server")};
-    return id;
-  }
-  prompts_to_pavement::FollowPathGoal goal;
-  goal.path = toPathMsg(motion.drive->path(), ::ros::Time::now());
-  goal.max_speed = static_cast<float>(std::abs(request.speed_m_s));
-  follow_client_.sendGoal(goal);
+  awaitGoalStart();
   return id;
 }
 
@@ -324,7 +379,9 @@ void RosServices::stop() {
 }
 
 void RosServices::publishZeroCommand() const {
-  cmd_pub_.publish(geometry_msgs::Twist());
+  // Callers hold mutex_, which guards the stamp.
+  last_command_stamp_ = ::ros::Time::now();
+  cmd_pub_.publish(toTwistStamped({}, last_command_stamp_));
 }
 
 void RosServices::clearCostmap() {

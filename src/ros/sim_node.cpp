@@ -2,7 +2,10 @@
 
 #include <cmath>
 #include <cstring>
+#include <sstream>
 #include <stdexcept>
+
+#include <ros/callback_queue.h>
 
 #include <nav_msgs/Odometry.h>
 #include <rosgraph_msgs/Clock.h>
@@ -11,6 +14,7 @@
 #include <std_msgs/Int32.h>
 
 #include "prompts_to_pavement/ros/convert.hpp"
+#include "prompts_to_pavement/ros/lockstep.hpp"
 #include "prompts_to_pavement/ros/node_support.hpp"
 #include "prompts_to_pavement/world/occupancy_grid.hpp"
 
@@ -22,15 +26,31 @@ SimNodeSettings SimNodeSettings::fromParams(const ::ros::NodeHandle& private_nh)
   private_nh.param("command_timeout", settings.command_timeout_s, settings.command_timeout_s);
   private_nh.param("camera_rate", settings.camera_rate_hz, settings.camera_rate_hz);
   private_nh.param("marker_rate", settings.marker_rate_hz, settings.marker_rate_hz);
+  settings.lockstep = lockstepEnabled();
+  private_nh.param("lockstep_timeout", settings.lockstep_timeout_s, settings.lockstep_timeout_s);
+  private_nh.param("lockstep_start_timeout", settings.lockstep_start_timeout_s,
+                   settings.lockstep_start_timeout_s);
+  std::string wait_for;
+  private_nh.param<std::string>("lockstep_wait_for", wait_for, "");
+  std::istringstream names(wait_for);
+  for (std::string name; names >> name;) {
+    settings.lockstep_wait_for.push_back(::ros::names::resolve(name));
+  }
   if (settings.real_time_factor <= 0.0) {
     throw std::runtime_error("~real_time_factor must be > 0, got " +
                              std::to_string(settings.real_time_factor));
+  }
+  if (settings.lockstep_timeout_s <= 0.0 || settings.lockstep_start_timeout_s <= 0.0) {
+    throw std::runtime_error("~lockstep_timeout and ~lockstep_start_timeout must be > 0");
   }
   return settings;
 }
 
 SimNode::SimNode(::ros::NodeHandle nh, ::ros::NodeHandle private_nh)
-    : nh_(nh), private_nh_(private_nh), settings_(SimNodeSettings::fromParams(private_nh)) {
+    : nh_(nh),
+      private_nh_(private_nh),
+      settings_(SimNodeSettings::fromParams(private_nh)),
+      gate_(settings_.lockstep_wait_for) {
   sim_ = std::make_unique<sim::Simulation>(loadScenarioParam(private_nh),
                                            loadVehicleParam(private_nh));
 
@@ -46,9 +66,21 @@ SimNode::SimNode(::ros::NodeHandle nh, ::ros::NodeHandle private_nh)
   command_sub_ = nh_.subscribe("cmd_vel", 5, &SimNode::onCommand, this);
   spawn_srv_ = private_nh_.advertiseService("spawn_obstacle", &SimNode::onSpawnObstacle, this);
   reset_srv_ = private_nh_.advertiseService("reset", &SimNode::onReset, this);
+  step_report_srv_ = private_nh_.advertiseService("step_report", &SimNode::onStepReport, this);
 
   ROS_INFO("sim: scenario '%s' (%s), real time factor %.2f", sim_->scenario().name.c_str(),
            sim_->scenario().source.c_str(), settings_.real_time_factor);
+  if (settings_.lockstep) {
+    std::string names;
+    for (const std::string& name : settings_.lockstep_wait_for) names += " " + name;
+    ROS_INFO(
+        "sim: lockstep: each step waits for the nodes due on %s (up to %.1f s of wall time "
+        "each); the first waits for%s",
+        private_nh_.resolveName("step_report").c_str(), settings_.lockstep_timeout_s,
+        names.empty() ? " no node" : names.c_str());
+  } else {
+    ROS_INFO("sim: real time: the clock runs on whether or not the nodes keep up");
+  }
   publishClock();
   publishStaticFrames();
   publishMap();
@@ -65,6 +97,7 @@ void SimNode::spin() {
   ::ros::WallTime next_step = ::ros::WallTime::now();
   while (::ros::ok()) {
     ::ros::spinOnce();
+    if (settings_.lockstep) awaitParticipants();
     stepOnce();
     next_step += step_period;
     const ::ros::WallTime now = ::ros::WallTime::now();
@@ -77,12 +110,46 @@ void SimNode::spin() {
   }
 }
 
+void SimNode::awaitParticipants() {
+  const double timeout_s =
+      first_step_ ? settings_.lockstep_start_timeout_s : settings_.lockstep_timeout_s;
+  const ::ros::WallTime since = ::ros::WallTime::now();
+  ::ros::WallTime clock_sent = since;
+  auto waiting = gate_.waitingFor(static_cast<sim::SimNanos>(stamp().toNSec()));
+  while (!waiting.empty() && ::ros::ok()) {
+    if (first_step_ && (::ros::WallTime::now() - clock_sent).toSec() > 0.1) {
+      // Nodes that come up during the start wait see the clock only when it is sent again.
+      publishClock();
+      clock_sent = ::ros::WallTime::now();
+    }
+    if ((::ros::WallTime::now() - since).toSec() > timeout_s) {
+      for (const std::string& node : waiting) {
+        ROS_WARN(
+            "sim: lockstep: %s has not reported for %.1f s of wall time at t = %.2f s; "
+            "stepping without it until it reports again",
+            node.c_str(), timeout_s, sim_->time());
+        gate_.release(node);
+      }
+      break;
+    }
+    ::ros::getGlobalCallbackQueue()->callAvailable(::ros::WallDuration(0.001));
+    waiting = gate_.waitingFor(static_cast<sim::SimNanos>(stamp().toNSec()));
+  }
+  first_step_ = false;
+}
+
+bool SimNode::onStepReport(prompts_to_pavement::StepReport::Request& request,
+                           prompts_to_pavement::StepReport::Response&) {
+  gate_.report({request.node, static_cast<sim::SimNanos>(request.next_due.toNSec()),
+                static_cast<sim::SimNanos>(request.command_stamp.toNSec())});
+  return true;
+}
+
 void SimNode::stepOnce() {
   if (sim_->time() - last_command_s_ > settings_.command_timeout_s) {
     sim_->setCommand({});
   }
   sim_->step();
-  publishClock();
   publishState();
   publishScan();
   if (sim_->time() >= next_camera_s_) {
@@ -94,11 +161,14 @@ void SimNode::stepOnce() {
     next_marker_s_ = sim_->time() + 1.0 / settings_.marker_rate_hz;
   }
   publishCollisions();
+  // Last: a node that wakes on the new time finds the state of that time already sent.
+  publishClock();
 }
 
-void SimNode::onCommand(const geometry_msgs::Twist& twist) {
-  sim_->setCommand(fromTwist(twist));
+void SimNode::onCommand(const geometry_msgs::TwistStamped& command) {
+  sim_->setCommand(fromTwist(command.twist));
   last_command_s_ = sim_->time();
+  gate_.onCommand(static_cast<sim::SimNanos>(command.header.stamp.toNSec()));
 }
 
 bool SimNode::onSpawnObstacle(prompts_to_pavement::SpawnObstacle::Request& request,

@@ -17,6 +17,23 @@ namespace p2p::ros {
 
 namespace {
 
+/// The URL in the parameter `name`, once it is set; throws after `wait_s` wall seconds.
+std::string waitForUrlParam(const std::string& name, double wait_s) {
+  const ::ros::WallTime deadline = ::ros::WallTime::now() + ::ros::WallDuration(wait_s);
+  ROS_INFO("trigger: waiting for the agents' endpoint on the parameter %s", name.c_str());
+  std::string url;
+  while (!::ros::param::get(name, url) || url.empty()) {
+    if (!::ros::ok()) throw std::runtime_error("trigger: shut down before " + name + " was set");
+    if (::ros::WallTime::now() > deadline) {
+      throw std::runtime_error("trigger: the parameter " + name + " was not set within " +
+                               std::to_string(wait_s) +
+                               " s (is offline_agents running? set ~base_url otherwise)");
+    }
+    ::ros::WallDuration(0.1).sleep();
+  }
+  return url;
+}
+
 std::string underRoot(const std::string& root, const std::string& path) {
   if (path.empty() || path.front() == '/') return path;
   return root + "/" + path;
@@ -45,6 +62,8 @@ TriggerSettings TriggerSettings::fromParams(const ::ros::NodeHandle& private_nh)
   private_nh.param<std::string>("agents_config", settings.agents_config,
                                 settings.package_root + "/config/agents.yaml");
   private_nh.param<std::string>("base_url", settings.base_url, "");
+  private_nh.param<std::string>("base_url_param", settings.base_url_param, "");
+  private_nh.param("base_url_wait", settings.base_url_wait_s, settings.base_url_wait_s);
   private_nh.param<std::string>("model", settings.model, "");
   private_nh.param<std::string>("navigator", settings.navigator, settings.navigator);
   TriggerLimits& limits = settings.limits;
@@ -79,7 +98,12 @@ Trigger::Trigger(::ros::NodeHandle nh, ::ros::NodeHandle private_nh)
       loadPerceptionParam(private_nh));
   auto config = agents::loadAgentsConfig(settings_.agents_config);
   if (!config) throw std::runtime_error(config.error().describe());
-  if (!settings_.base_url.empty()) config->endpoint.base_url = settings_.base_url;
+  if (!settings_.base_url.empty()) {
+    config->endpoint.base_url = settings_.base_url;
+  } else if (!settings_.base_url_param.empty()) {
+    config->endpoint.base_url =
+        waitForUrlParam(::ros::names::resolve(settings_.base_url_param), settings_.base_url_wait_s);
+  }
   if (!settings_.model.empty()) config->endpoint.model = settings_.model;
   auto prompts =
       agents::PromptLibrary::load(underRoot(settings_.package_root, config->pipeline.prompts_dir));

@@ -3,7 +3,7 @@
 #include <optional>
 #include <vector>
 
-#include <geometry_msgs/Twist.h>
+#include <geometry_msgs/TwistStamped.h>
 #include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
 #include <sensor_msgs/LaserScan.h>
@@ -16,8 +16,9 @@ namespace p2p::ros {
 
 /// control::CollisionMonitor as a ROS node between every command producer and the car: the
 /// controller server and the navigator publish on /cmd_vel_raw, this node passes what the
-/// monitor lets through on to /cmd_vel, which the sim drives. In: /cmd_vel_raw, /odom (pose
-/// and speed), /scan (returns placed in the map with tf at the scan's stamp). Out: /cmd_vel,
+/// monitor lets through on to /cmd_vel, which the sim drives, with the producer's stamp
+/// (geometry_msgs/TwistStamped both: the sim in lockstep waits for it). In: /cmd_vel_raw, /odom
+/// (pose and speed), /scan (returns placed in the map with tf at the scan's stamp). Out: /cmd_vel,
 /// and at the onset of each intervention a latched /collision_monitor/intervention
 /// (prompts_to_pavement/CollisionMonitorIntervention) with the counts so far. Without odometry
 /// or a scan newer than `~source_timeout` (sim seconds, default 1) every moving command is
@@ -27,7 +28,7 @@ class CollisionMonitorNode {
   CollisionMonitorNode(::ros::NodeHandle nh, ::ros::NodeHandle private_nh);
 
  private:
-  void onCommand(const geometry_msgs::Twist& twist);
+  void onCommand(const geometry_msgs::TwistStamped& command);
   void onOdom(const nav_msgs::Odometry& odom);
   void onScan(const sensor_msgs::LaserScan::ConstPtr& scan);
   void publishIntervention(const control::Intervention& intervention);

@@ -12,14 +12,17 @@
 
 #include "prompts_to_pavement/FollowPathAction.h"
 #include "prompts_to_pavement/control/controller.hpp"
+#include "prompts_to_pavement/ros/lockstep.hpp"
 #include "prompts_to_pavement/ros/scan_costmap.hpp"
 #include "prompts_to_pavement/world/scenario.hpp"
 
 namespace p2p::ros {
 
 /// The MPPI path follower as a ROS node. Action `follow_path`: runs the controller at
-/// `~control_rate` Hz of sim time, publishes /cmd_vel_raw (the collision monitor's input,
-/// never the car's /cmd_vel directly), the optimal trajectory on
+/// `~control_rate` Hz of sim time (a lockstep participant: with /lockstep the sim waits for
+/// each cycle), publishes /cmd_vel_raw (TwistStamped with the sim time of the state it
+/// used; the collision monitor's input, never the car's /cmd_vel directly), the optimal
+/// trajectory on
 /// /local_plan and sampled trajectories on /mppi/candidates, sends the distance to the path's
 /// end and the speed as feedback, and ends with FollowPath.action's result codes (goal
 /// reached, blocked, no progress, cancelled, invalid path). /speed_limit (std_msgs/Float64,
@@ -38,6 +41,7 @@ class ControllerServer {
   /// Ends the goal with `code` (succeeded, preempted for kCancelled, else aborted) only.
   void endGoal(std::uint8_t code, const std::string& message, bool succeeded);
   void publishTrajectories();
+  /// Publishes a stop stamped now and records it for the next lockstep report.
   void publishStop();
 
   ::ros::NodeHandle nh_;
@@ -48,11 +52,13 @@ class ControllerServer {
   std::unique_ptr<control::Controller> controller_;
   double control_rate_hz_ = 20.0;
   int candidate_count_ = 20;
+  std::unique_ptr<LockstepCycle> cycle_;  ///< used on the action thread only
   /// The next goal replaces one preempted while driving (set and read on the action thread).
   bool replan_pending_ = false;
 
   std::mutex state_mutex_;  ///< guards the fields below (odom and speed callbacks)
   double speed_m_s_ = 0.0;
+  ::ros::Time odom_stamp_;
   double speed_limit_m_s_ = 0.0;  ///< 0: none
 
   ::ros::Subscriber odom_sub_, speed_sub_;

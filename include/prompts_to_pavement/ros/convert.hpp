@@ -12,6 +12,7 @@
 #include <geometry_msgs/PoseStamped.h>
 #include <geometry_msgs/TransformStamped.h>
 #include <geometry_msgs/Twist.h>
+#include <geometry_msgs/TwistStamped.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <nav_msgs/Path.h>
 #include <ros/time.h>
@@ -81,6 +82,10 @@ planning::Path fromPathMsg(const nav_msgs::Path& path);
 
 geometry_msgs::Twist toTwist(const sim::VelocityCommand& command);
 sim::VelocityCommand fromTwist(const geometry_msgs::Twist& twist);
+/// A command on /cmd_vel_raw and /cmd_vel: stamped with the sim time of the state it was
+/// computed from (frame base_link), so that the sim in lockstep knows when it has arrived.
+geometry_msgs::TwistStamped toTwistStamped(const sim::VelocityCommand& command,
+                                           const ::ros::Time& stamp);
 
 /// The scan in the convention of sensor_msgs/LaserScan; beams without a return keep +inf.
 sensor_msgs::LaserScan toLaserScanMsg(const sim::LidarScan& scan, const ::ros::Time& stamp,

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <atomic>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -28,6 +29,11 @@ namespace p2p::ros {
 struct RosServicesSettings {
   double plan_timeout_s = 5.0;  ///< sim seconds to wait for compute_path_to_pose
   double server_wait_s = 30.0;  ///< wall seconds to wait for the action servers at start
+  /// In lockstep: the navigator's cycle holds the sim while it waits for a plan and for a
+  /// new follow_path goal's first command, so both take no sim time.
+  bool lockstep = false;
+  /// Wall seconds to wait (lockstep) for a follow_path goal's first feedback.
+  double goal_start_wait_s = 5.0;
   /// Sim seconds between two checks of a straight drive's way (the navigator's tick period).
   double drive_check_period_s = 0.1;
   nav::PerceptionSettings perception;
@@ -44,7 +50,7 @@ struct RosServicesSettings {
 /// from tf (map -> base_link) and the velocity from /odom. Straight drives are follow_path goals
 /// along a straight path. RequestOperator is published latched on /operator_request
 /// (std_msgs/String). A server that is gone fails the plan or motion with "planner_server
-/// unavailable" / "controller_server unavailable".
+/// unavailable" / "controller_server unavailable". Stops go to /cmd_vel_raw stamped now.
 ///
 /// Thread safety: callbacks run on an AsyncSpinner; the tree calls from its own thread;
 /// plan() blocks that thread until the planner answers.
@@ -67,6 +73,10 @@ class RosServices : public nav::Services {
   void clearPlan();
   /// The node's tf buffer (map, odom, base_link and the sensors), for goals in other frames.
   const tf2_ros::Buffer& tfBuffer() const { return tf_buffer_; }
+  /// The stamp of the newest stop this service published (zero: none yet).
+  ::ros::Time lastCommandStamp() const;
+  /// Waits (wall time, bounded) until the car's tf and odometry for sim time `stamp` are in.
+  void awaitState(const ::ros::Time& stamp) const;
 
   nav::PlanResult plan(const nav::Pose2D& goal, const std::string& planner_id) override;
   bool isPathValid(const nav::Path& path) override;
@@ -125,6 +135,10 @@ class RosServices : public nav::Services {
   /// Updates the current motion from the action state and the clock (caller holds mutex_).
   void refreshCurrent() const;
   void publishZeroCommand() const;
+  /// Sends a follow_path goal, counting its feedback (caller holds mutex_).
+  void sendFollowGoal(const prompts_to_pavement::FollowPathGoal& goal);
+  /// Lockstep: waits until the follow_path goal just sent has its first feedback or has ended.
+  void awaitGoalStart();
 
   ::ros::NodeHandle nh_;
   RosServicesSettings settings_;
@@ -141,6 +155,9 @@ class RosServices : public nav::Services {
   /// Guarded by mutex_.
   nav::RoadPerception perception_;
   nav::Velocity velocity_;
+  ::ros::Time odom_stamp_;
+  mutable ::ros::Time last_command_stamp_;
+  std::atomic<std::uint64_t> follow_feedbacks_{0};  ///< of the current follow_path goal
   /// Mutable: motionState() records a follow_path goal's end when it first sees it.
   mutable std::map<nav::MotionId, Motion> motions_;
   nav::MotionId current_ = nav::kNoMotion;

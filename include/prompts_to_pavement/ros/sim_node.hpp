@@ -2,15 +2,19 @@
 
 #include <cstdint>
 #include <memory>
+#include <string>
+#include <vector>
 
-#include <geometry_msgs/Twist.h>
+#include <geometry_msgs/TwistStamped.h>
 #include <ros/ros.h>
 #include <std_srvs/Empty.h>
 #include <tf2_ros/static_transform_broadcaster.h>
 #include <tf2_ros/transform_broadcaster.h>
 
 #include "prompts_to_pavement/SpawnObstacle.h"
+#include "prompts_to_pavement/StepReport.h"
 #include "prompts_to_pavement/sim/simulation.hpp"
+#include "prompts_to_pavement/sim/step_gate.hpp"
 
 namespace p2p::ros {
 
@@ -21,14 +25,27 @@ struct SimNodeSettings {
   double command_timeout_s = 0.5;  ///< ~command_timeout: sim seconds; then the car brakes
   double camera_rate_hz = 5.0;     ///< ~camera_rate (sim time)
   double marker_rate_hz = 10.0;    ///< ~marker_rate: /obstacles and /footprint (sim time)
+  bool lockstep = false;           ///< /lockstep (global: the participants read it too)
+  /// ~lockstep_timeout: wall seconds a step waits for a participant before it goes on
+  /// without it (with a warning) until the participant reports again.
+  double lockstep_timeout_s = 10.0;
+  /// ~lockstep_wait_for: nodes ("/a /b") the first step waits for until each has reported,
+  /// up to ~lockstep_start_timeout wall seconds, so that a run starts alike however long the
+  /// nodes take to come up.
+  std::vector<std::string> lockstep_wait_for;
+  double lockstep_start_timeout_s = 60.0;
 
   /// Reads the private parameters; throws std::runtime_error naming an invalid one.
   static SimNodeSettings fromParams(const ::ros::NodeHandle& private_nh);
 };
 
 /// The scenario world as a ROS node: steps sim::Simulation at `real_time_factor` times wall
-/// speed and publishes its time on /clock, so every other node runs on sim time. In:
-/// /cmd_vel (held until `command_timeout_s` of sim time passes without a new one). Out:
+/// speed and publishes its time on /clock, so every other node runs on sim time. With
+/// /lockstep, `real_time_factor` is the top speed and each step also waits (sim::StepGate)
+/// for the nodes that report on ~step_report (srv/StepReport): a node that is due has done
+/// its cycle and the command it sent has arrived, so outcomes do not depend on how fast the
+/// machine is. In: /cmd_vel (geometry_msgs/TwistStamped, held until `command_timeout_s` of
+/// sim time passes without a new one). Out:
 /// /odom, tf map->odom->base_link (+ static base_link->laser, base_link->camera), /scan,
 /// /camera/image_raw + /camera/camera_info, latched /map, /obstacles, /footprint, latched
 /// /sim/collisions. Services ~spawn_obstacle and ~reset (the world back to its start; the
@@ -41,7 +58,12 @@ class SimNode {
   void spin();
 
  private:
-  void onCommand(const geometry_msgs::Twist& twist);
+  void onCommand(const geometry_msgs::TwistStamped& command);
+  bool onStepReport(prompts_to_pavement::StepReport::Request& request,
+                    prompts_to_pavement::StepReport::Response& response);
+  /// Lockstep: handles callbacks until no participant holds the step from the current time,
+  /// releasing those that keep it longer than their timeout.
+  void awaitParticipants();
   bool onSpawnObstacle(prompts_to_pavement::SpawnObstacle::Request& request,
                        prompts_to_pavement::SpawnObstacle::Response& response);
   bool onReset(std_srvs::Empty::Request& request, std_srvs::Empty::Response& response);
@@ -65,7 +87,9 @@ class SimNode {
   ::ros::Subscriber command_sub_;
   ::ros::Publisher clock_pub_, odom_pub_, scan_pub_, image_pub_, info_pub_, map_pub_,
       obstacles_pub_, footprint_pub_, collisions_pub_;
-  ::ros::ServiceServer spawn_srv_, reset_srv_;
+  ::ros::ServiceServer spawn_srv_, reset_srv_, step_report_srv_;
+  sim::StepGate gate_;
+  bool first_step_ = true;
   tf2_ros::TransformBroadcaster tf_;
   tf2_ros::StaticTransformBroadcaster static_tf_;
 

@@ -28,7 +28,11 @@ struct TriggerSettings {
   std::string package_root;   ///< ~package_root: where config/, prompts/, trees/ are
   std::string agents_config;  ///< ~agents_config (default <package_root>/config/agents.yaml)
   std::string base_url;       ///< ~base_url: overrides the endpoint's when not empty
-  std::string model;          ///< ~model: overrides the endpoint's when not empty
+  /// ~base_url_param: without ~base_url, the parameter that holds the endpoint's URL (the
+  /// offline_agents node sets its own); waited for up to `base_url_wait_s` wall seconds.
+  std::string base_url_param;
+  double base_url_wait_s = 60.0;           ///< ~base_url_wait
+  std::string model;                       ///< ~model: overrides the endpoint's when not empty
   std::string navigator = "bt_navigator";  ///< ~navigator: serves load_subtree, publishes failures
   TriggerLimits limits;
 
@@ -36,11 +40,12 @@ struct TriggerSettings {
 };
 
 /// Runs the agent pipeline (Descriptor -> Planner -> Generator) and hands its validated
-/// subtree to the navigator's `load_subtree`. Runs on /bt/failure (with the failure as
-/// context; only the navigator's are accepted, and none whose reason is a lost action
-/// server) and on /agents/replan instructions (std_msgs/String, bounded in length), always
-/// with the newest /camera/image_raw frame, in a worker thread, one pipeline at a time.
-/// IncidentGate decides which arrivals run: per-incident budgets (reset by the navigator's
+/// subtree to the navigator's `load_subtree`. The endpoint is `~base_url`, else the URL in
+/// the parameter `~base_url_param` (waited for at start), else the agents config's. Runs on
+/// /bt/failure (with the failure as context; only the navigator's are accepted, and none whose
+/// reason is a lost action server) and on /agents/replan instructions (std_msgs/String, bounded in
+/// length), always with the newest /camera/image_raw frame, in a worker thread, one pipeline at a
+/// time. IncidentGate decides which arrivals run: per-incident budgets (reset by the navigator's
 /// GOAL REACHED on /bt/status and by each goal on /bt/goal), one coalesced follow-up, a
 /// rate limit. A spent budget, or a failure-triggered run without a patch, publishes
 /// /bt/request_operator. Every run's report goes to /agents/report (JSON); each agent

@@ -1,0 +1,57 @@
+#pragma once
+
+#include <functional>
+
+#include <ros/ros.h>
+
+namespace p2p::ros {
+
+/// The global parameter that switches lockstep on for the whole graph (launch/sim.launch).
+inline constexpr char kLockstepParam[] = "/lockstep";
+/// The sim's service that lockstep participants report to (srv/StepReport).
+inline constexpr char kStepReportService[] = "sim/step_report";
+
+/// Whether /lockstep is set (false when it is not).
+bool lockstepEnabled();
+
+/// Polls `arrived` until it holds or `timeout_s` wall seconds pass (sim time stands still in
+/// lockstep while a node works); true when it held. The sim publishes a state's /odom, /tf
+/// and /scan before its /clock, but on other connections: a node that wakes on the clock
+/// waits here for the state it is about to act on.
+bool awaitWall(const std::function<bool()>& arrived, double timeout_s);
+
+/// A node's periodic loop on sim time. With /lockstep each cycle is reported to the sim
+/// (srv/StepReport on /sim/step_report), which holds its clock at the cycle's due time until
+/// the report comes, so the cycle runs at every sim time it is due however long it takes in
+/// wall time, and the commands it sent are applied before the sim moves on. The report is a
+/// service call: once it returns the sim knows, so whatever the node does next (an action
+/// feedback, say) cannot overtake it. Without lockstep it is a plain rate on sim time.
+class LockstepCycle {
+ public:
+  LockstepCycle(::ros::NodeHandle nh, double rate_hz);
+
+  bool lockstep() const { return lockstep_; }
+  /// The first cycle is due at `first_due` (now or later; later is reported to the sim).
+  void start(const ::ros::Time& first_due);
+  /// Sleeps until the cycle is due, or until `wake` (polled) returns true. False on shutdown.
+  bool wait(const std::function<bool()>& wake = {});
+  /// A command was published stamped `stamp`; the next report tells the sim to wait for it.
+  void commanded(const ::ros::Time& stamp);
+  /// Reports this cycle done: the next one is due a period later, and the sim may run on
+  /// to that time.
+  void done();
+  /// Reports that the sim need not wait for this node until its next start().
+  void idle();
+
+ private:
+  void report(const ::ros::Time& next_due);
+
+  ::ros::NodeHandle nh_;
+  bool lockstep_ = false;
+  ::ros::Duration period_;
+  ::ros::Time due_;
+  ::ros::Time command_stamp_;
+  ::ros::ServiceClient client_;
+};
+
+}  // namespace p2p::ros
