@@ -64,7 +64,8 @@ if(CATKIN_ENABLE_TESTING)
   add_dependencies(tests test_offline_endpoints)
   add_rostest(test/ros/offline_endpoints.test DEPENDENCIES test_offline_endpoints offline_agents_node)
   foreach(test fire_truck_blockage open_road replan_pull_over closed_endpoint untrusted_inputs
-               three_goals server_respawn replan_flood oncoming_meets_at_truck sim_reset)
+               three_goals server_respawn replan_flood oncoming_meets_at_truck sim_reset
+               instruction_keeps_driving)
     add_rostest(test/ros/${test}.test DEPENDENCIES test_stack_outcome)
   endforeach()
 endif()

@@ -1,5 +1,6 @@
 <launch>
-  <!-- The scenario world alone: sim node (+ rviz on request). Drive it with /cmd_vel. -->
+  <!-- The scenario world alone: sim node (+ rviz on request). Drive it with /cmd_vel
+       (geometry_msgs/TwistStamped). -->
   <arg name="scenario" default="fire_truck_blockage" doc="name of a file in config/scenarios/"/>
   <arg name="scenario_file" default="$(find prompts_to_pavement)/config/scenarios/$(arg scenario).yaml"/>
   <arg name="use_sim_time" default="true"/>

@@ -21,44 +21,13 @@ bool awaitWall(const std::function<bool()>& arrived, double timeout_s) {
   return true;
 }
 
-LockstepCycle::LockstepCycle(::ros::NodeHandle nh, double rate_hz)
-    : nh_(nh), lockstep_(lockstepEnabled()) {
-  if (rate_hz <= 0.0) {
-    throw std::runtime_error("a cycle rate must be > 0 Hz, got " + std::to_string(rate_hz));
-  }
-  period_ = ::ros::Duration(1.0 / rate_hz);
-}
+StepReporter::StepReporter(::ros::NodeHandle nh) : nh_(nh), lockstep_(lockstepEnabled()) {}
 
-void LockstepCycle::start(const ::ros::Time& first_due) {
-  due_ = first_due;
-  if (first_due > ::ros::Time::now()) report(first_due);
-}
-
-bool LockstepCycle::wait(const std::function<bool()>& wake) {
-  while (::ros::ok() && ::ros::Time::now() < due_) {
-    if (wake && wake()) break;
-    ::ros::WallDuration(0.001).sleep();
-  }
-  return ::ros::ok();
-}
-
-void LockstepCycle::commanded(const ::ros::Time& stamp) {
+void StepReporter::commanded(const ::ros::Time& stamp) {
   if (stamp > command_stamp_) command_stamp_ = stamp;
 }
 
-void LockstepCycle::done() {
-  due_ += period_;
-  // Behind in wall time (only without lockstep): the next cycle now, not a burst of them.
-  const ::ros::Time now = ::ros::Time::now();
-  if (due_ < now) due_ = now;
-  report(due_);
-}
-
-void LockstepCycle::idle() {
-  report(::ros::Time(0));
-}
-
-void LockstepCycle::report(const ::ros::Time& next_due) {
+void StepReporter::report(const ::ros::Time& next_due) {
   if (!lockstep_) return;
   if (!client_.isValid()) {
     client_ = nh_.serviceClient<prompts_to_pavement::StepReport>(kStepReportService,
@@ -75,6 +44,38 @@ void LockstepCycle::report(const ::ros::Time& next_due) {
                       nh_.resolveName(kStepReportService).c_str(),
                       ::ros::this_node::getName().c_str());
   }
+}
+
+LockstepCycle::LockstepCycle(::ros::NodeHandle nh, double rate_hz) : reporter_(nh) {
+  if (rate_hz <= 0.0) {
+    throw std::runtime_error("a cycle rate must be > 0 Hz, got " + std::to_string(rate_hz));
+  }
+  period_ = ::ros::Duration(1.0 / rate_hz);
+}
+
+void LockstepCycle::start(const ::ros::Time& first_due) {
+  due_ = first_due;
+  if (first_due > ::ros::Time::now()) reporter_.report(first_due);
+}
+
+bool LockstepCycle::wait(const std::function<bool()>& wake) {
+  while (::ros::ok() && ::ros::Time::now() < due_) {
+    if (wake && wake()) break;
+    ::ros::WallDuration(0.001).sleep();
+  }
+  return ::ros::ok();
+}
+
+void LockstepCycle::done() {
+  due_ += period_;
+  // Behind in wall time (only without lockstep): the next cycle now, not a burst of them.
+  const ::ros::Time now = ::ros::Time::now();
+  if (due_ < now) due_ = now;
+  reporter_.report(due_);
+}
+
+void LockstepCycle::idle() {
+  reporter_.report(::ros::Time(0));
 }
 
 }  // namespace p2p::ros

@@ -89,7 +89,8 @@ Trigger::Trigger(::ros::NodeHandle nh, ::ros::NodeHandle private_nh)
       settings_(TriggerSettings::fromParams(private_nh)),
       navigator_name_(::ros::names::resolve(settings_.navigator)),
       tf_listener_(tf_buffer_),
-      gate_(settings_.limits) {
+      gate_(settings_.limits),
+      step_reporter_(nh) {
   // The road is the map's, as for the servers; obstacles reach the trigger only through /scan.
   const world::Scenario scenario = loadScenarioParam(private_nh);
   perception_ = std::make_unique<nav::RoadPerception>(
@@ -251,7 +252,9 @@ void Trigger::admit(Admission admission, Request request) {
 
 void Trigger::work(Request request) {
   while (true) {
+    step_reporter_.report(::ros::Time::now());
     run(request);
+    step_reporter_.report(::ros::Time(0));
     std::lock_guard<std::mutex> lock(mutex_);
     if (!gate_.finishRun()) return;
     request = std::move(follow_up_).value();

@@ -22,6 +22,12 @@
 //   ~kill_nodes           "name;name": shut down (as `rosnode kill` does) at that moment too
 //   ~reset_sim            true: call /sim/reset at that moment too; the scenario must still
 //                         end as expected
+//   ~move_base_goal       true: the test sends the scenario's goal itself, through the
+//                         move_base action (launch with auto_goal false), once the clock runs
+//   ~expect_move_base     the state that goal must end in (SUCCEEDED, PREEMPTED, ABORTED),
+//                         with a text that starts with ~expect_move_base_text
+//   ~min_speed_at_patch_end  the car's speed (m/s) when a patch leaves the AgentPatch slot
+//                         must be at least this: the patch ended with the car still moving
 // In every test /clock must never go back.
 //   ~refused_goals        "x,y,yaw;...": once the scenario ends as expected, each is sent
 //                         through the move_base action and must be aborted with a reason
@@ -160,7 +166,8 @@ struct Observed {
   int reports = 0;
   std::string status;
   std::optional<std::string> operator_request;
-  std::size_t plan_poses = 0;  // of the latest /plan
+  std::size_t plan_poses = 0;                // of the latest /plan
+  std::optional<double> speed_at_patch_end;  // when the slot last went back to its default
   double last_clock_s = 0.0;
   std::optional<std::pair<double, double>> clock_went_back;  // the first such step: from, to
 };
@@ -187,7 +194,11 @@ class StackOutcome : public ::testing::Test {
         "bt/failure", 200, on_failure));
     subs_.push_back(nh.subscribe<std_msgs::String>("bt/tree", 10, [this](const auto& msg) {
       std::lock_guard<std::mutex> lock(seen_.mutex);
-      seen_.patch = agentPatchOf(msg->data);
+      const std::string patch = agentPatchOf(msg->data);
+      if (patch == kDefaultPatch && seen_.patch != kDefaultPatch && seen_.odom) {
+        seen_.speed_at_patch_end = seen_.odom->twist.twist.linear.x;
+      }
+      seen_.patch = patch;
       if (seen_.patch != kDefaultPatch) ++seen_.swaps;
     }));
     subs_.push_back(nh.subscribe<std_msgs::String>("agents/report", 10, [this](const auto&) {
@@ -270,6 +281,11 @@ TEST_F(StackOutcome, EndsAsTheScenarioExpects) {
       parseGoals(private_nh.param<std::string>("refused_goals", ""), /*third_is_yaw=*/true);
   const auto extra_goals =
       parseGoals(private_nh.param<std::string>("extra_goals", ""), /*third_is_yaw=*/false);
+  const bool move_base_goal = private_nh.param("move_base_goal", false);
+  const std::string expect_move_base = private_nh.param<std::string>("expect_move_base", "");
+  const std::string expect_move_base_text =
+      private_nh.param<std::string>("expect_move_base_text", "");
+  const double min_speed_at_patch_end = private_nh.param("min_speed_at_patch_end", -1.0);
   bool was_reset = false;
   // Where a pulled-over car's centre must end: right of the start lane's edge by more than
   // half the car's width.
@@ -285,6 +301,11 @@ TEST_F(StackOutcome, EndsAsTheScenarioExpects) {
   }
 
   while (ros::ok() && ros::Time::now().isZero()) ros::WallDuration(0.05).sleep();
+  actionlib::SimpleActionClient<move_base_msgs::MoveBaseAction> move_base("move_base", true);
+  if (move_base_goal) {
+    ASSERT_TRUE(move_base.waitForServer(ros::Duration(30.0)));
+    move_base.sendGoal(moveBaseGoal({scenario->goal.x, scenario->goal.y, scenario->goal.yaw}));
+  }
   const double start_s = ros::Time::now().toSec();
   const double limit_s = private_nh.param("time_limit", scenario->time_limit_s);
   bool instructed = false;
@@ -358,6 +379,13 @@ TEST_F(StackOutcome, EndsAsTheScenarioExpects) {
   if (reset_sim) {
     EXPECT_TRUE(was_reset) << "/sim/reset was not called or failed";
   }
+  if (move_base_goal && finished) {
+    // The navigator ends the action goal in its next tick after the status it publishes.
+    ASSERT_TRUE(move_base.waitForResult(ros::Duration(5.0))) << "the move_base goal never ended";
+    EXPECT_EQ(move_base.getState().toString(), expect_move_base) << move_base.getState().getText();
+    EXPECT_EQ(move_base.getState().getText().rfind(expect_move_base_text, 0), 0u)
+        << move_base.getState().getText();
+  }
   {
     std::lock_guard<std::mutex> lock(seen_.mutex);
     EXPECT_FALSE(seen_.clock_went_back.has_value())
@@ -405,13 +433,16 @@ TEST_F(StackOutcome, EndsAsTheScenarioExpects) {
     if (finished && expect == "goal_reached") {
       EXPECT_EQ(seen_.patch, kDefaultPatch) << "a patch stayed in the slot after its goal";
     }
+    if (min_speed_at_patch_end >= 0.0) {
+      ASSERT_TRUE(seen_.speed_at_patch_end.has_value()) << "no patch left the slot";
+      EXPECT_GE(*seen_.speed_at_patch_end, min_speed_at_patch_end);
+    }
     reports_before = seen_.reports;
     swaps_before = seen_.swaps;
     failures_before = seen_.bt_failures;
   }
   if ((extra_goals.empty() && refused_goals.empty()) || !finished) return;
 
-  actionlib::SimpleActionClient<move_base_msgs::MoveBaseAction> move_base("move_base", true);
   ASSERT_TRUE(move_base.waitForServer(ros::Duration(30.0)));
   // Goals the lane rules make unreachable: refused with the reason, the car keeps its state.
   for (const TestGoal& refused : refused_goals) {

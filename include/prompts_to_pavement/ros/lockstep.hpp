@@ -20,23 +20,43 @@ bool lockstepEnabled();
 /// waits here for the state it is about to act on.
 bool awaitWall(const std::function<bool()>& arrived, double timeout_s);
 
-/// A node's periodic loop on sim time. With /lockstep each cycle is reported to the sim
-/// (srv/StepReport on /sim/step_report), which holds its clock at the cycle's due time until
-/// the report comes, so the cycle runs at every sim time it is due however long it takes in
-/// wall time, and the commands it sent are applied before the sim moves on. The report is a
-/// service call: once it returns the sim knows, so whatever the node does next (an action
-/// feedback, say) cannot overtake it. Without lockstep it is a plain rate on sim time.
+/// A lockstep participant's reports to the sim (srv/StepReport on /sim/step_report): when
+/// its next work is due and the newest command it sent. The report is a service call: once
+/// it returns the sim knows, so whatever the node does next (an action feedback, a swap)
+/// cannot overtake it. Without /lockstep it reports nothing.
+class StepReporter {
+ public:
+  explicit StepReporter(::ros::NodeHandle nh);
+
+  bool lockstep() const { return lockstep_; }
+  /// A command was published stamped `stamp`; the next report tells the sim to wait for it.
+  void commanded(const ::ros::Time& stamp);
+  /// The sim steps past `next_due` only after this node's next report (now: it waits from
+  /// its current time; zero: it no longer waits for this node).
+  void report(const ::ros::Time& next_due);
+
+ private:
+  ::ros::NodeHandle nh_;
+  bool lockstep_ = false;
+  ::ros::Time command_stamp_;
+  ::ros::ServiceClient client_;
+};
+
+/// A node's periodic loop on sim time. With /lockstep each cycle is reported to the sim,
+/// which holds its clock at the cycle's due time until the report comes, so the cycle runs
+/// at every sim time it is due however long it takes in wall time, and the commands it sent
+/// are applied before the sim moves on. Without lockstep it is a plain rate on sim time.
 class LockstepCycle {
  public:
   LockstepCycle(::ros::NodeHandle nh, double rate_hz);
 
-  bool lockstep() const { return lockstep_; }
+  bool lockstep() const { return reporter_.lockstep(); }
   /// The first cycle is due at `first_due` (now or later; later is reported to the sim).
   void start(const ::ros::Time& first_due);
   /// Sleeps until the cycle is due, or until `wake` (polled) returns true. False on shutdown.
   bool wait(const std::function<bool()>& wake = {});
   /// A command was published stamped `stamp`; the next report tells the sim to wait for it.
-  void commanded(const ::ros::Time& stamp);
+  void commanded(const ::ros::Time& stamp) { reporter_.commanded(stamp); }
   /// Reports this cycle done: the next one is due a period later, and the sim may run on
   /// to that time.
   void done();
@@ -44,14 +64,9 @@ class LockstepCycle {
   void idle();
 
  private:
-  void report(const ::ros::Time& next_due);
-
-  ::ros::NodeHandle nh_;
-  bool lockstep_ = false;
+  StepReporter reporter_;
   ::ros::Duration period_;
   ::ros::Time due_;
-  ::ros::Time command_stamp_;
-  ::ros::ServiceClient client_;
 };
 
 }  // namespace p2p::ros

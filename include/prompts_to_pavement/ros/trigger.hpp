@@ -20,6 +20,7 @@
 #include "prompts_to_pavement/agents/pipeline.hpp"
 #include "prompts_to_pavement/bt/factory.hpp"
 #include "prompts_to_pavement/nav/road_perception.hpp"
+#include "prompts_to_pavement/ros/lockstep.hpp"
 #include "prompts_to_pavement/ros/trigger_policy.hpp"
 
 namespace p2p::ros {
@@ -51,6 +52,9 @@ struct TriggerSettings {
 /// /bt/request_operator. Every run's report goes to /agents/report (JSON); each agent
 /// call's latency and tokens are logged. The failure context carries the grounded context
 /// (nav::groundedContext) from the road of `~scenario` (its map only) and the newest /scan.
+/// With /lockstep the sim's clock waits for each pipeline run and its swap, as the headless
+/// runner's world does: the agents' latency costs no sim time (a run longer than the sim's
+/// ~lockstep_timeout, a slow remote model, is left to run on with a warning).
 class Trigger {
  public:
   Trigger(::ros::NodeHandle nh, ::ros::NodeHandle private_nh);
@@ -99,6 +103,7 @@ class Trigger {
   IncidentGate gate_;                 ///< guarded by mutex_
   std::optional<Request> follow_up_;  ///< the gate's follow-up; guarded by mutex_
   std::thread worker_;
+  StepReporter step_reporter_;  ///< used by the worker thread only
 };
 
 }  // namespace p2p::ros
