@@ -75,10 +75,16 @@ void ControllerServer::onSpeedLimit(const std_msgs::Float64& limit) {
   speed_limit_m_s_ = limit.data > 0.0 ? limit.data : 0.0;
 }
 
+void ControllerServer::publishCommand(const sim::VelocityCommand& command,
+                                      const ::ros::Time& stamp) {
+  // Lockstep waits only for what can arrive: a command sent before the collision monitor
+  // is connected is lost.
+  if (cmd_pub_.getNumSubscribers() > 0) cycle_->commanded(stamp);
+  cmd_pub_.publish(toTwistStamped(command, stamp));
+}
+
 void ControllerServer::publishStop() {
-  const ::ros::Time now = ::ros::Time::now();
-  cmd_pub_.publish(toTwistStamped({}, now));
-  cycle_->commanded(now);
+  publishCommand({}, ::ros::Time::now());
 }
 
 void ControllerServer::finish(std::uint8_t code, const std::string& message, bool succeeded) {
@@ -176,8 +182,7 @@ void ControllerServer::onGoal(const prompts_to_pavement::FollowPathGoalConstPtr&
       case control::ControllerStatus::following:
         break;
     }
-    cmd_pub_.publish(toTwistStamped({output.command.v_m_s, output.command.omega_rad_s}, now));
-    cycle_->commanded(now);
+    publishCommand({output.command.v_m_s, output.command.omega_rad_s}, now);
     prompts_to_pavement::FollowPathFeedback feedback;
     const auto& end = path.poses.back();
     feedback.distance_to_goal = static_cast<float>(std::hypot(end.x - pose->x, end.y - pose->y));

@@ -379,9 +379,11 @@ void RosServices::stop() {
 }
 
 void RosServices::publishZeroCommand() const {
-  // Callers hold mutex_, which guards the stamp.
-  last_command_stamp_ = ::ros::Time::now();
-  cmd_pub_.publish(toTwistStamped({}, last_command_stamp_));
+  const ::ros::Time now = ::ros::Time::now();
+  // Callers hold mutex_, which guards the stamp. Lockstep waits only for what can arrive:
+  // a stop sent before the collision monitor is connected is lost.
+  if (cmd_pub_.getNumSubscribers() > 0) last_command_stamp_ = now;
+  cmd_pub_.publish(toTwistStamped({}, now));
 }
 
 void RosServices::clearCostmap() {

@@ -65,5 +65,18 @@ TEST(StepGate, AReleasedNodeIsNotWaitedForUntilItReportsAgain) {
   EXPECT_EQ(gate.waitingFor(2000 * kMs), Nodes{"/controller_server"});
 }
 
+TEST(StepGate, ACommandGivenUpOnIsNotWaitedForAgain) {
+  StepGate gate;
+  gate.report({"/bt_navigator", 1100 * kMs, 1000 * kMs});
+  EXPECT_EQ(gate.waitingFor(1000 * kMs), Nodes{"/bt_navigator"});
+  gate.release("/bt_navigator");
+  // The same stop in its next report: lost on the way, not waited for again.
+  gate.report({"/bt_navigator", 1200 * kMs, 1000 * kMs});
+  EXPECT_EQ(gate.waitingFor(1100 * kMs), Nodes{});
+  // A newer one is.
+  gate.report({"/bt_navigator", 1300 * kMs, 1200 * kMs});
+  EXPECT_EQ(gate.waitingFor(1200 * kMs), Nodes{"/bt_navigator"});
+}
+
 }  // namespace
 }  // namespace p2p::sim

@@ -14,6 +14,7 @@
 #include "prompts_to_pavement/control/controller.hpp"
 #include "prompts_to_pavement/ros/lockstep.hpp"
 #include "prompts_to_pavement/ros/scan_costmap.hpp"
+#include "prompts_to_pavement/sim/bicycle_model.hpp"
 #include "prompts_to_pavement/world/scenario.hpp"
 
 namespace p2p::ros {
@@ -41,7 +42,9 @@ class ControllerServer {
   /// Ends the goal with `code` (succeeded, preempted for kCancelled, else aborted) only.
   void endGoal(std::uint8_t code, const std::string& message, bool succeeded);
   void publishTrajectories();
-  /// Publishes a stop stamped now and records it for the next lockstep report.
+  /// Publishes `command` on /cmd_vel_raw and records it for the next lockstep report.
+  void publishCommand(const sim::VelocityCommand& command, const ::ros::Time& stamp);
+  /// publishCommand() of a stop stamped now.
   void publishStop();
 
   ::ros::NodeHandle nh_;

@@ -36,14 +36,17 @@ class StepGate {
   void onCommand(SimNanos stamp);
   /// The nodes the step from sim time `now` waits for, by name; empty: step.
   std::vector<std::string> waitingFor(SimNanos now) const;
-  /// Stops waiting for `node` until it reports again.
+  /// Stops waiting for `node` until it reports again, and for the command it last reported
+  /// for good (a message lost on the way must not hold every later step).
   void release(const std::string& node);
 
  private:
   struct Participant {
     bool reported = false;
+    bool released = false;
     SimNanos next_due = 0;
     SimNanos command_stamp = 0;
+    SimNanos given_up_command = 0;  ///< commands this old are not waited for
   };
   std::map<std::string, Participant> participants_;
   SimNanos latest_command_ = 0;
