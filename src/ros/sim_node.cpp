@@ -6,12 +6,14 @@
 #include <stdexcept>
 
 #include <ros/callback_queue.h>
+#include <ros/master.h>
 
 #include <nav_msgs/Odometry.h>
 #include <rosgraph_msgs/Clock.h>
 #include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/Image.h>
 #include <std_msgs/Int32.h>
+#include <tf2_msgs/TFMessage.h>
 
 #include "prompts_to_pavement/ros/convert.hpp"
 #include "prompts_to_pavement/ros/lockstep.hpp"
@@ -55,6 +57,7 @@ SimNode::SimNode(::ros::NodeHandle nh, ::ros::NodeHandle private_nh)
                                            loadVehicleParam(private_nh));
 
   clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10);
+  tf_pub_ = nh_.advertise<tf2_msgs::TFMessage>("/tf", 100);
   odom_pub_ = nh_.advertise<nav_msgs::Odometry>("odom", 10);
   scan_pub_ = nh_.advertise<sensor_msgs::LaserScan>("scan", 5);
   image_pub_ = nh_.advertise<sensor_msgs::Image>("camera/image_raw", 2);
@@ -115,8 +118,10 @@ void SimNode::awaitParticipants() {
       first_step_ ? settings_.lockstep_start_timeout_s : settings_.lockstep_timeout_s;
   const ::ros::WallTime since = ::ros::WallTime::now();
   ::ros::WallTime clock_sent = since;
+  ::ros::WallTime master_asked = since;
+  bool connected = !first_step_ || stateSubscribersConnected();
   auto waiting = gate_.waitingFor(static_cast<sim::SimNanos>(stamp().toNSec()));
-  while (!waiting.empty() && ::ros::ok()) {
+  while ((!waiting.empty() || !connected) && ::ros::ok()) {
     if (first_step_ && (::ros::WallTime::now() - clock_sent).toSec() > 0.1) {
       // Nodes that come up during the start wait see the clock only when it is sent again.
       publishClock();
@@ -130,12 +135,40 @@ void SimNode::awaitParticipants() {
             node.c_str(), timeout_s, sim_->time());
         gate_.release(node);
       }
+      if (!connected) {
+        ROS_WARN(
+            "sim: lockstep: not every subscriber of /tf and %s connected within %.1f s; "
+            "starting anyway",
+            odom_pub_.getTopic().c_str(), timeout_s);
+      }
       break;
     }
     ::ros::getGlobalCallbackQueue()->callAvailable(::ros::WallDuration(0.001));
     waiting = gate_.waitingFor(static_cast<sim::SimNanos>(stamp().toNSec()));
+    if (!connected && waiting.empty() && (::ros::WallTime::now() - master_asked).toSec() > 0.1) {
+      connected = stateSubscribersConnected();
+      master_asked = ::ros::WallTime::now();
+    }
   }
   first_step_ = false;
+}
+
+bool SimNode::stateSubscribersConnected() const {
+  XmlRpc::XmlRpcValue args, result, payload;
+  args[0] = ::ros::this_node::getName();
+  if (!::ros::master::execute("getSystemState", args, result, payload, true)) return false;
+  // payload: [publishers, subscribers, services], each a list of [topic, [node, ...]].
+  std::size_t tf_subscribers = 0;
+  std::size_t odom_subscribers = 0;
+  const std::string odom_topic = odom_pub_.getTopic();
+  XmlRpc::XmlRpcValue& subscribers = payload[1];
+  for (int i = 0; i < subscribers.size(); ++i) {
+    const std::string topic = subscribers[i][0];
+    if (topic == "/tf") tf_subscribers = static_cast<std::size_t>(subscribers[i][1].size());
+    if (topic == odom_topic) odom_subscribers = static_cast<std::size_t>(subscribers[i][1].size());
+  }
+  return tf_pub_.getNumSubscribers() >= tf_subscribers &&
+         odom_pub_.getNumSubscribers() >= odom_subscribers;
 }
 
 bool SimNode::onStepReport(prompts_to_pavement::StepReport::Request& request,
@@ -226,8 +259,10 @@ void SimNode::publishClock() {
 void SimNode::publishState() {
   const auto& state = sim_->vehicle();
   const ::ros::Time now = stamp();
-  tf_.sendTransform(toTransform({}, now, kMapFrame, kOdomFrame));
-  tf_.sendTransform(toTransform(state.pose, now, kOdomFrame, kBaseFrame));
+  tf2_msgs::TFMessage transforms;
+  transforms.transforms.push_back(toTransform({}, now, kMapFrame, kOdomFrame));
+  transforms.transforms.push_back(toTransform(state.pose, now, kOdomFrame, kBaseFrame));
+  tf_pub_.publish(transforms);
 
   nav_msgs::Odometry odom;
   odom.header.stamp = now;

@@ -9,7 +9,6 @@
 #include <ros/ros.h>
 #include <std_srvs/Empty.h>
 #include <tf2_ros/static_transform_broadcaster.h>
-#include <tf2_ros/transform_broadcaster.h>
 
 #include "prompts_to_pavement/SpawnObstacle.h"
 #include "prompts_to_pavement/StepReport.h"
@@ -62,8 +61,12 @@ class SimNode {
   bool onStepReport(prompts_to_pavement::StepReport::Request& request,
                     prompts_to_pavement::StepReport::Response& response);
   /// Lockstep: handles callbacks until no participant holds the step from the current time,
-  /// releasing those that keep it longer than their timeout.
+  /// releasing those that keep it longer than their timeout. The first step also waits
+  /// until every node subscribed to /tf and /odom is connected: the state of a held clock is
+  /// sent once, and a node that connects later would wait for it on a clock that stands.
   void awaitParticipants();
+  /// Whether every subscriber the master knows for /tf and /odom is connected to this node.
+  bool stateSubscribersConnected() const;
   bool onSpawnObstacle(prompts_to_pavement::SpawnObstacle::Request& request,
                        prompts_to_pavement::SpawnObstacle::Response& response);
   bool onReset(std_srvs::Empty::Request& request, std_srvs::Empty::Response& response);
@@ -90,7 +93,7 @@ class SimNode {
   ::ros::ServiceServer spawn_srv_, reset_srv_, step_report_srv_;
   sim::StepGate gate_;
   bool first_step_ = true;
-  tf2_ros::TransformBroadcaster tf_;
+  ::ros::Publisher tf_pub_;  ///< /tf; its own publisher, so that its connections can be counted
   tf2_ros::StaticTransformBroadcaster static_tf_;
 
   double last_command_s_ = -1.0e9;
