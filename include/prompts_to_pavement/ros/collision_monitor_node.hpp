@@ -3,7 +3,7 @@
 #include <optional>
 #include <vector>
 
-#include <geometry_msgs/Twist.h>
+#include <geometry_msgs/TwistStamped.h>
 #include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
 #include <sensor_msgs/LaserScan.h>
@@ -17,8 +17,9 @@ namespace p2p::ros {
 
 /// control::CollisionMonitor as a ROS node between every command producer and the car: the
 /// controller server and the navigator publish on /cmd_vel_raw, this node passes what the
-/// monitor lets through on to /cmd_vel, which the sim drives. In: /cmd_vel_raw, /odom (pose
-/// and speed), /scan (returns placed in the map with tf at the scan's stamp),
+/// monitor lets through on to /cmd_vel, which the sim drives, with the producer's stamp
+/// (geometry_msgs/TwistStamped both: the sim in lockstep waits for it). In: /cmd_vel_raw, /odom
+/// (pose and speed), /scan (returns placed in the map with tf at the scan's stamp),
 /// /moving_obstacles (the navigator's moving tracks, predicted to each command's time; none
 /// once older than `~source_timeout`). Out: /cmd_vel,
 /// and at the onset of each intervention a latched /collision_monitor/intervention
@@ -30,7 +31,7 @@ class CollisionMonitorNode {
   CollisionMonitorNode(::ros::NodeHandle nh, ::ros::NodeHandle private_nh);
 
  private:
-  void onCommand(const geometry_msgs::Twist& twist);
+  void onCommand(const geometry_msgs::TwistStamped& command);
   void onOdom(const nav_msgs::Odometry& odom);
   void onScan(const sensor_msgs::LaserScan::ConstPtr& scan);
   void onMovingObstacles(const prompts_to_pavement::MovingObstacles::ConstPtr& msg);

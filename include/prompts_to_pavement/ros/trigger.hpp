@@ -21,6 +21,7 @@
 #include "prompts_to_pavement/agents/pipeline.hpp"
 #include "prompts_to_pavement/bt/factory.hpp"
 #include "prompts_to_pavement/nav/road_perception.hpp"
+#include "prompts_to_pavement/ros/lockstep.hpp"
 #include "prompts_to_pavement/ros/trigger_policy.hpp"
 #include "prompts_to_pavement/verify/verifier.hpp"
 
@@ -30,7 +31,11 @@ struct TriggerSettings {
   std::string package_root;   ///< ~package_root: where config/, prompts/, trees/ are
   std::string agents_config;  ///< ~agents_config (default <package_root>/config/agents.yaml)
   std::string base_url;       ///< ~base_url: overrides the endpoint's when not empty
-  std::string model;          ///< ~model: overrides the endpoint's when not empty
+  /// ~base_url_param: without ~base_url, the parameter that holds the endpoint's URL (the
+  /// offline_agents node sets its own); waited for up to `base_url_wait_s` wall seconds.
+  std::string base_url_param;
+  double base_url_wait_s = 60.0;           ///< ~base_url_wait
+  std::string model;                       ///< ~model: overrides the endpoint's when not empty
   std::string navigator = "bt_navigator";  ///< ~navigator: serves load_subtree, publishes failures
   /// ~tree: the navigator's tree, which verification rolls out with each candidate patch in
   /// its slot (default <package_root>/trees/navigate_to_pose_w_replanning_and_recovery.xml)
@@ -42,11 +47,12 @@ struct TriggerSettings {
 };
 
 /// Runs the agent pipeline (Descriptor -> Planner -> Generator) and hands its validated
-/// subtree to the navigator's `load_subtree`. Runs on /bt/failure (with the failure as
-/// context; only the navigator's are accepted, and none whose reason is a lost action
-/// server) and on /agents/replan instructions (std_msgs/String, bounded in length), always
-/// with the newest /camera/image_raw frame, in a worker thread, one pipeline at a time.
-/// IncidentGate decides which arrivals run: per-incident budgets (reset by the navigator's
+/// subtree to the navigator's `load_subtree`. The endpoint is `~base_url`, else the URL in
+/// the parameter `~base_url_param` (waited for at start), else the agents config's. Runs on
+/// /bt/failure (with the failure as context; only the navigator's are accepted, and none whose
+/// reason is a lost action server) and on /agents/replan instructions (std_msgs/String, bounded in
+/// length), always with the newest /camera/image_raw frame, in a worker thread, one pipeline at a
+/// time. IncidentGate decides which arrivals run: per-incident budgets (reset by the navigator's
 /// GOAL REACHED on /bt/status and by each goal on /bt/goal), one coalesced follow-up, a
 /// rate limit. A spent budget, or a failure-triggered run without a patch, publishes
 /// /bt/request_operator. Every run's report goes to /agents/report (JSON); each agent
@@ -58,6 +64,9 @@ struct TriggerSettings {
 /// /odom, the goal of /bt/goal, the tracks and returns of /scan), swapped only when every copy
 /// passes or a setting of its numeric ports does, else the agents are asked once more with
 /// the findings, then the operator; the report carries the `verification` section.
+/// With /lockstep the sim's clock waits for each pipeline run and its swap, as the headless
+/// runner's world does: the agents' latency costs no sim time (a run longer than the sim's
+/// ~lockstep_timeout, a slow remote model, is left to run on with a warning).
 class Trigger {
  public:
   Trigger(::ros::NodeHandle nh, ::ros::NodeHandle private_nh);
@@ -119,6 +128,7 @@ class Trigger {
   IncidentGate gate_;                 ///< guarded by mutex_
   std::optional<Request> follow_up_;  ///< the gate's follow-up; guarded by mutex_
   std::thread worker_;
+  StepReporter step_reporter_;  ///< used by the worker thread only
 };
 
 }  // namespace p2p::ros
