@@ -309,8 +309,15 @@ std::vector<WorldCopy> makeCopies(const PerceivedWorld& world,
   return copies;
 }
 
+/// The planner's wall-clock safety net in a rollout: far above any bounded search.
+constexpr double kRolloutPlanWallNet_ms = 60000.0;
+
 nav::InProcessSettings rolloutServices(nav::InProcessSettings full, int batch_size) {
   if (batch_size > 0) full.mppi.batch_size = batch_size;
+  // The copies share the cores, so a query's wall time says how many run at once, not how
+  // hard it is: the iteration budget alone bounds the search, and a verdict does not depend
+  // on the machine's load.
+  full.planner.time_budget_ms = kRolloutPlanWallNet_ms;
   return full;
 }
 
