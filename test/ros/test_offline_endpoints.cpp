@@ -2,7 +2,6 @@
 // come up, publish different URLs on their ~base_url and answer GET /v1/models there.
 // ~url_params: "name;name", the parameters to read.
 #include <set>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -10,20 +9,14 @@
 #include <ros/ros.h>
 #include <nlohmann/json.hpp>
 
+#include "param_list.hpp"
+
 // Last: <httplib.h> brings <resolv.h>, whose `_res` macro breaks headers after it.
 #include <httplib.h>
 
 namespace {
 
-std::vector<std::string> splitList(const std::string& text) {
-  std::vector<std::string> items;
-  std::istringstream stream(text);
-  std::string item;
-  while (std::getline(stream, item, ';')) {
-    if (!item.empty()) items.push_back(item);
-  }
-  return items;
-}
+using p2p::ros::test::splitList;
 
 TEST(OfflineEndpoints, EachBindsItsOwnPortAndServesThere) {
   ros::NodeHandle private_nh("~");

@@ -67,6 +67,7 @@
 #include <std_srvs/Empty.h>
 #include <xmlrpcpp/XmlRpcClient.h>
 
+#include "param_list.hpp"
 #include "prompts_to_pavement/BtFailure.h"
 #include "prompts_to_pavement/MovingObstacles.h"
 #include "prompts_to_pavement/world/scenario.hpp"
@@ -111,16 +112,7 @@ std::string killNode(const std::string& name) {
   return "";
 }
 
-/// "a;b" as its items.
-std::vector<std::string> splitList(const std::string& text) {
-  std::vector<std::string> items;
-  std::istringstream stream(text);
-  std::string item;
-  while (std::getline(stream, item, ';')) {
-    if (!item.empty()) items.push_back(item);
-  }
-  return items;
-}
+using p2p::ros::test::splitList;
 
 /// One goal of a test: a position (and a heading, or a frame) as the user sends it.
 struct TestGoal {
