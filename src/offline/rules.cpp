@@ -400,6 +400,7 @@ json planFromScene(const json& descriptor_answer, const json& grounded,
   std::vector<json> beside;  ///< what stands in the other lanes
   std::vector<json> vulnerable;
   std::set<std::string> closed_lanes;
+  std::set<std::string> blocked_lanes;  ///< every lane a blocker of ours takes
   for (const auto& object : descriptor_answer.value("objects", json::array())) {
     if (!object.is_object() || object.value("symbol", "") == "E") continue;
     const std::string lane = object.value("lane", "");
@@ -417,7 +418,10 @@ json planFromScene(const json& descriptor_answer, const json& grounded,
     const std::set<std::string> lanes = lanesTakenBy(object, grounded, road, settings.pass_width_m);
     const bool blocks_ours = lane == our_lane || lanes.count(our_lane) != 0;
     (blocks_ours ? blockers : beside).push_back(object);
-    if (blocks_ours) closed_lanes.insert(our_lane);
+    if (blocks_ours) {
+      closed_lanes.insert(our_lane);
+      blocked_lanes.insert(lanes.begin(), lanes.end());
+    }
     if (isStaticObstacle(type)) closed_lanes.insert(lanes.begin(), lanes.end());
   }
   auto stop_plan = [](const std::string& why) {
@@ -489,10 +493,7 @@ json planFromScene(const json& descriptor_answer, const json& grounded,
   // lane: the pass goes on across it, into the next lane (the oncoming one, waiting for it to
   // be clear).
   std::set<std::string> taken = closed_lanes;
-  for (const auto& object : blockers) {
-    const auto lanes = lanesTakenBy(object, grounded, road, settings.pass_width_m);
-    taken.insert(lanes.begin(), lanes.end());
-  }
+  taken.insert(blocked_lanes.begin(), blocked_lanes.end());
   taken.erase(our_lane);
   for (const auto& object : beside) {
     const double along = object.value("distance_m", 0.0);
