@@ -63,6 +63,14 @@ if(CATKIN_ENABLE_TESTING)
                         PkgConfig::CPP_HTTPLIB nlohmann_json::nlohmann_json Threads::Threads)
   add_dependencies(tests test_offline_endpoints)
   add_rostest(test/ros/offline_endpoints.test DEPENDENCIES test_offline_endpoints offline_agents_node)
+  # planner_server alone, fed scans and clears by the test.
+  add_executable(test_planner_state test/ros/test_planner_state.cpp)
+  target_include_directories(test_planner_state SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(test_planner_state p2p_world ${catkin_LIBRARIES} ${GTEST_LIBRARIES}
+                        Threads::Threads)
+  add_dependencies(test_planner_state ${PROJECT_NAME}_generate_messages_cpp)
+  add_dependencies(tests test_planner_state)
+  add_rostest(test/ros/planner_state.test DEPENDENCIES test_planner_state planner_server_node)
   foreach(test fire_truck_blockage open_road replan_pull_over closed_endpoint untrusted_inputs
                three_goals server_respawn replan_flood oncoming_meets_at_truck sim_reset
                instruction_keeps_driving)

@@ -223,6 +223,7 @@ sensor_msgs::LaserScan toLaserScanMsg(const sim::LidarScan& scan, const ::ros::T
       static_cast<float>(scan.angle_min_rad +
                          scan.angle_increment_rad *
                              static_cast<double>(scan.ranges.empty() ? 0 : scan.ranges.size() - 1));
+  msg.scan_time = static_cast<float>(scan.period_s);
   msg.range_min = 0.0F;
   msg.range_max = static_cast<float>(scan.range_max_m);
   msg.ranges = scan.ranges;

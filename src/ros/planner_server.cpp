@@ -3,6 +3,7 @@
 #include <nav_msgs/OccupancyGrid.h>
 
 #include "prompts_to_pavement/ros/convert.hpp"
+#include "prompts_to_pavement/ros/lockstep.hpp"
 #include "prompts_to_pavement/ros/node_support.hpp"
 
 namespace p2p::ros {
@@ -40,6 +41,7 @@ PlannerServer::PlannerServer(::ros::NodeHandle nh, ::ros::NodeHandle private_nh)
   planning::PlannerSettings settings;
   private_nh.param("time_budget_ms", settings.time_budget_ms, settings.time_budget_ms);
   private_nh.param("turning_radius", settings.turning_radius_m, settings.turning_radius_m);
+  private_nh.param("state_wait_s", state_wait_s_, state_wait_s_);
   planner_ = std::make_unique<planning::Planner>(settings, &scenario_.road);
 
   costmap_pub_ = private_nh.advertise<nav_msgs::OccupancyGrid>("costmap", 1, /*latch=*/true);
@@ -62,6 +64,15 @@ void PlannerServer::onGoal(const prompts_to_pavement::ComputePathToPoseGoalConst
     result.error_msg = "compute_path_to_pose: the car's pose (tf map -> base_link) is unknown";
     server_.setAborted(result, result.error_msg);
     return;
+  }
+  if (!goal->state_stamp.isZero() &&
+      !awaitWall([&] { return costmap_.hasState(goal->state_stamp, goal->cleared_at); },
+                 state_wait_s_)) {
+    ROS_WARN(
+        "planner_server: planning at %.3f s without the state asked for (every /scan up to "
+        "%.3f s, the /costmap/clear of %.3f s): not in after %.1f s of wall time",
+        ::ros::Time::now().toSec(), goal->state_stamp.toSec(), goal->cleared_at.toSec(),
+        state_wait_s_);
   }
   const geometry::Pose2D target = fromPoseMsg(goal->goal.pose);
   // The navigator sets the lane policy parameter before it asks for a path under that policy;

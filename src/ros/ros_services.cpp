@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include <nav_msgs/Path.h>
-#include <std_msgs/Empty.h>
+#include <std_msgs/Header.h>
 #include <std_msgs/Float64.h>
 #include <std_msgs/String.h>
 
@@ -85,7 +85,7 @@ RosServices::RosServices(::ros::NodeHandle nh, const world::Scenario& scenario,
                   costmap_.withCostmap(nav::shoulderInset), settings.perception) {
   policy_pub_ = nh_.advertise<std_msgs::String>("lane_policy", 1, /*latch=*/true);
   speed_pub_ = nh_.advertise<std_msgs::Float64>("speed_limit", 1, /*latch=*/true);
-  clear_pub_ = nh_.advertise<std_msgs::Empty>("costmap/clear", 1);
+  clear_pub_ = nh_.advertise<std_msgs::Header>("costmap/clear", 1);
   // The stops go to the collision monitor too, the one publisher of the car's /cmd_vel.
   cmd_pub_ = nh_.advertise<geometry_msgs::TwistStamped>("cmd_vel_raw", 1);
   operator_pub_ = nh_.advertise<std_msgs::String>("operator_request", 1, /*latch=*/true);
@@ -166,9 +166,16 @@ nav::PlanResult RosServices::plan(const nav::Pose2D& goal, const std::string& pl
   const nav::PlanResult unavailable{
       {}, nav::PlanError::no_path_within_budget, serverUnavailableReason("planner_server")};
   if (!plan_client_.isServerConnected()) return unavailable;
+  const ::ros::Time now = ::ros::Time::now();
   prompts_to_pavement::ComputePathToPoseGoal request;
-  request.goal = toPoseStamped(goal, ::ros::Time::now());
-  request.use_start = false;
+  request.goal = toPoseStamped(goal, now);
+  request.use_start = true;
+  request.start = toPoseStamped(pose(), now);
+  request.state_stamp = now;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    request.cleared_at = cleared_at_;
+  }
   plan_client_.sendGoal(request);
   // Polled in wall time: in lockstep sim time stands still until the answer is in, and a
   // planner that goes away meanwhile is noticed at once.
@@ -392,7 +399,13 @@ void RosServices::publishZeroCommand() const {
 
 void RosServices::clearCostmap() {
   costmap_.withCostmap([](planning::Costmap& costmap) { costmap.clearObstacles(); });
-  clear_pub_.publish(std_msgs::Empty());
+  std_msgs::Header clear;
+  clear.stamp = ::ros::Time::now();
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    cleared_at_ = clear.stamp;
+  }
+  clear_pub_.publish(clear);
 }
 
 void RosServices::setLanePolicy(nav::LanePolicy policy) {

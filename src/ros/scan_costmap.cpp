@@ -29,6 +29,12 @@ void ScanCostmap::onScan(const sensor_msgs::LaserScan::ConstPtr& scan) {
   if (!sensor) return;
   const auto ends = scanBeamEndpoints(*scan, *sensor);
   std::lock_guard<std::mutex> lock(mutex_);
+  if (!has_scans_ || scan->header.stamp < oldest_scan_stamp_)
+    oldest_scan_stamp_ = scan->header.stamp;
+  if (!has_scans_ || scan->header.stamp > newest_scan_stamp_)
+    newest_scan_stamp_ = scan->header.stamp;
+  has_scans_ = true;
+  scan_period_s_ = scan->scan_time;
   const double stamp_s = scan->header.stamp.toSec();
   costmap_.updateObstacles({sensor->x, sensor->y}, ends, scan->range_max, stamp_s);
   if (on_scan_) on_scan_(*sensor, scanHitPoints(*scan, *sensor), stamp_s, scan->range_max);
@@ -47,9 +53,26 @@ void ScanCostmap::onLanePolicy(const std_msgs::String& policy) {
   costmap_.setLanePolicy(*parsed);
 }
 
-void ScanCostmap::onClear(const std_msgs::Empty&) {
+void ScanCostmap::onClear(const std_msgs::Header& clear) {
   std::lock_guard<std::mutex> lock(mutex_);
   costmap_.clearObstacles();
+  newest_clear_stamp_ = std::max(newest_clear_stamp_, clear.stamp);
+}
+
+bool ScanCostmap::hasState(const ::ros::Time& state_stamp, const ::ros::Time& cleared_at) const {
+  // Stamps pass through floating-point seconds on their way; a scan due within this of
+  // another instant is due at it.
+  constexpr double kStampTolerance_s = 1e-4;
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!has_scans_) return false;
+  // The next scan is due a scan_time after the newest; a source that leaves scan_time 0 is
+  // waited for until it has a scan at state_stamp.
+  const double since_newest_s = (state_stamp - newest_scan_stamp_).toSec();
+  const bool has_scans = scan_period_s_ > 0.0 ? since_newest_s < scan_period_s_ - kStampTolerance_s
+                                              : since_newest_s <= kStampTolerance_s;
+  const bool has_clear =
+      cleared_at.isZero() || newest_clear_stamp_ >= cleared_at || oldest_scan_stamp_ >= cleared_at;
+  return has_scans && has_clear;
 }
 
 }  // namespace p2p::ros

@@ -64,6 +64,7 @@ LidarScan Lidar::scan(const geometry::Pose2D& sensor_pose, const world::Road& ro
   scan.stamp_s = stamp_s;
   scan.sensor_pose = sensor_pose;
   scan.range_max_m = max_range;
+  scan.period_s = config_.rate_hz > 0.0 ? 1.0 / config_.rate_hz : 0.0;
   const int beams = std::max(1, config_.beam_count);
   const bool is_full_circle = config_.fov_rad >= 2.0 * geometry::kPi - 1e-9;
   // A full circle must not repeat its first beam at the end.

@@ -157,5 +157,23 @@ TEST(MovingObstaclesMsg, ArePredictedFromTheirStampToTheTimeOfUseAndDroppedWhenS
   EXPECT_TRUE(fromMovingObstaclesMsg(msg, ::ros::Time(21.5), 1.0).empty());
 }
 
+TEST(LaserScanMsg, CarriesTheStampTheBeamsAndTheTimeToTheNextScan) {
+  sim::LidarScan scan;
+  scan.stamp_s = 3.2;
+  scan.angle_min_rad = -1.0;
+  scan.angle_increment_rad = 0.5;
+  scan.range_max_m = 250.0;
+  scan.period_s = 0.1;
+  scan.ranges = {4.0F, std::numeric_limits<float>::infinity(), 7.5F};
+  const auto msg = toLaserScanMsg(scan, ::ros::Time(13.2));
+  EXPECT_EQ(msg.header.stamp, ::ros::Time(13.2));
+  EXPECT_EQ(msg.header.frame_id, kLaserFrame);
+  EXPECT_FLOAT_EQ(msg.scan_time, 0.1F) << "the planner knows from it which scan is due next";
+  EXPECT_FLOAT_EQ(msg.angle_max, 0.0F);
+  EXPECT_FLOAT_EQ(msg.range_max, 250.0F);
+  ASSERT_EQ(msg.ranges.size(), 3u);
+  EXPECT_TRUE(std::isinf(msg.ranges[1]));
+}
+
 }  // namespace
 }  // namespace p2p::ros

@@ -39,6 +39,7 @@ TEST(Lidar, BeamTowardABoxReturnsItsNearFace) {
   EXPECT_NEAR(scan.ranges[beamAt(left)], 15.0 / std::cos(left), kCellM);
   // 5 degrees to the left it passes beside it, on to the left road edge (y = 4.5).
   EXPECT_NEAR(scan.ranges[beamAt(5.0 * kPi / 180.0)], 6.25 / std::sin(5.0 * kPi / 180.0), kCellM);
+  EXPECT_DOUBLE_EQ(scan.period_s, 0.1) << "10 Hz: the next scan is due 0.1 s later";
 }
 
 TEST(Lidar, BeamTowardARotatedBoxHitsItsCorner) {

@@ -17,7 +17,8 @@ namespace p2p::ros {
 
 /// The global planner as a ROS node. Its costmap's static layer comes from the road of the
 /// `~scenario` file only (the HD map); obstacles come only from /scan. Action
-/// `compute_path_to_pose` (the navigator draws the path it gets on /plan); publishes the
+/// `compute_path_to_pose` (the navigator draws the path it gets on /plan): a goal's state
+/// (its scans and clear) is waited for, up to `~state_wait_s` of wall time; publishes the
 /// costmap (`~costmap`, 1 Hz); see
 /// ScanCostmap for /lane_policy and /costmap/clear.
 class PlannerServer {
@@ -34,6 +35,8 @@ class PlannerServer {
   world::Scenario scenario_;  ///< the road outlives the planner, which points into it
   ScanCostmap costmap_;
   std::unique_ptr<planning::Planner> planner_;
+  /// Wall-time safety net for a goal's state; a scan lost on its way costs this once.
+  double state_wait_s_ = 5.0;
 
   ::ros::Publisher costmap_pub_;
   ::ros::Timer costmap_timer_;

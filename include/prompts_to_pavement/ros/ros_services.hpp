@@ -42,8 +42,10 @@ struct RosServicesSettings {
 /// nav::Services over the ROS graph: planning and path following through the
 /// `compute_path_to_pose` and `follow_path` actions, the lane policy on latched /lane_policy
 /// (std_msgs/String) and the speed cap on latched /speed_limit (std_msgs/Float64), both
-/// consumed by the planner and controller servers; /costmap/clear (std_msgs/Empty) empties
-/// their obstacle layers. Each path the planner returns is published latched on /plan
+/// consumed by the planner and controller servers; /costmap/clear (std_msgs/Header, stamped
+/// with the sim time it is asked at) empties their obstacle layers. A plan request names the
+/// state it is for (the tick's sim time, the last clear's stamp) so that the planner plans on
+/// it whichever message arrives first. Each path the planner returns is published latched on /plan
 /// (nav_msgs/Path), the one publisher of it, so that clearPlan() is the last word. Perception
 /// queries (nav::RoadPerception) use /scan and the road of the HD map, and the LiDAR tracks are
 /// published on /tracks (visualization_msgs/MarkerArray, map frame) with every scan, the moving
@@ -159,6 +161,7 @@ class RosServices : public nav::Services {
   nav::RoadPerception perception_;
   nav::Velocity velocity_;
   ::ros::Time odom_stamp_;
+  ::ros::Time cleared_at_;  ///< the last /costmap/clear's stamp
   mutable ::ros::Time last_command_stamp_;
   std::atomic<std::uint64_t> follow_feedbacks_{0};  ///< of the current follow_path goal
   /// Mutable: motionState() records a follow_path goal's end when it first sees it.

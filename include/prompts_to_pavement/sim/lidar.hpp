@@ -31,6 +31,7 @@ struct LidarScan {
   double angle_min_rad = 0.0;
   double angle_increment_rad = 0.0;
   double range_max_m = 0.0;
+  double period_s = 0.0;  ///< time to the next scan (1 / rate_hz); 0 when not scanning
   std::vector<float> ranges;
 
   /// World positions of the beams that returned.
