@@ -4,8 +4,8 @@
 #include <cmath>
 
 #include <nav_msgs/Path.h>
-#include <std_msgs/Header.h>
 #include <std_msgs/Float64.h>
+#include <std_msgs/Header.h>
 #include <std_msgs/String.h>
 
 #include "prompts_to_pavement/geometry/angles.hpp"
