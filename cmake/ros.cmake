@@ -50,26 +50,24 @@ p2p_add_gtest(test_ros_trigger_policy SOURCES test/ros/test_trigger_policy.cpp
 # `rostest prompts_to_pavement <file>.test` works right after catkin_make.
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
-  add_executable(test_stack_outcome test/ros/test_stack_outcome.cpp)
-  target_include_directories(test_stack_outcome SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
-  target_link_libraries(test_stack_outcome p2p_world ${catkin_LIBRARIES} ${GTEST_LIBRARIES}
-                        Threads::Threads)
-  add_dependencies(test_stack_outcome ${PROJECT_NAME}_generate_messages_cpp)
-  add_dependencies(tests test_stack_outcome)
+  # p2p_add_rostest_executable(<name> LIBS <libraries...>): test/ros/<name>.cpp, built by
+  # default and by `tests`.
+  function(p2p_add_rostest_executable name)
+    cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
+    add_executable(${name} test/ros/${name}.cpp)
+    target_include_directories(${name} SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+    target_link_libraries(${name} ${ARG_LIBS} ${catkin_LIBRARIES} ${GTEST_LIBRARIES}
+                          Threads::Threads)
+    add_dependencies(${name} ${PROJECT_NAME}_generate_messages_cpp)
+    add_dependencies(tests ${name})
+  endfunction()
+  p2p_add_rostest_executable(test_stack_outcome LIBS p2p_world)
   # Two offline backends side by side, each on a free port.
-  add_executable(test_offline_endpoints test/ros/test_offline_endpoints.cpp)
-  target_include_directories(test_offline_endpoints SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
-  target_link_libraries(test_offline_endpoints ${catkin_LIBRARIES} ${GTEST_LIBRARIES}
-                        PkgConfig::CPP_HTTPLIB nlohmann_json::nlohmann_json Threads::Threads)
-  add_dependencies(tests test_offline_endpoints)
+  p2p_add_rostest_executable(test_offline_endpoints
+                             LIBS PkgConfig::CPP_HTTPLIB nlohmann_json::nlohmann_json)
   add_rostest(test/ros/offline_endpoints.test DEPENDENCIES test_offline_endpoints offline_agents_node)
   # planner_server alone, fed scans and clears by the test.
-  add_executable(test_planner_state test/ros/test_planner_state.cpp)
-  target_include_directories(test_planner_state SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
-  target_link_libraries(test_planner_state p2p_world ${catkin_LIBRARIES} ${GTEST_LIBRARIES}
-                        Threads::Threads)
-  add_dependencies(test_planner_state ${PROJECT_NAME}_generate_messages_cpp)
-  add_dependencies(tests test_planner_state)
+  p2p_add_rostest_executable(test_planner_state LIBS p2p_world)
   add_rostest(test/ros/planner_state.test DEPENDENCIES test_planner_state planner_server_node)
   foreach(test fire_truck_blockage open_road replan_pull_over closed_endpoint untrusted_inputs
                three_goals server_respawn replan_flood oncoming_meets_at_truck sim_reset
