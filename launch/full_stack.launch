@@ -13,6 +13,9 @@
   <arg name="auto_goal" default="true" doc="drive to the scenario's goal without waiting for one"/>
   <arg name="base_url" default="" doc="chat-completions endpoint; empty: config/agents.yaml"/>
   <arg name="model" default="" doc="model name; empty: config/agents.yaml"/>
+  <arg name="agents_config" default="$(find prompts_to_pavement)/config/agents.yaml"
+       doc="the agents' configuration (endpoint, budgets, verification), as the headless
+            runner's --agents-config"/>
   <arg name="offline_agents" default="true" doc="start the rule-based offline backend"/>
   <arg name="offline_port" default="0"
        doc="the offline backend's port; 0: a free one, so that stacks run side by side"/>
@@ -63,7 +66,7 @@
 
   <node pkg="prompts_to_pavement" type="trigger" name="trigger" output="screen">
     <param name="package_root" value="$(find prompts_to_pavement)"/>
-    <param name="agents_config" value="$(find prompts_to_pavement)/config/agents.yaml"/>
+    <param name="agents_config" value="$(arg agents_config)"/>
     <param name="scenario" value="$(arg scenario_file)"/>
     <param name="vehicle" value="$(find prompts_to_pavement)/config/vehicle.yaml"/>
     <param name="perception" value="$(find prompts_to_pavement)/config/perception.yaml"/>
@@ -75,7 +78,7 @@
 
   <node if="$(arg offline_agents)" pkg="prompts_to_pavement" type="offline_agents"
         name="offline_agents" output="screen">
-    <param name="agents_config" value="$(find prompts_to_pavement)/config/agents.yaml"/>
+    <param name="agents_config" value="$(arg agents_config)"/>
     <param name="port" value="$(arg offline_port)"/>
   </node>
 
