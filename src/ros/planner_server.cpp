@@ -65,14 +65,14 @@ void PlannerServer::onGoal(const prompts_to_pavement::ComputePathToPoseGoalConst
     server_.setAborted(result, result.error_msg);
     return;
   }
+  // The clear the goal names may still be on its way, or lost: it counts all the same.
+  if (!goal->cleared_at.isZero()) costmap_.clearUpTo(goal->cleared_at);
   if (!goal->state_stamp.isZero() &&
-      !awaitWall([&] { return costmap_.hasState(goal->state_stamp, goal->cleared_at); },
-                 state_wait_s_)) {
+      !awaitWall([&] { return costmap_.hasScansUpTo(goal->state_stamp); }, state_wait_s_)) {
     ROS_WARN(
-        "planner_server: planning at %.3f s without the state asked for (every /scan up to "
-        "%.3f s, the /costmap/clear of %.3f s): not in after %.1f s of wall time",
-        ::ros::Time::now().toSec(), goal->state_stamp.toSec(), goal->cleared_at.toSec(),
-        state_wait_s_);
+        "planner_server: planning without every /scan up to %.3f s, the state the goal names: "
+        "not in after %.1f s of wall time",
+        goal->state_stamp.toSec(), state_wait_s_);
   }
   const geometry::Pose2D target = fromPoseMsg(goal->goal.pose);
   // The navigator sets the lane policy parameter before it asks for a path under that policy;

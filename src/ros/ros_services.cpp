@@ -398,9 +398,9 @@ void RosServices::publishZeroCommand() const {
 }
 
 void RosServices::clearCostmap() {
-  costmap_.withCostmap([](planning::Costmap& costmap) { costmap.clearObstacles(); });
   std_msgs::Header clear;
   clear.stamp = ::ros::Time::now();
+  costmap_.clearUpTo(clear.stamp);
   {
     std::lock_guard<std::mutex> lock(mutex_);
     cleared_at_ = clear.stamp;

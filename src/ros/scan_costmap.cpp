@@ -29,14 +29,16 @@ void ScanCostmap::onScan(const sensor_msgs::LaserScan::ConstPtr& scan) {
   if (!sensor) return;
   const auto ends = scanBeamEndpoints(*scan, *sensor);
   std::lock_guard<std::mutex> lock(mutex_);
-  if (!has_scans_ || scan->header.stamp < oldest_scan_stamp_)
-    oldest_scan_stamp_ = scan->header.stamp;
-  if (!has_scans_ || scan->header.stamp > newest_scan_stamp_)
+  if (!has_scans_ || scan->header.stamp > newest_scan_stamp_) {
     newest_scan_stamp_ = scan->header.stamp;
+  }
   has_scans_ = true;
   scan_period_s_ = scan->scan_time;
   const double stamp_s = scan->header.stamp.toSec();
-  costmap_.updateObstacles({sensor->x, sensor->y}, ends, scan->range_max, stamp_s);
+  // A clear forgets what the scans up to its stamp showed, also one that comes after it.
+  if (!has_clear_ || scan->header.stamp > newest_clear_stamp_) {
+    costmap_.updateObstacles({sensor->x, sensor->y}, ends, scan->range_max, stamp_s);
+  }
   if (on_scan_) on_scan_(*sensor, scanHitPoints(*scan, *sensor), stamp_s, scan->range_max);
 }
 
@@ -54,12 +56,19 @@ void ScanCostmap::onLanePolicy(const std_msgs::String& policy) {
 }
 
 void ScanCostmap::onClear(const std_msgs::Header& clear) {
-  std::lock_guard<std::mutex> lock(mutex_);
-  costmap_.clearObstacles();
-  newest_clear_stamp_ = std::max(newest_clear_stamp_, clear.stamp);
+  // A clear sent by hand (`rostopic pub`) may have no stamp: it is for now.
+  clearUpTo(clear.stamp.isZero() ? ::ros::Time::now() : clear.stamp);
 }
 
-bool ScanCostmap::hasState(const ::ros::Time& state_stamp, const ::ros::Time& cleared_at) const {
+void ScanCostmap::clearUpTo(const ::ros::Time& stamp) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (has_clear_ && stamp <= newest_clear_stamp_) return;
+  costmap_.clearObstacles();
+  newest_clear_stamp_ = stamp;
+  has_clear_ = true;
+}
+
+bool ScanCostmap::hasScansUpTo(const ::ros::Time& state_stamp) const {
   // Stamps pass through floating-point seconds on their way; a scan due within this of
   // another instant is due at it.
   constexpr double kStampTolerance_s = 1e-4;
@@ -68,11 +77,8 @@ bool ScanCostmap::hasState(const ::ros::Time& state_stamp, const ::ros::Time& cl
   // The next scan is due a scan_time after the newest; a source that leaves scan_time 0 is
   // waited for until it has a scan at state_stamp.
   const double since_newest_s = (state_stamp - newest_scan_stamp_).toSec();
-  const bool has_scans = scan_period_s_ > 0.0 ? since_newest_s < scan_period_s_ - kStampTolerance_s
-                                              : since_newest_s <= kStampTolerance_s;
-  const bool has_clear =
-      cleared_at.isZero() || newest_clear_stamp_ >= cleared_at || oldest_scan_stamp_ >= cleared_at;
-  return has_scans && has_clear;
+  return scan_period_s_ > 0.0 ? since_newest_s < scan_period_s_ - kStampTolerance_s
+                              : since_newest_s <= kStampTolerance_s;
 }
 
 }  // namespace p2p::ros

@@ -1,8 +1,8 @@
-// planner_server plans on the state a goal names, whichever message arrives first: a goal
-// sent before the /costmap/clear it names waits for the clear, and one sent before the scan
-// due at its state_stamp waits for that scan. Scans come from this test (a wall across the
-// whole road 25 m ahead of the car), through a static tf, so every stamp is the test's own.
-// ~scenario: the planner's scenario file (a straight road along x).
+// planner_server plans on the state a goal names, whichever message arrives first: the
+// costmap clear it names counts though the /costmap/clear message has not come (or never
+// does), and a goal sent before the scan due at its state_stamp waits for that scan. Scans come
+// from this test (a wall across the whole road 25 m ahead of the car), through a static tf, so
+// every stamp is the test's own. ~scenario: the planner's scenario file (a straight road along x).
 #include <cmath>
 #include <limits>
 #include <string>
@@ -119,17 +119,19 @@ class PlannerState : public ::testing::Test {
   p2p::geometry::Pose2D ego_, goal_;
 };
 
-TEST_F(PlannerState, AGoalWaitsForTheClearAndTheScanItNames) {
+TEST_F(PlannerState, AGoalIsPlannedOnTheClearAndTheScansItNames) {
   publishScan(1.0, /*wall=*/true);
   sendGoal(1.0, 0.0);
   EXPECT_EQ(awaitErrorCode(), 4) << "the wall across the road leaves no path";
 
-  // Sent before the clear it names: planned on the cleared costmap.
+  // The clear the goal names counts though its /costmap/clear never came.
   sendGoal(1.0, 1.05);
-  ros::WallDuration(0.5).sleep();
-  EXPECT_FALSE(answered()) << "planned before the /costmap/clear of 1.05 s arrived";
-  publishClear(1.05);
-  EXPECT_EQ(awaitErrorCode(), 0) << "the clear took the wall away";
+  EXPECT_EQ(awaitErrorCode(), 0) << "the clear of 1.05 s took the wall away";
+
+  // A scan from before the clear that arrives after it shows nothing the clear forgot.
+  publishScan(1.0, /*wall=*/true);
+  sendGoal(1.0, 1.05);
+  EXPECT_EQ(awaitErrorCode(), 0) << "the late scan of 1.0 s put the wall back";
 
   // Sent before the scan due at its state_stamp (the wall seen again): planned with it.
   sendGoal(1.1, 1.05);
@@ -141,6 +143,16 @@ TEST_F(PlannerState, AGoalWaitsForTheClearAndTheScanItNames) {
   // Asked again for the state it has: answered at once, alike.
   sendGoal(1.1, 1.05);
   EXPECT_EQ(awaitErrorCode(), 4);
+
+  // A clear sent by hand, without a stamp, is for now.
+  publishClear(0.0);
+  int error_code = 4;
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(30.0);
+  while (error_code != 0 && ros::WallTime::now() < deadline) {
+    sendGoal(1.1, 0.0);
+    error_code = awaitErrorCode();
+  }
+  EXPECT_EQ(error_code, 0) << "the /costmap/clear without a stamp did not clear";
 }
 
 TEST_F(PlannerState, AStateThatNeverArrivesIsWaitedForOnlyUpToTheSafetyNet) {

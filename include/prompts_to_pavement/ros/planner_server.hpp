@@ -17,8 +17,9 @@ namespace p2p::ros {
 
 /// The global planner as a ROS node. Its costmap's static layer comes from the road of the
 /// `~scenario` file only (the HD map); obstacles come only from /scan. Action
-/// `compute_path_to_pose` (the navigator draws the path it gets on /plan): a goal's state
-/// (its scans and clear) is waited for, up to `~state_wait_s` of wall time; publishes the
+/// `compute_path_to_pose` (the navigator draws the path it gets on /plan): the scans of a
+/// goal's state are waited for, up to `~state_wait_s` of wall time, and its clear is taken
+/// in; publishes the
 /// costmap (`~costmap`, 1 Hz); see
 /// ScanCostmap for /lane_policy and /costmap/clear.
 class PlannerServer {

@@ -21,9 +21,11 @@ namespace p2p::ros {
 /// The costmap a node keeps from the road of the HD map and the LiDAR: the static layer from
 /// `road`, obstacles marked and cleared by every /scan (sensor pose from tf) and forgotten
 /// `settings.obstacle_decay_s` after the last beam hit them (scan stamps), the lane policy
-/// from latched /lane_policy, emptied on /costmap/clear (std_msgs/Header: the stamp is the sim
-/// time the clear was asked at). The planner server, the controller server and the
-/// navigator's services each hold one. Thread-safe: use `withCostmap`.
+/// from latched /lane_policy, emptied on /costmap/clear (std_msgs/Header: the sim time the clear
+/// was asked at; it forgets what the scans up to that stamp showed, also a scan that arrives
+/// after it, so the order of the two messages does not matter). The planner server, the
+/// controller server and the navigator's services each hold one. Thread-safe: use
+/// `withCostmap`.
 class ScanCostmap {
  public:
   /// Called on each scan (under the lock) with the sensor pose, the returns' points, the
@@ -38,10 +40,13 @@ class ScanCostmap {
               const planning::CostmapSettings& settings, const tf2_ros::Buffer& tf_buffer,
               ScanObserver on_scan = nullptr);
 
-  /// Whether this costmap has taken in every scan stamped at or before `state_stamp` (the
-  /// next one is due after it, by the scans' scan_time; at least one scan seen) and the clear
-  /// stamped `cleared_at` (zero: none asked for; also met when every scan taken in is newer).
-  bool hasState(const ::ros::Time& state_stamp, const ::ros::Time& cleared_at) const;
+  /// Whether this costmap has taken in every scan stamped at or before `state_stamp`: at
+  /// least one, and the next is due after it by the newest one's scan_time.
+  bool hasScansUpTo(const ::ros::Time& state_stamp) const;
+
+  /// Forgets the obstacles of the scans stamped up to `stamp`, as /costmap/clear does; a
+  /// clear already taken in (an equal or later stamp) changes nothing.
+  void clearUpTo(const ::ros::Time& stamp);
 
   /// Runs `use` with the costmap under the lock and returns what it returns.
   template <typename Function>
@@ -65,7 +70,8 @@ class ScanCostmap {
   mutable std::mutex mutex_;
   planning::Costmap costmap_;
   bool has_scans_ = false;  ///< a scan at sim time 0 has a zero stamp
-  ::ros::Time oldest_scan_stamp_, newest_scan_stamp_, newest_clear_stamp_;
+  bool has_clear_ = false;
+  ::ros::Time newest_scan_stamp_, newest_clear_stamp_;
   double scan_period_s_ = 0.0;  ///< the newest scan's scan_time
   ::ros::Subscriber scan_sub_, policy_sub_, clear_sub_;
 };
