@@ -67,14 +67,6 @@ nav::MotionState motionStateOf(const actionlib::SimpleClientGoalState& state,
   }
 }
 
-/// A subscriber that only joins the node's subscription to `topic` (see plan_result_link_).
-template <typename Message>
-::ros::Subscriber linkSubscriber(::ros::NodeHandle& nh, const std::string& topic) {
-  const boost::function<void(const boost::shared_ptr<const Message>&)> ignore =
-      [](const boost::shared_ptr<const Message>&) {};
-  return nh.subscribe<Message>(topic, 1, ignore);
-}
-
 }  // namespace
 
 RosServices::RosServices(::ros::NodeHandle nh, const world::Scenario& scenario,
@@ -101,12 +93,6 @@ RosServices::RosServices(::ros::NodeHandle nh, const world::Scenario& scenario,
   moving_pub_ = nh_.advertise<prompts_to_pavement::MovingObstacles>("moving_obstacles", 1);
   plan_pub_ = nh_.advertise<nav_msgs::Path>("plan", 1, /*latch=*/true);
   odom_sub_ = nh_.subscribe("odom", 5, &RosServices::onOdom, this);
-  plan_result_link_ = linkSubscriber<prompts_to_pavement::ComputePathToPoseActionResult>(
-      nh_, "compute_path_to_pose/result");
-  follow_feedback_link_ =
-      linkSubscriber<prompts_to_pavement::FollowPathActionFeedback>(nh_, "follow_path/feedback");
-  follow_result_link_ =
-      linkSubscriber<prompts_to_pavement::FollowPathActionResult>(nh_, "follow_path/result");
   setLanePolicy(nav::LanePolicy::keep_lane);
   setSpeedLimit(0.0);
 }
@@ -124,9 +110,7 @@ bool RosServices::waitForServers() {
 }
 
 bool RosServices::serversConnected() const {
-  return plan_client_.isServerConnected() && follow_client_.isServerConnected() &&
-         plan_result_link_.getNumPublishers() > 0 && follow_feedback_link_.getNumPublishers() > 0 &&
-         follow_result_link_.getNumPublishers() > 0;
+  return plan_client_.isServerConnected() && follow_client_.isServerConnected();
 }
 
 void RosServices::setGoal(const nav::Pose2D& goal) {

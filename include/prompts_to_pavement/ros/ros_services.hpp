@@ -67,8 +67,7 @@ class RosServices : public nav::Services {
 
   /// Blocks until both action servers are up; false after `server_wait_s`.
   bool waitForServers();
-  /// Both action servers are up now, with their feedback and result topics connected to
-  /// this node (a dead one is seen within a second or so).
+  /// Both action servers are up now (a dead one is seen within a second or so).
   bool serversConnected() const;
   void setGoal(const nav::Pose2D& goal);
   /// Forgets the operator request (a new goal was given).
@@ -153,11 +152,6 @@ class RosServices : public nav::Services {
   PlanClient plan_client_;
   FollowClient follow_client_;
   ::ros::Subscriber odom_sub_;
-  /// actionlib's isServerConnected() covers the status, goal and cancel topics only: a goal
-  /// sent before its feedback and result topics are connected loses its first feedback (the
-  /// navigator then waits `goal_start_wait_s` for it) or its result. These subscribers share
-  /// the clients' subscriptions (one per topic in a node) and tell when they are connected.
-  ::ros::Subscriber plan_result_link_, follow_feedback_link_, follow_result_link_;
   ::ros::Publisher policy_pub_, speed_pub_, clear_pub_, cmd_pub_, operator_pub_, tracks_pub_,
       moving_pub_, plan_pub_;
 
