@@ -9,6 +9,9 @@
        doc="the sim steps only when the navigator and the controller have done their cycle for
             its time, so runs end alike on a fast and a loaded machine; false: real time (the
             clock runs on, for demos with rviz at a steady pace)"/>
+  <arg name="lockstep_timeout" default="10.0"
+       doc="wall seconds a sim step waits for a node (the trigger holds the clock while the
+            agents and the verification work); raise it for a slower model server"/>
   <arg name="rviz" default="false"/>
   <arg name="auto_goal" default="true" doc="drive to the scenario's goal without waiting for one"/>
   <arg name="base_url" default="" doc="chat-completions endpoint; empty: config/agents.yaml"/>
@@ -27,6 +30,7 @@
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
     <arg name="lockstep" value="$(arg lockstep)"/>
     <arg name="lockstep_wait_for" value="/bt_navigator"/>
+    <arg name="lockstep_timeout" value="$(arg lockstep_timeout)"/>
     <arg name="rviz" value="$(arg rviz)"/>
   </include>
 

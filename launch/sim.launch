@@ -8,6 +8,9 @@
   <arg name="lockstep" default="true"
        doc="each sim step waits for the nodes that report on /sim/step_report; false: real time"/>
   <arg name="lockstep_wait_for" default="" doc="nodes the first step waits for, e.g. /bt_navigator"/>
+  <arg name="lockstep_timeout" default="10.0"
+       doc="wall seconds a step waits for a node before it steps without it (a node that hangs
+            or is gone); raise it for a model server or a verification that takes longer"/>
   <arg name="rviz" default="false"/>
 
   <param name="/use_sim_time" value="$(arg use_sim_time)"/>
@@ -18,6 +21,7 @@
     <param name="vehicle" value="$(find prompts_to_pavement)/config/vehicle.yaml"/>
     <param name="real_time_factor" value="$(arg real_time_factor)"/>
     <param name="lockstep_wait_for" value="$(arg lockstep_wait_for)"/>
+    <param name="lockstep_timeout" value="$(arg lockstep_timeout)"/>
   </node>
 
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz"
