@@ -19,6 +19,8 @@
   <arg name="agents_config" default="$(find prompts_to_pavement)/config/agents.yaml"
        doc="the agents' configuration (endpoint, budgets, verification), as the headless
             runner's --agents-config"/>
+  <arg name="verify" default=""
+       doc="true: verify each patch before the swap; false: do not; empty: as agents_config says"/>
   <arg name="offline_agents" default="true" doc="start the rule-based offline backend"/>
   <arg name="offline_port" default="0"
        doc="the offline backend's port; 0: a free one, so that stacks run side by side"/>
@@ -78,6 +80,7 @@
     <!-- Without base_url: the URL the offline backend serves, once it has bound its port. -->
     <param if="$(arg offline_agents)" name="base_url_param" value="/offline_agents/base_url"/>
     <param name="model" value="$(arg model)"/>
+    <param name="verify" type="str" value="$(arg verify)"/>
   </node>
 
   <node if="$(arg offline_agents)" pkg="prompts_to_pavement" type="offline_agents"

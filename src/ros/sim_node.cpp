@@ -119,7 +119,7 @@ void SimNode::awaitParticipants() {
   const ::ros::WallTime since = ::ros::WallTime::now();
   ::ros::WallTime clock_sent = since;
   ::ros::WallTime master_asked = since;
-  bool connected = !first_step_ || stateSubscribersConnected();
+  bool connected = !first_step_ || stateLinksConnected();
   auto waiting = gate_.waitingFor(static_cast<sim::SimNanos>(stamp().toNSec()));
   while ((!waiting.empty() || !connected) && ::ros::ok()) {
     if (first_step_ && (::ros::WallTime::now() - clock_sent).toSec() > 0.1) {
@@ -137,38 +137,43 @@ void SimNode::awaitParticipants() {
       }
       if (!connected) {
         ROS_WARN(
-            "sim: lockstep: not every subscriber of /tf and %s connected within %.1f s; "
-            "starting anyway",
-            odom_pub_.getTopic().c_str(), timeout_s);
+            "sim: lockstep: not every subscriber of /tf, %s and %s and every publisher of %s "
+            "connected within %.1f s; starting anyway",
+            odom_pub_.getTopic().c_str(), scan_pub_.getTopic().c_str(),
+            command_sub_.getTopic().c_str(), timeout_s);
       }
       break;
     }
     ::ros::getGlobalCallbackQueue()->callAvailable(::ros::WallDuration(0.001));
     waiting = gate_.waitingFor(static_cast<sim::SimNanos>(stamp().toNSec()));
     if (!connected && waiting.empty() && (::ros::WallTime::now() - master_asked).toSec() > 0.1) {
-      connected = stateSubscribersConnected();
+      connected = stateLinksConnected();
       master_asked = ::ros::WallTime::now();
     }
   }
   first_step_ = false;
 }
 
-bool SimNode::stateSubscribersConnected() const {
+bool SimNode::stateLinksConnected() const {
   XmlRpc::XmlRpcValue args, result, payload;
   args[0] = ::ros::this_node::getName();
   if (!::ros::master::execute("getSystemState", args, result, payload, true)) return false;
   // payload: [publishers, subscribers, services], each a list of [topic, [node, ...]].
-  std::size_t tf_subscribers = 0;
-  std::size_t odom_subscribers = 0;
-  const std::string odom_topic = odom_pub_.getTopic();
-  XmlRpc::XmlRpcValue& subscribers = payload[1];
-  for (int i = 0; i < subscribers.size(); ++i) {
-    const std::string topic = subscribers[i][0];
-    if (topic == "/tf") tf_subscribers = static_cast<std::size_t>(subscribers[i][1].size());
-    if (topic == odom_topic) odom_subscribers = static_cast<std::size_t>(subscribers[i][1].size());
-  }
-  return tf_pub_.getNumSubscribers() >= tf_subscribers &&
-         odom_pub_.getNumSubscribers() >= odom_subscribers;
+  const auto nodesOn = [&payload](int kind, const std::string& topic) -> std::size_t {
+    XmlRpc::XmlRpcValue& topics = payload[kind];
+    for (int i = 0; i < topics.size(); ++i) {
+      if (static_cast<std::string>(topics[i][0]) == topic) {
+        return static_cast<std::size_t>(topics[i][1].size());
+      }
+    }
+    return 0;
+  };
+  constexpr int kPublishers = 0;
+  constexpr int kSubscribers = 1;
+  return tf_pub_.getNumSubscribers() >= nodesOn(kSubscribers, tf_pub_.getTopic()) &&
+         odom_pub_.getNumSubscribers() >= nodesOn(kSubscribers, odom_pub_.getTopic()) &&
+         scan_pub_.getNumSubscribers() >= nodesOn(kSubscribers, scan_pub_.getTopic()) &&
+         command_sub_.getNumPublishers() >= nodesOn(kPublishers, command_sub_.getTopic());
 }
 
 bool SimNode::onStepReport(prompts_to_pavement::StepReport::Request& request,

@@ -72,6 +72,18 @@ TriggerSettings TriggerSettings::fromParams(const ::ros::NodeHandle& private_nh)
   private_nh.param<std::string>("base_url_param", settings.base_url_param, "");
   private_nh.param("base_url_wait", settings.base_url_wait_s, settings.base_url_wait_s);
   private_nh.param<std::string>("model", settings.model, "");
+  bool verify_flag = false;
+  std::string verify_text;
+  if (private_nh.getParam("verify", verify_flag)) {
+    settings.verify = verify_flag;
+  } else if (private_nh.getParam("verify", verify_text) && !verify_text.empty()) {
+    if (verify_text != "true" && verify_text != "false") {
+      throw std::runtime_error(
+          "~verify must be true, false or empty (as the agents config says), got '" + verify_text +
+          "'");
+    }
+    settings.verify = verify_text == "true";
+  }
   private_nh.param<std::string>("navigator", settings.navigator, settings.navigator);
   private_nh.param<std::string>(
       "tree", settings.tree_path,
@@ -118,6 +130,7 @@ Trigger::Trigger(::ros::NodeHandle nh, ::ros::NodeHandle private_nh)
         waitForUrlParam(::ros::names::resolve(settings_.base_url_param), settings_.base_url_wait_s);
   }
   if (!settings_.model.empty()) config->endpoint.model = settings_.model;
+  if (settings_.verify) config->verification.verify = *settings_.verify;
   auto prompts =
       agents::PromptLibrary::load(underRoot(settings_.package_root, config->pipeline.prompts_dir));
   if (!prompts) throw std::runtime_error(prompts.error().describe());

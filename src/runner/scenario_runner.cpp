@@ -321,6 +321,7 @@ world::Result<RunSummary> runScenario(const std::string& scenario_path,
   if (settings.use_agents) {
     auto config = agents::loadAgentsConfig(resolve(settings.package_root, settings.agents_config));
     if (!config) return world::Error{config.error().describe()};
+    if (settings.verify) config->verification.verify = *settings.verify;
     auto started = Endpoint::ensure(config.value(), log);
     if (!started) return world::Error{started.error()};
     endpoint = std::move(started.value());

@@ -38,6 +38,8 @@ int usage() {
                "  --out DIR                  results folder (default runs/eval-<UTC time>)\n"
                "  --timeout S                wall seconds per scenario before it is killed (900)\n"
                "  --agents-config FILE       agents configuration for the agentic runs\n"
+               "  --verify, --no-verify      verify patches before the swap, or not, whatever the\n"
+               "                             agents configuration says\n"
                "  --junit FILE               also write a JUnit XML report\n"
                "exit code: 0 every run matched its expect, 1 some did not, 2 unusable input (bad\n"
                "options, or a scenario that does not load or starts the car in an obstacle)\n";
@@ -163,7 +165,10 @@ int main(int argc, char** argv) {
       } else if (arg == "--timeout" && has_value) {
         options.timeout_s = std::stod(args[++i]);
       } else if (arg == "--agents-config" && has_value) {
-        options.runner_args = {"--agents-config", fs::absolute(args[++i]).string()};
+        options.runner_args.push_back("--agents-config");
+        options.runner_args.push_back(fs::absolute(args[++i]).string());
+      } else if (arg == "--verify" || arg == "--no-verify") {
+        options.runner_args.push_back(arg);
       } else if (arg == "--junit" && has_value) {
         junit_path = args[++i];
       } else if (arg == "--generate" && has_value) {

@@ -17,8 +17,10 @@ constexpr int kUnusableInput = 2;
 int usage(const char* program) {
   std::cerr << "usage: " << program
             << " <scenario.yaml> [--baseline-only] [--out DIR] [--agents-config FILE]"
-               " [--record FILE]\n"
+               " [--verify | --no-verify] [--record FILE]\n"
                "  Runs the scenario with the baseline tree and, on its FAILURE, the agents.\n"
+               "  --verify, --no-verify  verify patches before the swap, or not, whatever the\n"
+               "                 agents configuration's verification.verify says\n"
                "  --record FILE  writes the run's result as one JSON line (p2p_eval reads it)\n"
                "  Exit code: 0 the outcome matches the scenario's `expect`, 1 another outcome,\n"
                "  2 unusable input (bad arguments, scenario, configuration or start pose).\n";
@@ -42,6 +44,8 @@ int main(int argc, char** argv) {
       record_path = argv[++i];
     } else if (arg == "--agents-config" && i + 1 < argc) {
       settings.agents_config = std::filesystem::absolute(argv[++i]).string();
+    } else if (arg == "--verify" || arg == "--no-verify") {
+      settings.verify = arg == "--verify";
     } else if (arg == "-h" || arg == "--help" || !scenario_path.empty() || arg[0] == '-') {
       return usage(argv[0]);
     } else {

@@ -9,6 +9,11 @@
 //   ~max_swaps            upper bound on hot swaps when ~expect_swaps is unset
 //   ~max_pipeline_runs    upper bound on /agents/report messages (-1: no bound)
 //   ~min_pipeline_runs    lower bound on /agents/report messages
+//   ~expect_verification  "decision;decision": every /agents/report carries a `verification`
+//                         section whose decision is one of these, and at most 2 s of sim
+//                         time pass from a failure to its report (the trigger holds the
+//                         clock in lockstep while the agents and the verification work, tens
+//                         of seconds of wall time); empty: unchecked
 //   ~replan_instruction   published on /agents/replan once the car drives faster than
 //                         ~replan_at_speed m/s; with ~expect stopped_on_shoulder the car
 //                         must then stop after a swap with its right side over the edge of
@@ -66,6 +71,7 @@
 #include <std_msgs/String.h>
 #include <std_srvs/Empty.h>
 #include <xmlrpcpp/XmlRpcClient.h>
+#include <nlohmann/json.hpp>
 
 #include "param_list.hpp"
 #include "prompts_to_pavement/BtFailure.h"
@@ -160,6 +166,9 @@ struct Observed {
   int swaps = 0;
   std::string patch = kDefaultPatch;  // the AgentPatch of the latest /bt/tree
   int reports = 0;
+  std::vector<std::string> verification_decisions;  // of each report ("" without the section)
+  double last_failure_clock_s = 0.0;                // /clock when the latest failure came
+  double longest_pipeline_clock_s = 0.0;  // most sim time from a failure to the report after it
   std::string status;
   std::optional<std::string> operator_request;
   std::size_t plan_poses = 0;                // of the latest /plan
@@ -186,6 +195,7 @@ class StackOutcome : public ::testing::Test {
       if (event.getPublisherName() != kNavigator) return;
       std::lock_guard<std::mutex> lock(seen_.mutex);
       ++seen_.bt_failures;
+      seen_.last_failure_clock_s = seen_.last_clock_s;
     };
     subs_.push_back(nh.subscribe<prompts_to_pavement::BtFailure, const FailureEvent&>(
         "bt/failure", 200, on_failure));
@@ -198,9 +208,18 @@ class StackOutcome : public ::testing::Test {
       seen_.patch = patch;
       if (seen_.patch != kDefaultPatch) ++seen_.swaps;
     }));
-    subs_.push_back(nh.subscribe<std_msgs::String>("agents/report", 10, [this](const auto&) {
+    subs_.push_back(nh.subscribe<std_msgs::String>("agents/report", 10, [this](const auto& msg) {
+      const auto report = nlohmann::json::parse(msg->data, nullptr, /*allow_exceptions=*/false);
       std::lock_guard<std::mutex> lock(seen_.mutex);
       ++seen_.reports;
+      seen_.verification_decisions.push_back(
+          report.is_object() && report.contains("verification")
+              ? report["verification"].value("decision", std::string("(no decision)"))
+              : std::string());
+      if (seen_.bt_failures > 0) {
+        seen_.longest_pipeline_clock_s = std::max(seen_.longest_pipeline_clock_s,
+                                                  seen_.last_clock_s - seen_.last_failure_clock_s);
+      }
     }));
     subs_.push_back(nh.subscribe<std_msgs::String>("bt/status", 10, [this](const auto& msg) {
       std::lock_guard<std::mutex> lock(seen_.mutex);
@@ -283,6 +302,8 @@ TEST_F(StackOutcome, EndsAsTheScenarioExpects) {
   const int oversize_chars = private_nh.param("oversize_instruction_chars", 0);
   const bool reset_sim = private_nh.param("reset_sim", false);
   const double min_moving_speed = private_nh.param("min_moving_speed", 0.0);
+  const auto expect_verification =
+      splitList(private_nh.param<std::string>("expect_verification", ""));
   const auto refused_goals =
       parseGoals(private_nh.param<std::string>("refused_goals", ""), /*third_is_yaw=*/true);
   const auto extra_goals =
@@ -432,6 +453,17 @@ TEST_F(StackOutcome, EndsAsTheScenarioExpects) {
     EXPECT_GE(seen_.reports, min_runs);
     if (max_runs >= 0) {
       EXPECT_LE(seen_.reports, max_runs);
+    }
+    if (!expect_verification.empty()) {
+      EXPECT_GE(seen_.verification_decisions.size(), 1u) << "no /agents/report";
+      for (const std::string& decision : seen_.verification_decisions) {
+        EXPECT_NE(std::find(expect_verification.begin(), expect_verification.end(), decision),
+                  expect_verification.end())
+            << "verification decision '" << decision << "'";
+      }
+      // The trigger starts holding the clock a few steps after the failure, by wall time.
+      EXPECT_LE(seen_.longest_pipeline_clock_s, 2.0)
+          << "sim time ran on while the agents and the verification worked";
     }
     EXPECT_EQ(seen_.operator_request.has_value(), expect == "operator");
     if (finished) {

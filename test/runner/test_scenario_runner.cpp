@@ -33,17 +33,14 @@ std::string scenarioVariant(const std::string& name, const std::string& from,
   return path.string();
 }
 
-/// The shipped agents configuration pointed at another endpoint; `verify` true verifies
-/// validated patches before the swap.
-std::string agentsConfigFor(const std::string& base_url, bool verify = false) {
+/// The shipped agents configuration (verification off) pointed at another endpoint.
+std::string agentsConfigFor(const std::string& base_url) {
   std::ifstream shipped(std::string(P2P_SOURCE_DIR) + "/config/agents.yaml");
   std::string config((std::istreambuf_iterator<char>(shipped)), {});
   const std::string default_url = "http://127.0.0.1:8765/v1";
   EXPECT_NE(config.find(default_url), std::string::npos);
   config.replace(config.find(default_url), default_url.size(), base_url);
-  const std::string verify_off = "verify: false";
-  EXPECT_NE(config.find(verify_off), std::string::npos);
-  if (verify) config.replace(config.find(verify_off), verify_off.size(), "verify: true");
+  EXPECT_NE(config.find("verify: false"), std::string::npos);
   const fs::path path = fs::temp_directory_path() / "p2p_runner_test_agents.yaml";
   std::ofstream(path) << config;
   return path.string();
@@ -79,9 +76,9 @@ TEST(ScenarioRunner, FireTruckIsPassedAfterOneValidatedSwapAndTheGoalIsReached) 
   EXPECT_GE(*summary.swap_time_s, summary.failures[0].time_s);
 
   const fs::path dir(summary.run_dir);
-  for (const char* artifact : {"report.json", "timeline.txt", "trajectory.csv", "baseline_tree.xml",
-                               "final_tree.xml", "patched_tree_1.xml", "top_down.png",
-                               "descriptor_frame_1.png"}) {
+  for (const char* artifact :
+       {"report.json", "timeline.txt", "trajectory.csv", "baseline_tree.xml", "final_tree.xml",
+        "patched_tree_1.xml", "top_down.png", "descriptor_frame_1.png"}) {
     EXPECT_TRUE(fs::exists(dir / artifact)) << artifact;
   }
   std::ifstream trajectory(dir / "trajectory.csv");
@@ -296,7 +293,8 @@ TEST(ScenarioRunner, APatchThatFailsVerificationIsNeverSwappedAndTheOperatorIsTo
   agents::testing::FakeChatServer server(failingPatchScript(
       R"({"xml": "<BehaviorTree ID='IntoTheTruck'><Sequence><BackUp backup_dist='3' backup_speed='1'/><DriveOnHeading dist_to_travel='30' speed='2'/></Sequence></BehaviorTree>"})"));
   RunnerSettings settings = settingsFor("rejected_patch", true);
-  settings.agents_config = agentsConfigFor(server.baseUrl(), /*verify=*/true);
+  settings.agents_config = agentsConfigFor(server.baseUrl());
+  settings.verify = true;  // as p2p_run_scenario --verify
   std::ostringstream log;
   const auto run = runScenario(scenarioPath("fire_truck_blockage"), settings, log);
   ASSERT_TRUE(run.ok()) << run.error();

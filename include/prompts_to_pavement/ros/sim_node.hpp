@@ -62,11 +62,13 @@ class SimNode {
                     prompts_to_pavement::StepReport::Response& response);
   /// Lockstep: handles callbacks until no participant holds the step from the current time,
   /// releasing those that keep it longer than their timeout. The first step also waits
-  /// until every node subscribed to /tf and /odom is connected: the state of a held clock is
+  /// until the state's links are up (stateLinksConnected()): the state of a held clock is
   /// sent once, and a node that connects later would wait for it on a clock that stands.
   void awaitParticipants();
-  /// Whether every subscriber the master knows for /tf and /odom is connected to this node.
-  bool stateSubscribersConnected() const;
+  /// Whether every subscriber the master knows for /tf, /odom and /scan, and every publisher
+  /// of /cmd_vel, is connected to this node: ROS 1 drops a message sent before the link is up,
+  /// and in lockstep a lost first scan or command holds a step until the timeout.
+  bool stateLinksConnected() const;
   bool onSpawnObstacle(prompts_to_pavement::SpawnObstacle::Request& request,
                        prompts_to_pavement::SpawnObstacle::Response& response);
   bool onReset(std_srvs::Empty::Request& request, std_srvs::Empty::Response& response);

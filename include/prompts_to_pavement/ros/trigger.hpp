@@ -34,8 +34,10 @@ struct TriggerSettings {
   /// ~base_url_param: without ~base_url, the parameter that holds the endpoint's URL (the
   /// offline_agents node sets its own); waited for up to `base_url_wait_s` wall seconds.
   std::string base_url_param;
-  double base_url_wait_s = 60.0;           ///< ~base_url_wait
-  std::string model;                       ///< ~model: overrides the endpoint's when not empty
+  double base_url_wait_s = 60.0;  ///< ~base_url_wait
+  std::string model;              ///< ~model: overrides the endpoint's when not empty
+  /// ~verify ("true" or "false"; empty: the agents config's verification.verify).
+  std::optional<bool> verify;
   std::string navigator = "bt_navigator";  ///< ~navigator: serves load_subtree, publishes failures
   /// ~tree: the navigator's tree, which verification rolls out with each candidate patch in
   /// its slot (default <package_root>/trees/navigate_to_pose_w_replanning_and_recovery.xml)

@@ -22,6 +22,8 @@ struct RunnerSettings {
   std::string package_root;
   /// Agents configuration (endpoint, models, timeouts); relative to package_root.
   std::string agents_config = "config/agents.yaml";
+  /// Set: verify patches before the swap (true) or not, whatever the configuration says.
+  std::optional<bool> verify;
   /// The run folder; created when missing. Empty: runs/<scenario>-<UTC time> under the
   /// working directory.
   std::string output_dir;
