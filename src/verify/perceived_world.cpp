@@ -95,8 +95,6 @@ PerceivedWorld perceiveWorld(const SensedScene& scene, const PerceptionAssumptio
     object.velocity = moving ? track.velocity : Vec2::Zero();
     object.station_std_m = clampedStd(track.covariance(0, 0), assumptions.min_station_std_m,
                                       assumptions.max_station_std_m);
-    object.lateral_std_m = clampedStd(track.covariance(1, 1), assumptions.min_lateral_std_m,
-                                      assumptions.max_lateral_std_m);
     object.speed_std_m_s = clampedStd(track.covariance(2, 2), assumptions.min_speed_std_m_s,
                                       assumptions.max_speed_std_m_s);
     lengthenUnseenFarEnd(object, car_station, track.station_m, assumptions);
@@ -123,7 +121,6 @@ PerceivedWorld perceiveWorld(const SensedScene& scene, const PerceptionAssumptio
     object.length_m = std::max(cluster.length_m(), 0.2);
     object.width_m = std::max(cluster.width_m(), 0.2);
     object.station_std_m = assumptions.min_station_std_m;
-    object.lateral_std_m = assumptions.min_lateral_std_m;
     const double station = 0.5 * (cluster.station_min_m + cluster.station_max_m);
     lengthenUnseenFarEnd(object, car_station, station, assumptions);
     object.type = typeOfBox(object.length_m, object.width_m, assumptions);

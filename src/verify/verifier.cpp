@@ -103,12 +103,26 @@ std::vector<world::TimedWaypoint> lanePath(const world::Road& road, const world:
   return path;
 }
 
-/// Watches the AgentPatch slot's SubTree node: when the patch's part ended, and how.
+bool insideSlot(const bt::TreeNode& node) {
+  for (const bt::TreeNode* up = node.parent(); up != nullptr; up = up->parent()) {
+    if (up->type() == bt::NodeType::SubTree && up->name() == kSlotTreeId) return true;
+  }
+  return false;
+}
+
+/// Watches the AgentPatch slot's SubTree node: when the patch's part ended, and how; and the
+/// patch's leaf that last started running or failed.
 class PatchWatcher : public bt::TransitionLogger {
  public:
   void onTransition(bt::Duration timestamp, const bt::TreeNode& node, bt::NodeStatus,
                     bt::NodeStatus current) override {
-    if (finished_ || node.type() != bt::NodeType::SubTree) return;
+    if (finished_) return;
+    const bool leaf = node.type() == bt::NodeType::Action || node.type() == bt::NodeType::Condition;
+    if (leaf && (current == bt::NodeStatus::RUNNING || current == bt::NodeStatus::FAILURE) &&
+        insideSlot(node)) {
+      leaf_ = node.registrationId();
+    }
+    if (node.type() != bt::NodeType::SubTree) return;
     if (current != bt::NodeStatus::SUCCESS && current != bt::NodeStatus::FAILURE) return;
     const std::string path = node.path();
     const std::string suffix = std::string("/") + kSlotTreeId;
@@ -123,8 +137,10 @@ class PatchWatcher : public bt::TransitionLogger {
   bool finished() const { return finished_; }
   bool succeeded() const { return succeeded_; }
   double time_s() const { return time_s_; }
+  const std::string& leaf() const { return leaf_; }
 
  private:
+  std::string leaf_;
   bool finished_ = false;
   bool succeeded_ = false;
   double time_s_ = 0.0;
@@ -201,6 +217,37 @@ double normal(std::mt19937_64& rng, double std_dev) {
   return std_dev > 0.0 ? std::normal_distribution<double>(0.0, std_dev)(rng) : 0.0;
 }
 
+/// Varies what perception is unsure of in `object`, seen from `viewpoint` (where the car
+/// stood at the failure). A LiDAR return bounds the face it hits, so every face turned toward
+/// the car stays where it was seen and only the hidden sides of the box reach further: the
+/// far end by up to `unseen_extra_length_m` when it was not seen, else by the station
+/// uncertainty of the track; the far side of an object beside the car by up to
+/// `max_width_growth` of its width. An object ahead of or behind the car shows its end face
+/// with both lateral edges, so its width is as seen. A moving object's speed varies both
+/// ways: it is a prediction, not a seen face.
+void perturbHiddenSides(PerceivedObject& object, const Vec2& viewpoint,
+                        const CopySettings& settings, std::mt19937_64& rng) {
+  const Vec2 a = along(object.heading_rad);
+  const Vec2 n = across(object.heading_rad);
+  const Vec2 to_car = viewpoint - object.position;
+  const double car_along = to_car.dot(a);
+  const double car_across = to_car.dot(n);
+  const bool beside = std::abs(car_along) < 0.5 * object.length_m;
+  const double extra_length = object.far_end_seen
+                                  ? std::abs(normal(rng, object.station_std_m))
+                                  : uniform(rng, 0.0, settings.unseen_extra_length_m);
+  const double away_along = car_along <= 0.0 ? 1.0 : -1.0;
+  object.position += away_along * 0.5 * extra_length * a;
+  object.length_m += extra_length;
+  if (beside) {
+    const double extra_width = uniform(rng, 0.0, settings.max_width_growth) * object.width_m;
+    const double away_across = car_across <= 0.0 ? 1.0 : -1.0;
+    object.position += away_across * 0.5 * extra_width * n;
+    object.width_m += extra_width;
+  }
+  if (object.velocity.norm() > 0.0) object.velocity += normal(rng, object.speed_std_m_s) * a;
+}
+
 std::string formatValue(double value) {
   std::ostringstream out;
   out << std::setprecision(4) << std::round(value * 100.0) / 100.0;
@@ -263,18 +310,7 @@ std::vector<WorldCopy> makeCopies(const PerceivedWorld& world,
     copy.reaction_delay_s =
         uniform(rng, settings.min_reaction_delay_s, settings.max_reaction_delay_s);
     for (PerceivedObject& object : copy.objects) {
-      const Vec2 a = along(object.heading_rad);
-      object.position += normal(rng, object.station_std_m) * a +
-                         normal(rng, object.lateral_std_m) * across(object.heading_rad);
-      object.width_m *= 1.0 + uniform(rng, 0.0, settings.max_width_growth);
-      if (!object.far_end_seen) {
-        const double extra = uniform(rng, 0.0, settings.unseen_extra_length_m);
-        const double station = world.road.locate(object.position).station_m;
-        const double away = station >= car_station ? 1.0 : -1.0;
-        object.position += away * 0.5 * extra * a;
-        object.length_m += extra;
-      }
-      if (object.velocity.norm() > 0.0) object.velocity += normal(rng, object.speed_std_m_s) * a;
+      perturbHiddenSides(object, geometry::position(world.ego), settings, rng);
     }
     if (!settings.unseen_traffic) {
       copies.push_back(std::move(copy));
@@ -431,6 +467,7 @@ CopyOutcome rollout(const PerceivedWorld& world, const WorldCopy& copy,
     return !(watcher->succeeded() && simulation.time() >= watcher->time_s() + settings.settle_s);
   };
   const nav::EpisodeResult result = episode.run({}, observe);
+  outcome.leaf = watcher->leaf();
   outcome.min_clearance_m = std::isfinite(min_clearance) ? min_clearance : 100.0;
   outcome.end_time_s = result.end_time_s - start_s;
   const auto when = [&](double time_s, const Vec2& where) {
@@ -655,6 +692,23 @@ std::string withPortValue(const std::string& patch_xml, const TunablePort& port,
   return printer.CStr();
 }
 
+std::vector<TunablePort> failingLeavesFirst(std::vector<TunablePort> ports,
+                                            const Verdict& verdict) {
+  std::vector<std::string> leaves;
+  for (const CopyOutcome& copy : verdict.copies) {
+    if (copy.ran() && !copy.passed && !copy.leaf.empty() &&
+        std::find(leaves.begin(), leaves.end(), copy.leaf) == leaves.end()) {
+      leaves.push_back(copy.leaf);
+    }
+  }
+  const auto rank = [&](const TunablePort& port) {
+    return std::find(leaves.begin(), leaves.end(), port.node_id) - leaves.begin();
+  };
+  std::stable_sort(ports.begin(), ports.end(),
+                   [&](const TunablePort& a, const TunablePort& b) { return rank(a) < rank(b); });
+  return ports;
+}
+
 const char* toString(Decision decision) {
   switch (decision) {
     case Decision::verified:
@@ -720,6 +774,7 @@ nlohmann::json Verification::toJson() const {
                         {"finding", copy.finding},
                         {"min_clearance_m", copy.min_clearance_m},
                         {"stood_still", copy.stood_still},
+                        {"leaf", copy.leaf},
                         {"end_time_s", copy.end_time_s}});
   }
   nlohmann::json search = nlohmann::json::array();
@@ -766,7 +821,8 @@ Verification verifyAndTune(const PerceivedWorld& world, const std::string& patch
     return finish();
   }
   std::optional<Verdict> best;
-  for (const TunablePort& port : tunablePorts(patch_xml, factory)) {
+  for (const TunablePort& port :
+       failingLeavesFirst(tunablePorts(patch_xml, factory), verification.verdict)) {
     std::vector<double> candidates;
     const std::vector<double> factors =
         port.value > 0.0 ? std::vector<double>{1.5, 2.0, 3.0, 0.5} : std::vector<double>{};

@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -143,6 +144,94 @@ TEST(PerceivedWorld, AnObstacleHiddenInTheTrucksShadowChangesNeitherWorldNorVerd
                                   << on_hidden.findings().front();
 }
 
+/// A box's extent in the frame of the object as it was seen: along its length axis and across
+/// it, from the seen centre.
+struct Extent {
+  double back = 0.0, front = 0.0, right = 0.0, left = 0.0;
+};
+Extent extentIn(const PerceivedObject& seen, const PerceivedObject& box) {
+  const geometry::Vec2 a{std::cos(seen.heading_rad), std::sin(seen.heading_rad)};
+  const geometry::Vec2 n{-a.y(), a.x()};
+  const geometry::Vec2 offset = box.position - seen.position;
+  const double along = offset.dot(a);
+  const double across = offset.dot(n);
+  return {along - 0.5 * box.length_m, along + 0.5 * box.length_m, across - 0.5 * box.width_m,
+          across + 0.5 * box.width_m};
+}
+
+PerceivedObject seenBox(const world::Road& road, const std::string& label, double x, double y,
+                        double length_m, double width_m, bool far_end_seen) {
+  PerceivedObject object;
+  object.label = label;
+  object.position = {x, y};
+  object.heading_rad = road.locate(object.position).heading_rad;
+  object.length_m = length_m;
+  object.width_m = width_m;
+  object.far_end_seen = far_end_seen;
+  object.station_std_m = 0.3;
+  object.speed_std_m_s = 0.5;
+  return object;
+}
+
+TEST(PerturbedCopies, KeepEveryFaceTheCarSeesAndGrowOnlyTheHiddenSides) {
+  const world::Scenario scene = carBehindFireTruck();
+  PerceivedWorld world;
+  world.road = scene.road;
+  world.ego = {45.0, -1.75, 0.0};
+  world.goal = scene.goal;
+  // Ahead in the car's lane, its far end unseen; a barrier ahead over the lane line; a car
+  // behind; a car beside in the oncoming lane; an oncoming car.
+  world.objects = {seenBox(world.road, "T1", 59.0, -1.75, 8.0, 2.5, false),
+                   seenBox(world.road, "S1", 75.0, -0.6, 1.0, 3.0, true),
+                   seenBox(world.road, "T2", 37.0, -1.75, 4.4, 1.8, true),
+                   seenBox(world.road, "T3", 46.0, 1.75, 4.5, 1.8, true),
+                   seenBox(world.road, "T4", 90.0, 1.75, 4.5, 1.8, true)};
+  world.objects[4].velocity = {-5.0, 0.0};
+  CopySettings settings;
+  settings.copies = 16;
+  const std::vector<WorldCopy> copies = makeCopies(world, {"oncoming"}, settings);
+  ASSERT_EQ(copies.size(), 16u);
+  constexpr double kExact = 1e-9;
+  bool far_end_grew = false, far_side_grew = false, speed_varied = false;
+  for (const WorldCopy& copy : copies) {
+    ASSERT_GE(copy.objects.size(), world.objects.size());
+    for (std::size_t i = 0; i < world.objects.size(); ++i) {
+      const PerceivedObject& seen = world.objects[i];
+      const Extent was = extentIn(seen, seen);
+      const Extent is = extentIn(seen, copy.objects[i]);
+      const std::string what = seen.label + " in copy " + std::to_string(copy.index);
+      const bool ahead = seen.position.x() > world.ego.x + 0.5 * seen.length_m;
+      const bool behind = seen.position.x() < world.ego.x - 0.5 * seen.length_m;
+      if (ahead) {
+        EXPECT_NEAR(is.back, was.back, kExact) << what << ": its near end";
+        EXPECT_GE(is.front, was.front - kExact) << what;
+      } else if (behind) {
+        EXPECT_NEAR(is.front, was.front, kExact) << what << ": its near end";
+        EXPECT_LE(is.back, was.back + kExact) << what;
+      }
+      if (ahead || behind) {
+        EXPECT_NEAR(is.right, was.right, kExact) << what << ": its end face shows its width";
+        EXPECT_NEAR(is.left, was.left, kExact) << what << ": its end face shows its width";
+      } else {
+        EXPECT_NEAR(is.right, was.right, kExact) << what << ": its side toward the car";
+        EXPECT_GE(is.left, was.left - kExact) << what;
+        EXPECT_LE(is.left - is.right, (1.0 + settings.max_width_growth) * seen.width_m + kExact)
+            << what;
+        far_side_grew = far_side_grew || is.left > was.left + 0.01;
+      }
+      if (!seen.far_end_seen) far_end_grew = far_end_grew || is.front > was.front + 0.5;
+      if (seen.velocity.norm() > 0.0) {
+        speed_varied = speed_varied || copy.objects[i].velocity.x() != seen.velocity.x();
+      } else {
+        EXPECT_EQ(copy.objects[i].velocity.norm(), 0.0) << what << " stays standing";
+      }
+    }
+  }
+  EXPECT_TRUE(far_end_grew) << "the truck's unseen far end reaches further in some copy";
+  EXPECT_TRUE(far_side_grew) << "the far side of the car beside reaches further in some copy";
+  EXPECT_TRUE(speed_varied) << "the oncoming car's speed varies";
+}
+
 TEST(Verifier, ACorrectPassIsAcceptedInEveryCopy) {
   const PerceivedWorld world = perceiveWorld(senseAtStart(carBehindFireTruck()));
   const VerifierSettings settings = verifierSettings(8);
@@ -235,6 +324,7 @@ TEST(Verifier, ABackUpIntoACarBehindIsNeverAcceptedAsGenerated) {
     if (!copy.ran()) continue;
     EXPECT_NE(copy.outcome, "collision") << "BackUp stops short of the car: " << copy.finding;
     EXPECT_EQ(copy.outcome, "patch_failed") << copy.finding;
+    EXPECT_EQ(copy.leaf, "BackUp") << "where the patch failed";
   }
   if (verification.decision == Decision::tuned) {
     EXPECT_EQ(verification.chosen.rfind("BackUp.backup_dist 8 -> ", 0), 0u) << verification.chosen;
@@ -371,6 +461,36 @@ TEST(Verifier, FindsTheLanesAPatchDrivesInAndTheNumericPortsItMayTune) {
   EXPECT_EQ(tunablePorts(longer, navigationFactory())[0].value, 10.0);
 }
 
+TEST(Verifier, SearchesThePortsOfTheLeafWhereACopyFailedFirst) {
+  const std::string back_up_then_pass = kBackUpThenPass;
+  const auto ports = tunablePorts(back_up_then_pass, navigationFactory());
+  ASSERT_FALSE(ports.empty());
+  EXPECT_EQ(ports.front().node_id, "BackUp") << "document order";
+  Verdict verdict;
+  verdict.copies.resize(3);
+  verdict.copies[0].outcome = "patch_succeeded";
+  verdict.copies[0].passed = true;
+  verdict.copies[0].leaf = "PassObstacle";
+  verdict.copies[1].outcome = "patch_unfinished";
+  verdict.copies[1].leaf = "PassObstacle";
+  verdict.copies[2].outcome = "not_run";
+  verdict.copies[2].leaf = "BackUp";
+  const auto ordered = failingLeavesFirst(ports, verdict);
+  ASSERT_EQ(ordered.size(), ports.size());
+  std::vector<std::string> labels;
+  for (const TunablePort& port : ordered) labels.push_back(port.label());
+  const auto first_back_up = std::find_if(
+      ordered.begin(), ordered.end(), [](const auto& port) { return port.node_id == "BackUp"; });
+  EXPECT_TRUE(std::all_of(ordered.begin(), first_back_up, [](const auto& port) {
+    return port.node_id == "PassObstacle";
+  })) << testing::PrintToString(labels);
+  EXPECT_EQ(ordered.front().label(), "PassObstacle.return_gap") << "in document order";
+  EXPECT_EQ(std::count_if(ordered.begin(), ordered.end(),
+                          [](const auto& port) { return port.node_id == "PassObstacle"; }),
+            std::count_if(ports.begin(), ports.end(),
+                          [](const auto& port) { return port.node_id == "PassObstacle"; }));
+}
+
 TEST(Verifier, APatchThatOnlyWaitsForWhatThePerceivedWorldNeverChangesIsUnresolved) {
   const PerceivedWorld world = perceiveWorld(senseAtStart(carBehindFireTruck()));
   const std::string wait_for_the_lane = patch(
@@ -384,6 +504,7 @@ TEST(Verifier, APatchThatOnlyWaitsForWhatThePerceivedWorldNeverChangesIsUnresolv
   for (const CopyOutcome& copy : verification.verdict.copies) {
     EXPECT_EQ(copy.outcome, "patch_failed") << copy.finding;
     EXPECT_TRUE(copy.stood_still);
+    EXPECT_EQ(copy.leaf, "IsLaneClear") << "the last attempt's failing check";
   }
   // Driving into the truck is not waiting: it stops short of it, blocked, having moved.
   const Verdict blocked = verifyPatch(

@@ -49,9 +49,8 @@ struct PerceivedObject {
   double length_m = 0.0;
   double width_m = 0.0;
   geometry::Vec2 velocity = geometry::Vec2::Zero();
-  /// Standard deviations of the centre along and across the road and of the speed along it.
+  /// Standard deviations of the centre along the road and of the speed along it.
   double station_std_m = 0.0;
-  double lateral_std_m = 0.0;
   double speed_std_m_s = 0.0;
   /// False when the LiDAR has not seen the far end yet: the box was lengthened to the
   /// shortest vehicle of its width, and may be longer still.
@@ -73,7 +72,6 @@ struct PerceptionAssumptions {
   double moving_speed_m_s = 0.5;
   /// Bounds on the standard deviations taken from a track's covariance.
   double min_station_std_m = 0.1, max_station_std_m = 1.0;
-  double min_lateral_std_m = 0.05, max_lateral_std_m = 0.3;
   double min_speed_std_m_s = 0.2, max_speed_std_m_s = 1.5;
 };
 

@@ -23,8 +23,10 @@ struct CopySettings {
   double nominal_reaction_delay_s = 0.5;
   double min_reaction_delay_s = 0.3;
   double max_reaction_delay_s = 1.0;
-  /// Widths grow by up to this share; a box whose far end is unseen grows by up to
-  /// `unseen_extra_length_m`.
+  /// Only the sides of a box that the LiDAR cannot see grow: the far side of an object
+  /// beside the car by up to this share of its width, the far end of one whose far end is
+  /// unseen by up to `unseen_extra_length_m` (else by its station uncertainty). The faces
+  /// turned toward the car stay where they were seen.
   double max_width_growth = 0.1;
   double unseen_extra_length_m = 6.0;
   /// Unseen traffic (every copy but 0): in each lane the patch uses, a car that was just
@@ -72,8 +74,9 @@ struct WorldCopy {
 std::vector<std::string> lanesUsedBy(const std::string& patch_xml, const PerceivedWorld& world);
 
 /// `settings.copies` copies, deterministic for `settings.seed`: copy 0 is the perceived world
-/// itself, the others draw positions, sizes, velocities, the reaction delay and the unseen
-/// traffic in `lanes` from their own seed.
+/// itself, the others draw the hidden extents of the objects (never bringing a face the car
+/// sees nearer to it), their speeds, the reaction delay and the unseen traffic in `lanes`
+/// from their own seed.
 std::vector<WorldCopy> makeCopies(const PerceivedWorld& world,
                                   const std::vector<std::string>& lanes,
                                   const CopySettings& settings);
@@ -114,6 +117,9 @@ struct CopyOutcome {
   /// only waited.
   bool stood_still = false;
   double end_time_s = 0.0;
+  /// The patch's leaf (registration ID) that last started running or failed: where the
+  /// patch was when the copy ended ("" when it never got that far).
+  std::string leaf;
 
   bool ran() const { return outcome != "not_run"; }
   /// Failed, and only by standing and waiting (see Verdict::onlyWaited).
@@ -176,6 +182,10 @@ struct TunablePort {
 /// The tunable ports of `patch_xml`, motion leaves before conditions, in document order.
 std::vector<TunablePort> tunablePorts(const std::string& patch_xml,
                                       const bt::BehaviorTreeFactory& factory);
+/// `ports` with those of the leaves where failed copies of `verdict` ended first (in the
+/// order of the copies), the others after them, each group in its given order: the search
+/// changes first what the patch was doing when it failed.
+std::vector<TunablePort> failingLeavesFirst(std::vector<TunablePort> ports, const Verdict& verdict);
 /// `patch_xml` with `port` set to `value`.
 std::string withPortValue(const std::string& patch_xml, const TunablePort& port, double value);
 
@@ -216,8 +226,8 @@ struct Verification {
 };
 
 /// Verifies `patch_xml` in copies of `world`; when some copy fails, searches its numeric
-/// ports (`factory` has their ranges) and keeps the passing setting with the widest minimum
-/// clearance.
+/// ports (`factory` has their ranges), those of the leaves where copies failed first, and
+/// keeps the passing setting with the widest minimum clearance.
 Verification verifyAndTune(const PerceivedWorld& world, const std::string& patch_xml,
                            const bt::BehaviorTreeFactory& factory,
                            const VerifierSettings& settings);
