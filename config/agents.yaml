@@ -40,10 +40,9 @@ agents:
 # With verify: true, a validated patch is rolled out in perturbed copies of the world the car
 # perceives before it drives; it is swapped only when every copy passes, else its numeric
 # ports are searched, then the agents are asked again with the findings, then the operator
-# is called; the headless runner and the ROS trigger both do it. Off by default: on the
-# suite it rejects three passes that drive well (perturbed copies of blockages over the lane
-# line), and a verification takes a median 30 s of wall time (README, "Verifying a patch
-# before it drives").
+# is called; the headless runner and the ROS trigger both do it. Off by default: the suite
+# passes with it as without it (57 of 57), but a verification takes a median 19 s of wall
+# time on a shared 2-core machine (README, "Verifying a patch before it drives").
 verification:
   verify: false                   # true verifies each validated patch before the swap
   copies: 16                      # copy 0 is the perceived world itself
