@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -427,6 +428,43 @@ TEST(Verifier, TheUnperturbedCopyPassesTheShiftedTruckAsTheDriveDoes) {
       driveAndVerify(suiteScene("truck_shifted_toward_centre"), kBackUpThenPass);
   EXPECT_EQ(shifted.drive, nav::EpisodeOutcome::goal_reached) << nav::toString(shifted.drive);
   EXPECT_TRUE(shifted.copy.passed) << shifted.copy.outcome << ": " << shifted.copy.finding;
+}
+
+TEST(Verifier, TheShiftedTrucksPassIsTunedWhereALongerTruckLeavesItWaiting) {
+  const world::Scenario scenario = suiteScene("truck_shifted_toward_centre");
+  nav::EpisodeSettings settings;
+  settings.tree_path = kBaselineTree;
+  settings.services = fullSettings();
+  auto episode = nav::Episode::create(scenario, settings);
+  ASSERT_TRUE(episode.ok()) << episode.error();
+  std::optional<PerceivedWorld> world;
+  episode.value()->run([&](nav::Episode& running, const nav::RootFailure&) {
+    world = perceiveWorld(senseScene(running.services().perception(), running.services(),
+                                     scenario.grid_resolution_m));
+    return nav::FailureResponse::end_episode;
+  });
+  ASSERT_TRUE(world) << "the baseline did not fail";
+  // As the runner verifies it, on the first 5 of its 16 copies: in copy 4 the truck's unseen
+  // far end reaches 13.7 m, beyond the pass's assumed 12 m, and the car waits behind it.
+  VerifierSettings copies = verifierSettings(5, 1);
+  copies.copies.sensor_range_m = fullSettings().simulation.lidar.max_range_m;
+  copies.max_search_candidates = 5;
+  const std::string generated = patch(
+      "<Sequence><BackUp backup_dist=\"8.0\" backup_speed=\"1.5\"/>"
+      "<SetLanePolicy policy=\"allow_oncoming\"/>"
+      "<PassObstacle lane=\"oncoming\" assumed_length=\"12.0\" wait_timeout=\"60.0\"/>"
+      "<SetLanePolicy policy=\"keep_lane\"/></Sequence>");
+  const Verification verification = verifyAndTune(*world, generated, navigationFactory(), copies);
+  ASSERT_EQ(verification.verdict.copies.size(), 5u);
+  EXPECT_TRUE(verification.verdict.copies[0].passed) << "the perceived world itself";
+  EXPECT_EQ(verification.verdict.copies[4].outcome, "patch_unfinished")
+      << verification.verdict.copies[4].finding;
+  EXPECT_EQ(verification.verdict.copies[4].leaf, "PassObstacle");
+  ASSERT_FALSE(verification.trials.empty());
+  EXPECT_EQ(verification.trials.front().port.rfind("PassObstacle.", 0), 0u)
+      << "the search starts with the leaf where the copy ended, not the BackUp before it";
+  EXPECT_EQ(verification.decision, Decision::tuned) << verification.reason();
+  EXPECT_EQ(verification.chosen, "PassObstacle.assumed_length 12 -> 18");
 }
 
 TEST(Verifier, TheUnperturbedCopyFailsATooShortPassAsTheDriveDoes) {
