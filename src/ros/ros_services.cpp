@@ -180,7 +180,19 @@ nav::PlanResult RosServices::plan(const nav::Pose2D& goal, const std::string& pl
   // Polled in wall time: in lockstep sim time stands still until the answer is in, and a
   // planner that goes away meanwhile is noticed at once.
   const ::ros::Time deadline = ::ros::Time::now() + ::ros::Duration(settings_.plan_timeout_s);
+  // Each copy waits twice as long as the one before, so a plan that is only slow ends.
+  double resend_after_s = settings_.plan_resend_wall_s;
+  ::ros::WallTime resend_at = ::ros::WallTime::now() + ::ros::WallDuration(resend_after_s);
   while (!plan_client_.getState().isDone()) {
+    if (::ros::WallTime::now() > resend_at) {
+      ROS_WARN(
+          "bt_navigator: compute_path_to_pose sent no answer within %.1f s of wall time; "
+          "asking again",
+          resend_after_s);
+      plan_client_.sendGoal(request);
+      resend_after_s *= 2.0;
+      resend_at = ::ros::WallTime::now() + ::ros::WallDuration(resend_after_s);
+    }
     if (!plan_client_.isServerConnected()) {
       plan_client_.cancelGoal();
       return unavailable;

@@ -34,6 +34,12 @@ struct RosServicesSettings {
   bool lockstep = false;
   /// Wall seconds to wait (lockstep) for a follow_path goal's first feedback.
   double goal_start_wait_s = 5.0;
+  /// Wall seconds after which a plan request without an answer is sent again: right after
+  /// start-up an action's first goal or result can be lost on a link still being set up,
+  /// and in lockstep the sim time of plan_timeout_s never comes while the navigator waits.
+  /// The request names its state, so the answer to the copy is the same; each further copy
+  /// waits twice as long.
+  double plan_resend_wall_s = 3.0;
   /// Sim seconds between two checks of a straight drive's way (the navigator's tick period).
   double drive_check_period_s = 0.1;
   nav::PerceptionSettings perception;
