@@ -16,10 +16,12 @@ namespace {
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
-// OMPL seeds every RNG it creates (samplers, the path simplifier) from one process-wide
-// seed sequence. Restarting that sequence at every query, one query at a time, makes a
+// OMPL seeds every RNG it creates (samplers, nearest-neighbour structures, the path
+// simplifier) from one process-wide seed sequence. Restarting that sequence at every query
+// and creating all of the query's RNGs before another query may draw from it makes a
 // query's answer depend on the query alone, not on the queries before it in the process or
-// in other threads (the verifier's parallel rollouts).
+// in other threads (the verifier's parallel rollouts). Only that set-up holds the lock: the
+// searches themselves run in parallel.
 std::mutex& omplMutex() {
   static std::mutex mutex;
   return mutex;
@@ -30,6 +32,16 @@ void initialiseOmpl(unsigned int seed) {
   std::call_once(once, [] { ompl::msg::setLogLevel(ompl::msg::LOG_NONE); });
   ompl::RNG::setSeed(seed);
 }
+
+/// RRTConnect whose state sampler can be created before the search: RRTConnect creates it at
+/// the start of solve(), which runs outside the lock.
+class PreparedRrtConnect : public og::RRTConnect {
+ public:
+  using og::RRTConnect::RRTConnect;
+  void allocateSampler() {
+    if (!sampler_) sampler_ = si_->allocStateSampler();
+  }
+};
 
 geometry::Pose2D toPose(const ob::State* state) {
   const auto* se2 = state->as<ob::SE2StateSpace::StateType>();
@@ -42,7 +54,7 @@ std::optional<Path> planWithOmpl(const geometry::Pose2D& start, const geometry::
                                  const Costmap& costmap, const PlannerSettings& settings,
                                  double budget_s) {
   if (budget_s <= 0.0) return std::nullopt;
-  const std::lock_guard<std::mutex> lock(omplMutex());
+  std::unique_lock<std::mutex> lock(omplMutex());
   initialiseOmpl(settings.seed);
   auto space = std::make_shared<ob::ReedsSheppStateSpace>(settings.turning_radius_m);
   const GridGeometry& grid = costmap.geometry();
@@ -58,7 +70,7 @@ std::optional<Path> planWithOmpl(const geometry::Pose2D& start, const geometry::
       [&costmap](const ob::State* state) { return costmap.isFootprintFree(toPose(state)); });
   setup.getSpaceInformation()->setStateValidityCheckingResolution(settings.ompl_check_resolution_m /
                                                                   space->getMaximumExtent());
-  auto planner = std::make_shared<og::RRTConnect>(setup.getSpaceInformation());
+  auto planner = std::make_shared<PreparedRrtConnect>(setup.getSpaceInformation());
   planner->setRange(settings.ompl_range_m);
   setup.setPlanner(planner);
 
@@ -68,6 +80,10 @@ std::optional<Path> planWithOmpl(const geometry::Pose2D& start, const geometry::
   to->setXY(goal.x, goal.y);
   to->setYaw(goal.yaw);
   setup.setStartAndGoalStates(from, to);
+  // The RNGs in the order solve() would create them: the trees' in setup, then the sampler.
+  setup.setup();
+  planner->allocateSampler();
+  lock.unlock();
 
   // Iterations, not seconds, end the search, so that a query fails or succeeds alike on an
   // idle and a loaded machine; the wall budget only guards against a pathological query.
