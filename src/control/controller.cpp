@@ -161,7 +161,7 @@ ControllerOutput Controller::computeCommand(const geometry::Pose2D& pose, double
   output.free_distance_m = free_m;
   const ControlSamples& chosen = optimizer_->optimalControls();
   output.command = {chosen.v(0, 0), chosen.w(0, 0)};
-  if (!isOptimalTrajectorySafe(costmap, speed_m_s)) {
+  if (!isOptimalTrajectorySafe(costmap, pose, speed_m_s)) {
     output.command.v_m_s = 0.0;
     output.is_safety_stop = true;
     output.message =
@@ -182,7 +182,8 @@ double Controller::freeDistanceAhead(const planning::Costmap& costmap, double lo
   return std::numeric_limits<double>::infinity();
 }
 
-bool Controller::isOptimalTrajectorySafe(const planning::Costmap& costmap, double speed_m_s) const {
+bool Controller::isOptimalTrajectorySafe(const planning::Costmap& costmap,
+                                         const geometry::Pose2D& pose, double speed_m_s) const {
   // Every state the car could reach before it has braked to a stop, plus the stop
   // clearance, must keep its footprint free.
   const MppiSettings& config = settings();
@@ -190,12 +191,16 @@ bool Controller::isOptimalTrajectorySafe(const planning::Costmap& costmap, doubl
                          config.checks.stop_clearance_m;
   const Trajectories& optimal = optimizer_->optimalTrajectory();
   const ControlSamples& controls = optimizer_->optimalControls();
+  // A car whose footprint already reaches into a lethal cell's margin (it stopped slanted
+  // at the edge of what the lane policy lets it drive, say) may move as long as it reaches
+  // no deeper: else no command could ever take it out again.
+  const double allowed_m = std::min(0.0, costmap.footprintMargin(pose));
   double travelled = 0.0;
   for (int t = 0; t < optimal.x.cols() && travelled <= reach_m; ++t) {
     travelled += std::abs(controls.v(0, t)) * config.model_dt;
-    if (!costmap.isFootprintFree({optimal.x(0, t), optimal.y(0, t), optimal.yaw(0, t)})) {
-      return false;
-    }
+    const double margin =
+        costmap.footprintMargin({optimal.x(0, t), optimal.y(0, t), optimal.yaw(0, t)});
+    if (margin <= 0.0 && margin < allowed_m) return false;
   }
   return true;
 }

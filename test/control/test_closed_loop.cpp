@@ -150,4 +150,33 @@ TEST(ClosedLoop, PassesTheFireTruckUnderAllowOncomingAndReachesTheGoal) {
 }
 
 }  // namespace
+// Where an approach that swerved toward the edge left the car (as in open_road with the goal
+// at x = 100 m, entered at 8 m/s): stopped 0.56 m short of the goal, slanted 0.12 rad toward
+// the edge, its footprint's cover 0.2 m into the margin of the surface keep_lane forbids. The
+// car moves on to the goal, as no motion reaches deeper; a safety stop for every trajectory
+// that starts in the margin held it there until the progress check failed.
+TEST(ClosedLoop, ACarStoppedSlantedIntoTheEdgesMarginDrivesOnToTheGoal) {
+  world::Scenario scenario = test::loadScenarioOrDie("open_road.yaml");
+  scenario.goal = {100.0, kEgoLaneY, 0.0};
+  ClosedLoop loop(scenario, test::loadSettingsOrDie());
+  sim::VehicleState start = loop.sim().vehicle();
+  start.pose = {99.5, -2.0, -0.12};
+  start.speed_m_s = 0.0;
+  loop.sim().setVehicleState(start);
+  ASSERT_LE(loop.costmap().footprintMargin(start.pose), 0.0) << "the state is not the one meant";
+  planning::Path approach;
+  for (double x = 88.0; x <= 100.0 + 1e-9; x += 0.25) approach.poses.push_back({x, kEgoLaneY, 0.0});
+  loop.controller().setPath(approach);
+
+  ControllerOutput output = loop.step(false);
+  for (int i = 0; i < 100 && output.status == ControllerStatus::following; ++i) {
+    output = loop.step(false);
+  }
+  EXPECT_EQ(output.status, ControllerStatus::goal_reached) << output.message;
+  EXPECT_LE(
+      std::hypot(loop.sim().vehicle().pose.x - 100.0, loop.sim().vehicle().pose.y - kEgoLaneY),
+      0.5);
+  EXPECT_EQ(loop.sim().collisionCount(), 0);
+}
+
 }  // namespace p2p::control

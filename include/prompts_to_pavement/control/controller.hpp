@@ -81,7 +81,8 @@ class Controller {
  private:
   explicit Controller(std::unique_ptr<Optimizer> optimizer);
   double freeDistanceAhead(const planning::Costmap& costmap, double lookahead_m) const;
-  bool isOptimalTrajectorySafe(const planning::Costmap& costmap, double speed_m_s) const;
+  bool isOptimalTrajectorySafe(const planning::Costmap& costmap, const geometry::Pose2D& pose,
+                               double speed_m_s) const;
   ControllerOutput stopWith(ControllerStatus status, std::string message,
                             double free_distance_m) const;
 
