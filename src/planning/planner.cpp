@@ -2,7 +2,6 @@
 
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <string>
 
 #include "lane_lattice.hpp"
@@ -11,11 +10,7 @@
 namespace p2p::planning {
 namespace {
 
-std::string describe(const geometry::Pose2D& pose) {
-  char text[96];
-  std::snprintf(text, sizeof(text), "(%.2f, %.2f, yaw %.2f)", pose.x, pose.y, pose.yaw);
-  return text;
-}
+using geometry::describe;
 
 bool isPathFree(const Path& path, const Costmap& costmap) {
   for (const geometry::Pose2D& pose : path.poses) {

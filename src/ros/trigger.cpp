@@ -153,6 +153,7 @@ Trigger::Trigger(::ros::NodeHandle nh, ::ros::NodeHandle private_nh)
                                          settings_.tick_rate_hz, services.value());
   }
   verifier_.enabled = config->verification.verify;
+  verifier_.progress = [](const std::string& line) { ROS_INFO("trigger: %s", line.c_str()); };
 
   report_pub_ = nh_.advertise<std_msgs::String>("agents/report", 5);
   operator_pub_ = nh_.advertise<std_msgs::String>("bt/request_operator", 1);

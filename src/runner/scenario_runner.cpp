@@ -449,8 +449,10 @@ world::Result<RunSummary> runScenario(const std::string& scenario_path,
       const verify::PerceivedWorld world = verify::perceiveWorld(
           verify::senseScene(running.services().perception(), running.services(),
                              running.scenario().grid_resolution_m));
+      verify::VerifierSettings verifying = verifier;
+      verifying.progress = [&](const std::string& line) { timeline.add(failure.time_s, line); };
       const verify::Verification verification =
-          verify::verifyAndTune(world, result.xml, running.factory(), verifier);
+          verify::verifyAndTune(world, result.xml, running.factory(), verifying);
       report["verification"] = verification.toJson();
       reports.push_back(report);
       ++summary.verifications[verify::toString(verification.decision)];

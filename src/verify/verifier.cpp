@@ -820,9 +820,23 @@ Verification verifyAndTune(const PerceivedWorld& world, const std::string& patch
     verification.xml = patch_xml;
     return finish();
   }
+  const auto elapsed_s = [&] {
+    return fixed1(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  };
+  const auto tell = [&](const std::string& line) {
+    if (settings.progress) settings.progress(line);
+  };
+  const std::vector<TunablePort> ports =
+      failingLeavesFirst(tunablePorts(patch_xml, factory), verification.verdict);
+  tell("verification: as generated " + std::to_string(verification.verdict.passedCount()) + "/" +
+       std::to_string(verification.verdict.copies.size()) + " copies pass (" +
+       std::to_string(verification.verdict.ranCount()) + " rolled out) after " + elapsed_s() +
+       " s; " +
+       (ports.empty() ? std::string("no numeric port to search")
+                      : "searching " + std::to_string(ports.size()) + " numeric port(s), up to " +
+                            std::to_string(settings.max_search_candidates) + " setting(s)"));
   std::optional<Verdict> best;
-  for (const TunablePort& port :
-       failingLeavesFirst(tunablePorts(patch_xml, factory), verification.verdict)) {
+  for (const TunablePort& port : ports) {
     std::vector<double> candidates;
     const std::vector<double> factors =
         port.value > 0.0 ? std::vector<double>{1.5, 2.0, 3.0, 0.5} : std::vector<double>{};
@@ -843,6 +857,11 @@ Verification verifyAndTune(const PerceivedWorld& world, const std::string& patch
       Verdict trial = verifyPatch(world, withPortValue(patch_xml, port, value), settings);
       verification.trials.push_back({port.label(), port.value, value, trial.passedCount(),
                                      trial.ranCount(), trial.minClearance()});
+      tell("verification: setting " + std::to_string(verification.trials.size()) + ", " +
+           port.label() + " " + formatValue(port.value) + " -> " + formatValue(value) + ": " +
+           std::to_string(trial.passedCount()) + "/" + std::to_string(trial.copies.size()) +
+           " copies pass (" + std::to_string(trial.ranCount()) + " rolled out), " + elapsed_s() +
+           " s so far");
       if (trial.passed() && (!best || trial.minClearance() > best->minClearance())) {
         verification.chosen =
             port.label() + " " + formatValue(port.value) + " -> " + formatValue(value);

@@ -106,5 +106,9 @@ TEST(BoxFootprint, PlacesTheBoxAheadOfTheRearAxle) {
   EXPECT_TRUE(box.center.isApprox(Vec2(8.55, 0.0)));
 }
 
+TEST(Pose2D, DescribesItselfToTheCentimetreForMessages) {
+  EXPECT_EQ(describe(Pose2D{72.99999955989807, 1.75, -0.004}), "(73.00, 1.75, yaw -0.00)");
+}
+
 }  // namespace
 }  // namespace p2p::geometry

@@ -449,6 +449,8 @@ TEST(Verifier, TheShiftedTrucksPassIsTunedWhereALongerTruckLeavesItWaiting) {
   VerifierSettings copies = verifierSettings(5, 1);
   copies.copies.sensor_range_m = fullSettings().simulation.lidar.max_range_m;
   copies.max_search_candidates = 5;
+  std::vector<std::string> told;
+  copies.progress = [&](const std::string& line) { told.push_back(line); };
   const std::string generated = patch(
       "<Sequence><BackUp backup_dist=\"8.0\" backup_speed=\"1.5\"/>"
       "<SetLanePolicy policy=\"allow_oncoming\"/>"
@@ -465,6 +467,16 @@ TEST(Verifier, TheShiftedTrucksPassIsTunedWhereALongerTruckLeavesItWaiting) {
       << "the search starts with the leaf where the copy ended, not the BackUp before it";
   EXPECT_EQ(verification.decision, Decision::tuned) << verification.reason();
   EXPECT_EQ(verification.chosen, "PassObstacle.assumed_length 12 -> 18");
+  // While it runs: the verdict as generated, then one line per setting tried.
+  ASSERT_EQ(told.size(), verification.trials.size() + 1);
+  EXPECT_EQ(
+      told.front().rfind("verification: as generated 4/5 copies pass (5 rolled out) after ", 0), 0u)
+      << told.front();
+  EXPECT_NE(told.front().find("searching 8 numeric port(s), up to 5 setting(s)"), std::string::npos)
+      << told.front();
+  EXPECT_EQ(told[1].rfind("verification: setting 1, " + verification.trials.front().port + " ", 0),
+            0u)
+      << told[1];
 }
 
 TEST(Verifier, TheUnperturbedCopyFailsATooShortPassAsTheDriveDoes) {

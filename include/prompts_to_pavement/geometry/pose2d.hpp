@@ -1,6 +1,8 @@
 #pragma once
 
 #include <cmath>
+#include <cstdio>
+#include <string>
 
 namespace p2p::geometry {
 
@@ -15,6 +17,13 @@ struct Pose2D {
 /// The distance between the positions of two poses, metres.
 inline double planarDistance(const Pose2D& a, const Pose2D& b) {
   return std::hypot(a.x - b.x, a.y - b.y);
+}
+
+/// "(x, y, yaw θ)" to the centimetre and the hundredth of a radian, for messages.
+inline std::string describe(const Pose2D& pose) {
+  char text[96];
+  std::snprintf(text, sizeof(text), "(%.2f, %.2f, yaw %.2f)", pose.x, pose.y, pose.yaw);
+  return text;
 }
 
 }  // namespace p2p::geometry

@@ -145,6 +145,10 @@ struct VerifierSettings {
   /// decided (not passed, not only waited) whatever the other copies do. The copies after
   /// the lowest such one are `not_run`, so the verdict still does not depend on threads.
   bool stop_at_first_failure = true;
+  /// Told, in one line each, how the verification goes while it runs: the verdict on the
+  /// patch as generated and each port setting the search tried, with wall times (a search
+  /// can take minutes on a loaded machine). Unset: nothing is told.
+  std::function<void(const std::string&)> progress;
 };
 
 /// Every copy of one patch text.

@@ -289,7 +289,7 @@ class PassObstacle : public MotionAction {
   }
 
   std::string planFailure(const PlanResult& plan) const {
-    return "cannot plan the pass to " + bt::convertToString(aim()) + " under " +
+    return "cannot plan the pass to " + geometry::describe(aim()) + " under " +
            std::string(planning::toString(services().lanePolicy())) + ": " + plan.message;
   }
 
