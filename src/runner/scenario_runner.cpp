@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <limits>
 #include <memory>
 #include <ostream>
 #include <sstream>
@@ -381,23 +382,32 @@ world::Result<RunSummary> runScenario(const std::string& scenario_path,
 
   nlohmann::json reports = nlohmann::json::array();
   std::vector<TopDownEvent> events;
-  // The monitor's interventions join the timeline at the next event, so it stays in order.
+  // The monitor's interventions join the timeline at the next event, so it stays in order:
+  // those up to `until_s` now, the rest with a later event.
   std::size_t interventions_shown = 0;
-  const auto showInterventions = [&] {
+  const auto showInterventions = [&](double until_s) {
     const auto& interventions = episode.services().interventions();
-    for (; interventions_shown < interventions.size(); ++interventions_shown) {
+    for (; interventions_shown < interventions.size() &&
+           interventions[interventions_shown].time_s <= until_s;
+         ++interventions_shown) {
       const control::Intervention& intervention = interventions[interventions_shown];
       timeline.add(intervention.time_s, std::string("collision monitor ") +
                                             control::toString(intervention.kind) + ": " +
                                             intervention.reason);
     }
   };
+  // What happened up to now, in time order: the interventions before the patch was done,
+  // its end, then the later ones.
+  const auto catchUp = [&] {
+    if (const std::optional<double> done_at = slot.done()) showInterventions(*done_at);
+    retireDonePatch();
+    showInterventions(std::numeric_limits<double>::infinity());
+  };
   const auto on_failure = [&](nav::Episode& running,
                               const nav::RootFailure& failure) -> nav::FailureResponse {
-    showInterventions();
     const auto failed_at = std::chrono::steady_clock::now();
     const FailureSource source = failureSource(failure.reason, slot.patched());
-    retireDonePatch();
+    catchUp();
     summary.failures.push_back({failure.time_s, failure.pose, source, failure.reason});
     const std::string tag = "F" + std::to_string(summary.failures.size());
     events.push_back({failure.time_s, failure.pose, tag + " " + toString(source) + " FAILURE"});
@@ -490,8 +500,7 @@ world::Result<RunSummary> runScenario(const std::string& scenario_path,
   };
 
   summary.episode = episode.run(on_failure);
-  showInterventions();
-  retireDonePatch();
+  catchUp();
   const auto& simulation = episode.services().simulation();
   for (const auto& event : simulation.collisionEvents()) {
     summary.collisions.emplace_back(

@@ -118,6 +118,32 @@ TEST(ScenarioRunner, FireTruckIsPassedAfterOneValidatedSwapAndTheGoalIsReached) 
   EXPECT_EQ(reports[0].at("outcome"), "patched");
 }
 
+// On the 45-degree bend the monitor steps in (t = 67.9 s) after the patch's part has ended
+// (t = 53.3 s); the runner learns of both only at the end of the run, and lists them in the
+// order they happened.
+TEST(ScenarioRunner, TheTimelineListsThePatchsEndAndTheMonitorInTheOrderTheyHappened) {
+  std::ostringstream log;
+  const auto run = runScenario(scenarioPath("curve_sharp_45deg_truck_on_bend"),
+                               settingsFor("timeline_order", true), log);
+  ASSERT_TRUE(run.ok()) << run.error();
+  const std::vector<TimelineEvent>& timeline = run.value().timeline;
+  const auto find = [&](const std::string& prefix) {
+    return std::find_if(timeline.begin(), timeline.end(), [&](const TimelineEvent& event) {
+      return event.text.rfind(prefix, 0) == 0;
+    });
+  };
+  const auto done = find("AgentPatch done");
+  const auto monitor = find("collision monitor");
+  ASSERT_NE(done, timeline.end()) << log.str();
+  ASSERT_NE(monitor, timeline.end()) << log.str();
+  EXPECT_LT(done->sim_time_s, monitor->sim_time_s) << log.str();
+  EXPECT_LT(done, monitor) << log.str();
+  EXPECT_TRUE(std::is_sorted(
+      timeline.begin(), timeline.end(),
+      [](const TimelineEvent& a, const TimelineEvent& b) { return a.sim_time_s < b.sim_time_s; }))
+      << log.str();
+}
+
 TEST(ScenarioRunner, FireTruckBaselineAloneEndsInRootFailureWithoutCollision) {
   std::ostringstream log;
   const auto run = runScenario(scenarioPath("fire_truck_blockage"),
