@@ -194,13 +194,14 @@ bool Controller::isOptimalTrajectorySafe(const planning::Costmap& costmap,
   // A car whose footprint already reaches into a lethal cell's margin (it stopped slanted
   // at the edge of what the lane policy lets it drive, say) may move as long as it reaches
   // no deeper: else no command could ever take it out again.
-  const double allowed_m = std::min(0.0, costmap.footprintMargin(pose));
+  const double standing_m = costmap.footprintMargin(pose);
   double travelled = 0.0;
   for (int t = 0; t < optimal.x.cols() && travelled <= reach_m; ++t) {
     travelled += std::abs(controls.v(0, t)) * config.model_dt;
     const double margin =
         costmap.footprintMargin({optimal.x(0, t), optimal.y(0, t), optimal.yaw(0, t)});
-    if (margin <= 0.0 && margin < allowed_m) return false;
+    const bool deeper = standing_m > 0.0 || margin < standing_m;
+    if (margin <= 0.0 && deeper) return false;
   }
   return true;
 }
