@@ -10,8 +10,9 @@
             its time, so runs end alike on a fast and a loaded machine; false: real time (the
             clock runs on, for demos with rviz at a steady pace)"/>
   <arg name="lockstep_timeout" default="10.0"
-       doc="wall seconds a sim step waits for a node (the trigger holds the clock while the
-            agents and the verification work); raise it for a slower model server"/>
+       doc="wall seconds a sim step waits for a node that has not reported meanwhile (one that
+            hangs or is gone); the trigger reports every second while the agents and the
+            verification work, so the clock stands still however long they take"/>
   <arg name="rviz" default="false"/>
   <arg name="auto_goal" default="true" doc="drive to the scenario's goal without waiting for one"/>
   <arg name="base_url" default="" doc="chat-completions endpoint; empty: config/agents.yaml"/>

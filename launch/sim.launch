@@ -9,8 +9,9 @@
        doc="each sim step waits for the nodes that report on /sim/step_report; false: real time"/>
   <arg name="lockstep_wait_for" default="" doc="nodes the first step waits for, e.g. /bt_navigator"/>
   <arg name="lockstep_timeout" default="10.0"
-       doc="wall seconds a step waits for a node before it steps without it (a node that hangs
-            or is gone); raise it for a model server or a verification that takes longer"/>
+       doc="wall seconds a step waits for a node that has not reported meanwhile before it
+            steps without it (a node that hangs or is gone); a node that works longer reports
+            every second meanwhile (the trigger, while the agents and the verification work)"/>
   <arg name="rviz" default="false"/>
 
   <param name="/use_sim_time" value="$(arg use_sim_time)"/>

@@ -46,17 +46,20 @@ void BM_VerifyPatch(benchmark::State& state) {
       verify::rolloutServices(full.value(), static_cast<int>(state.range(1)));
   double wall_ms = 0.0;
   int passed = 0;
+  double simulated_s = 0.0;
   for (auto _ : state) {
     const auto start = std::chrono::steady_clock::now();
     const verify::Verdict verdict = verify::verifyPatch(world, kPass, settings);
     wall_ms +=
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     passed += verdict.passedCount();
+    for (const verify::CopyOutcome& copy : verdict.copies) simulated_s += copy.end_time_s;
   }
   const double iterations = static_cast<double>(state.iterations());
   state.counters["ms_per_patch"] = wall_ms / iterations;
   state.counters["worlds"] = static_cast<double>(settings.copies.copies);
   state.counters["passed"] = passed / iterations;
+  state.counters["sim_s_per_patch"] = simulated_s / iterations;
   state.counters["threads"] = static_cast<double>(std::thread::hardware_concurrency());
 }
 // Arguments: copies, MPPI samples per iteration (0: the drive's, the shipped rollout setting;

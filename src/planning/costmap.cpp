@@ -16,6 +16,24 @@ constexpr float kUnboundedClearance_m = 1.0e3f;
 constexpr double kFree = -std::numeric_limits<double>::infinity();
 constexpr double kKnown = std::numeric_limits<double>::infinity();
 
+/// Narrows the steps [first, last] of a walk at `origin + i * step` (grid units) to those
+/// within [0, size) on this axis, widened by one step each side.
+void clipWalk(double origin, double step, int size, int& first, int& last) {
+  if (step == 0.0) {
+    if (!(origin >= 0.0 && origin < size)) last = first - 1;
+    return;
+  }
+  const double enter = (0.0 - origin) / step;
+  const double leave = (size - origin) / step;
+  // Clamped to [first - 1, last + 1] before the conversion; first > last: nothing to walk.
+  const double lo = std::floor(std::min(enter, leave)) - 1.0;
+  const double hi = std::ceil(std::max(enter, leave)) + 1.0;
+  const int narrowed_first = static_cast<int>(std::clamp<double>(lo, first, last + 1.0));
+  const int narrowed_last = static_cast<int>(std::clamp<double>(hi, first - 1.0, last));
+  first = narrowed_first;
+  last = narrowed_last;
+}
+
 }  // namespace
 
 Costmap::Costmap(GridGeometry geometry, std::vector<CellClass> cell_classes, Footprint footprint,
@@ -104,8 +122,14 @@ std::vector<int> Costmap::traceBeams(const Eigen::Vector2d& sensor_origin,
     const double per_step = steps > 0 ? clear_until / (steps * range * res) : 0.0;
     const double step_x = per_step * ray.x();
     const double step_y = per_step * ray.y();
+    // Only the steps within the grid can mark a cell: the walk starts and ends at them, one
+    // step wide of where the bounds are crossed so rounding cannot drop a step inside.
+    int first = 0;
+    int last = steps;
+    clipWalk(origin_x, step_x, geometry_.width, first, last);
+    clipWalk(origin_y, step_y, geometry_.height, first, last);
     int previous = -1;
-    for (int i = 0; i <= steps; ++i) {
+    for (int i = first; i <= last; ++i) {
       const double gx = origin_x + i * step_x;
       const double gy = origin_y + i * step_y;
       if (!(gx >= 0.0 && gy >= 0.0 && gx < geometry_.width && gy < geometry_.height)) continue;

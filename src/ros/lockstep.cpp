@@ -1,5 +1,6 @@
 #include "prompts_to_pavement/ros/lockstep.hpp"
 
+#include <chrono>
 #include <stdexcept>
 
 #include "prompts_to_pavement/StepReport.h"
@@ -24,11 +25,13 @@ bool awaitWall(const std::function<bool()>& arrived, double timeout_s) {
 StepReporter::StepReporter(::ros::NodeHandle nh) : nh_(nh), lockstep_(lockstepEnabled()) {}
 
 void StepReporter::commanded(const ::ros::Time& stamp) {
+  std::lock_guard<std::mutex> lock(mutex_);
   if (stamp > command_stamp_) command_stamp_ = stamp;
 }
 
 void StepReporter::report(const ::ros::Time& next_due) {
   if (!lockstep_) return;
+  std::lock_guard<std::mutex> lock(mutex_);
   if (!client_.isValid()) {
     client_ = nh_.serviceClient<prompts_to_pavement::StepReport>(kStepReportService,
                                                                  /*persistent=*/true);
@@ -44,6 +47,30 @@ void StepReporter::report(const ::ros::Time& next_due) {
                       nh_.resolveName(kStepReportService).c_str(),
                       ::ros::this_node::getName().c_str());
   }
+}
+
+ClockHold::ClockHold(StepReporter& reporter, double keepalive_s) : reporter_(reporter) {
+  if (!reporter_.lockstep()) return;
+  const ::ros::Time held_at = ::ros::Time::now();
+  reporter_.report(held_at);
+  keepalive_ = std::thread([this, held_at, keepalive_s] {
+    std::unique_lock<std::mutex> lock(mutex_);
+    while (!wake_.wait_for(lock, std::chrono::duration<double>(keepalive_s),
+                           [this] { return released_; })) {
+      reporter_.report(held_at);
+    }
+  });
+}
+
+ClockHold::~ClockHold() {
+  if (!keepalive_.joinable()) return;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    released_ = true;
+  }
+  wake_.notify_all();
+  keepalive_.join();
+  reporter_.report(::ros::Time(0));
 }
 
 LockstepCycle::LockstepCycle(::ros::NodeHandle nh, double rate_hz) : reporter_(nh) {

@@ -127,22 +127,25 @@ void SimNode::awaitParticipants() {
       publishClock();
       clock_sent = ::ros::WallTime::now();
     }
-    if ((::ros::WallTime::now() - since).toSec() > timeout_s) {
-      for (const std::string& node : waiting) {
-        ROS_WARN(
-            "sim: lockstep: %s has not reported for %.1f s of wall time at t = %.2f s; "
-            "stepping without it until it reports again",
-            node.c_str(), timeout_s, sim_->time());
-        gate_.release(node);
-      }
-      if (!connected) {
-        ROS_WARN(
-            "sim: lockstep: not every subscriber of /tf, %s and %s and every publisher of %s "
-            "connected within %.1f s; starting anyway",
-            odom_pub_.getTopic().c_str(), scan_pub_.getTopic().c_str(),
-            command_sub_.getTopic().c_str(), timeout_s);
-      }
-      break;
+    const ::ros::WallTime now = ::ros::WallTime::now();
+    for (const std::string& node : waiting) {
+      const auto heard = last_report_wall_.find(node);
+      const ::ros::WallTime silent_since =
+          heard == last_report_wall_.end() ? since : std::max(since, heard->second);
+      if ((now - silent_since).toSec() <= timeout_s) continue;
+      ROS_WARN(
+          "sim: lockstep: %s has not reported for %.1f s of wall time at t = %.2f s; "
+          "stepping without it until it reports again",
+          node.c_str(), timeout_s, sim_->time());
+      gate_.release(node);
+    }
+    if (!connected && (now - since).toSec() > timeout_s) {
+      ROS_WARN(
+          "sim: lockstep: not every subscriber of /tf, %s and %s and every publisher of %s "
+          "connected within %.1f s; starting anyway",
+          odom_pub_.getTopic().c_str(), scan_pub_.getTopic().c_str(),
+          command_sub_.getTopic().c_str(), timeout_s);
+      connected = true;
     }
     ::ros::getGlobalCallbackQueue()->callAvailable(::ros::WallDuration(0.001));
     waiting = gate_.waitingFor(static_cast<sim::SimNanos>(stamp().toNSec()));
@@ -178,6 +181,7 @@ bool SimNode::stateLinksConnected() const {
 
 bool SimNode::onStepReport(prompts_to_pavement::StepReport::Request& request,
                            prompts_to_pavement::StepReport::Response&) {
+  last_report_wall_[request.node] = ::ros::WallTime::now();
   gate_.report({request.node, static_cast<sim::SimNanos>(request.next_due.toNSec()),
                 static_cast<sim::SimNanos>(request.command_stamp.toNSec())});
   return true;

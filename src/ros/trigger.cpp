@@ -303,9 +303,10 @@ void Trigger::admit(Admission admission, Request request) {
 
 void Trigger::work(Request request) {
   while (true) {
-    step_reporter_.report(::ros::Time::now());
-    run(request);
-    step_reporter_.report(::ros::Time(0));
+    {
+      const ClockHold hold(step_reporter_);
+      run(request);
+    }
     std::lock_guard<std::mutex> lock(mutex_);
     if (!gate_.finishRun()) return;
     request = std::move(follow_up_).value();

@@ -1,6 +1,9 @@
 #pragma once
 
+#include <condition_variable>
 #include <functional>
+#include <mutex>
+#include <thread>
 
 #include <ros/ros.h>
 
@@ -23,7 +26,8 @@ bool awaitWall(const std::function<bool()>& arrived, double timeout_s);
 /// A lockstep participant's reports to the sim (srv/StepReport on /sim/step_report): when
 /// its next work is due and the newest command it sent. The report is a service call: once
 /// it returns the sim knows, so whatever the node does next (an action feedback, a swap)
-/// cannot overtake it. Without /lockstep it reports nothing.
+/// cannot overtake it. Without /lockstep it reports nothing. Safe to call from several
+/// threads.
 class StepReporter {
  public:
   explicit StepReporter(::ros::NodeHandle nh);
@@ -38,8 +42,31 @@ class StepReporter {
  private:
   ::ros::NodeHandle nh_;
   bool lockstep_ = false;
+  std::mutex mutex_;
   ::ros::Time command_stamp_;
   ::ros::ServiceClient client_;
+};
+
+/// Holds the sim's clock at the current time while a node works for longer than a step (the
+/// trigger's agents and verification, seconds to minutes of wall time). The sim releases a
+/// node that has not reported for its lockstep timeout, as one that hangs or is gone, so the
+/// hold repeats its report every `keepalive_s` wall seconds: the clock stands still for as
+/// long as the work takes, and a node that dies mid-work still lets it go after the timeout.
+/// The destructor reports that the sim need not wait any more. Without /lockstep it does
+/// nothing.
+class ClockHold {
+ public:
+  explicit ClockHold(StepReporter& reporter, double keepalive_s = 1.0);
+  ~ClockHold();
+  ClockHold(const ClockHold&) = delete;
+  ClockHold& operator=(const ClockHold&) = delete;
+
+ private:
+  StepReporter& reporter_;
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  bool released_ = false;
+  std::thread keepalive_;
 };
 
 /// A node's periodic loop on sim time. With /lockstep each cycle is reported to the sim,

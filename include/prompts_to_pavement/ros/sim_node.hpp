@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -25,8 +26,9 @@ struct SimNodeSettings {
   double camera_rate_hz = 5.0;     ///< ~camera_rate (sim time)
   double marker_rate_hz = 10.0;    ///< ~marker_rate: /obstacles and /footprint (sim time)
   bool lockstep = false;           ///< /lockstep (global: the participants read it too)
-  /// ~lockstep_timeout: wall seconds a step waits for a participant before it goes on
-  /// without it (with a warning) until the participant reports again.
+  /// ~lockstep_timeout: wall seconds a step waits for a participant that has not reported
+  /// meanwhile before it goes on without it (with a warning) until it reports again. A node
+  /// that works longer holds the clock by reporting meanwhile (ros::ClockHold).
   double lockstep_timeout_s = 10.0;
   /// ~lockstep_wait_for: nodes ("/a /b") the first step waits for until each has reported,
   /// up to ~lockstep_start_timeout wall seconds, so that a run starts alike however long the
@@ -94,6 +96,8 @@ class SimNode {
       obstacles_pub_, footprint_pub_, collisions_pub_;
   ::ros::ServiceServer spawn_srv_, reset_srv_, step_report_srv_;
   sim::StepGate gate_;
+  /// When each participant last reported, wall time: the step timeout runs from there.
+  std::map<std::string, ::ros::WallTime> last_report_wall_;
   bool first_step_ = true;
   ::ros::Publisher tf_pub_;  ///< /tf; its own publisher, so that its connections can be counted
   tf2_ros::StaticTransformBroadcaster static_tf_;

@@ -130,7 +130,7 @@ class Trigger {
   IncidentGate gate_;                 ///< guarded by mutex_
   std::optional<Request> follow_up_;  ///< the gate's follow-up; guarded by mutex_
   std::thread worker_;
-  StepReporter step_reporter_;  ///< used by the worker thread only
+  StepReporter step_reporter_;  ///< used by the worker thread and its ClockHold
 };
 
 }  // namespace p2p::ros
