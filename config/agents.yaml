@@ -37,14 +37,14 @@ agents:
     temperature: 0
     max_tokens: 900
 
-# With verify: true, a validated patch is rolled out in perturbed copies of the world the car
-# perceives before it drives; it is swapped only when every copy passes, else its numeric
-# ports are searched, then the agents are asked again with the findings, then the operator
-# is called; the headless runner and the ROS trigger both do it. Off by default: the suite
-# passes with it as without it (57 of 57), but a verification takes a median 19 s of wall
-# time on a shared 2-core machine (README, "Verifying a patch before it drives").
+# A validated patch is rolled out in perturbed copies of the world the car perceives before
+# it drives; it is swapped only when every copy passes, else its numeric ports are searched,
+# then the agents are asked again with the findings, then the operator is called; the
+# headless runner and the ROS trigger both do it. A verification takes seconds to minutes of
+# wall time (README, "Verifying a patch before it drives"); verify: false swaps a validated
+# patch unverified, for experiments.
 verification:
-  verify: false                   # true verifies each validated patch before the swap
+  verify: true                    # false swaps each validated patch unverified
   copies: 16                      # copy 0 is the perceived world itself
   seed: 1                         # equal seeds give equal verdicts
   horizon_s: 60                   # sim seconds a rollout gives the patch to finish (a pass

@@ -324,7 +324,7 @@ void Trigger::run(const Request& request) {
   input.failure_context = request.failure_context;
   input.operator_instruction = request.instruction;
 
-  // Each pass: one pipeline run, then (when on) the verification of its patch; a rejected
+  // Each pass: one pipeline run, then (unless off) the verification of its patch; a rejected
   // patch's findings go to the next run while attempts remain.
   for (int attempt = 1;; ++attempt) {
     const agents::PipelineResult result = pipeline_->run(input);

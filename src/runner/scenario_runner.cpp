@@ -358,7 +358,10 @@ world::Result<RunSummary> runScenario(const std::string& scenario_path,
 
   Timeline timeline(log);
   log << "scenario " << scenario->name << " (" << scenario->source << "), "
-      << (settings.use_agents ? "agents on, endpoint " + endpoint->baseUrl() : "baseline only")
+      << (settings.use_agents ? "agents on, endpoint " + endpoint->baseUrl() +
+                                    (verifier.enabled ? ", patches verified before the swap"
+                                                      : ", patches swapped unverified")
+                              : "baseline only")
       << '\n';
   std::ostringstream goal;
   goal << std::fixed << std::setprecision(1) << "goal sent: (" << scenario->goal.x << ", "

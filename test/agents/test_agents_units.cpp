@@ -170,7 +170,7 @@ TEST(Config, ShippedConfigPointsAtTheOfflineBackend) {
   EXPECT_EQ(config->generator.temperature, 0.0);
   EXPECT_EQ(config->modelFor(config->planner), "p2p-rules-v1");
   EXPECT_EQ(config->offline_port, 8765);
-  EXPECT_FALSE(config->verification.verify) << "off by default";
+  EXPECT_TRUE(config->verification.verify) << "on by default";
   EXPECT_EQ(config->verification.copies, 16);
   EXPECT_EQ(config->verification.seed, 1u);
   EXPECT_EQ(config->verification.rollout_batch_size, 0) << "the drive's own controller";
@@ -178,14 +178,19 @@ TEST(Config, ShippedConfigPointsAtTheOfflineBackend) {
   EXPECT_TRUE(config->verification.unseen_traffic);
 }
 
-TEST(Config, VerificationCanBeSwitchedOnAndRefusesUnknownKeys) {
+TEST(Config, VerificationIsOnWithoutTheBlockCanBeSwitchedOffAndRefusesUnknownKeys) {
   const std::string path = ::testing::TempDir() + "/agents_verification.yaml";
-  std::ofstream(path) << "verification:\n  verify: true\n  copies: 4\n";
+  std::ofstream(path) << "verification:\n  copies: 4\n";
   const auto on = loadAgentsConfig(path);
   ASSERT_TRUE(on.ok()) << on.error().describe();
   EXPECT_TRUE(on->verification.verify);
   EXPECT_EQ(on->verification.copies, 4);
   EXPECT_EQ(on->verification.horizon_s, 60.0);
+
+  std::ofstream(path) << "verification:\n  verify: false\n";
+  const auto off = loadAgentsConfig(path);
+  ASSERT_TRUE(off.ok()) << off.error().describe();
+  EXPECT_FALSE(off->verification.verify);
 
   std::ofstream(path) << "verification:\n  copys: 4\n";
   const auto misspelt = loadAgentsConfig(path);

@@ -33,14 +33,14 @@ std::string scenarioVariant(const std::string& name, const std::string& from,
   return path.string();
 }
 
-/// The shipped agents configuration (verification off) pointed at another endpoint.
+/// The shipped agents configuration (verification on) pointed at another endpoint.
 std::string agentsConfigFor(const std::string& base_url) {
   std::ifstream shipped(std::string(P2P_SOURCE_DIR) + "/config/agents.yaml");
   std::string config((std::istreambuf_iterator<char>(shipped)), {});
   const std::string default_url = "http://127.0.0.1:8765/v1";
   EXPECT_NE(config.find(default_url), std::string::npos);
   config.replace(config.find(default_url), default_url.size(), base_url);
-  EXPECT_NE(config.find("verify: false"), std::string::npos);
+  EXPECT_NE(config.find("verify: true"), std::string::npos);
   const fs::path path = fs::temp_directory_path() / "p2p_runner_test_agents.yaml";
   std::ofstream(path) << config;
   return path.string();
@@ -74,6 +74,12 @@ TEST(ScenarioRunner, FireTruckIsPassedAfterOneValidatedSwapAndTheGoalIsReached) 
   EXPECT_EQ(summary.failures[0].source, FailureSource::baseline);
   ASSERT_TRUE(summary.swap_time_s.has_value());
   EXPECT_GE(*summary.swap_time_s, summary.failures[0].time_s);
+  // The shipped configuration verifies the patch before it drives.
+  EXPECT_NE(log.str().find(", patches verified before the swap\n"), std::string::npos) << log.str();
+  EXPECT_NE(log.str().find("verification: verified, as generated 16/16 copies pass"),
+            std::string::npos)
+      << log.str();
+  EXPECT_EQ(summary.verifications, (std::map<std::string, int>{{"verified", 1}}));
 
   const fs::path dir(summary.run_dir);
   for (const char* artifact :
@@ -320,7 +326,6 @@ TEST(ScenarioRunner, APatchThatFailsVerificationIsNeverSwappedAndTheOperatorIsTo
       R"({"xml": "<BehaviorTree ID='IntoTheTruck'><Sequence><BackUp backup_dist='3' backup_speed='1'/><DriveOnHeading dist_to_travel='30' speed='2'/></Sequence></BehaviorTree>"})"));
   RunnerSettings settings = settingsFor("rejected_patch", true);
   settings.agents_config = agentsConfigFor(server.baseUrl());
-  settings.verify = true;  // as p2p_run_scenario --verify
   std::ostringstream log;
   const auto run = runScenario(scenarioPath("fire_truck_blockage"), settings, log);
   ASSERT_TRUE(run.ok()) << run.error();

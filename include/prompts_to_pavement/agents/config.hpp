@@ -51,7 +51,7 @@ struct PipelineSettings {
 /// Verification of a validated patch before it drives (shadow rollouts in perturbed copies
 /// of the perceived world, `verify::VerifierSettings`); the `verification:` block.
 struct VerificationConfig {
-  bool verify = false;  ///< true verifies each validated patch before the swap
+  bool verify = true;  ///< false swaps each validated patch unverified
   int copies = 16;
   std::uint64_t seed = 1;
   double horizon_s = 60.0;        ///< sim seconds a rollout gives the patch
