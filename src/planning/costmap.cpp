@@ -1,6 +1,7 @@
 #include "prompts_to_pavement/planning/costmap.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -308,6 +309,9 @@ double Costmap::marginOver(const std::vector<float>& field, const geometry::Pose
 }
 
 void Costmap::deferClearance(const CellBox& changed) {
+  if (changed.empty()) return;
+  static std::atomic<std::uint64_t> next_revision{1};
+  revision_ = next_revision++;
   pending_.merge(changed);
 }
 

@@ -50,10 +50,9 @@ geometry::Pose2D toPose(const ob::State* state) {
 
 }  // namespace
 
-std::optional<Path> planWithOmpl(const geometry::Pose2D& start, const geometry::Pose2D& goal,
-                                 const Costmap& costmap, const PlannerSettings& settings,
-                                 double budget_s) {
-  if (budget_s <= 0.0) return std::nullopt;
+OmplSearch planWithOmpl(const geometry::Pose2D& start, const geometry::Pose2D& goal,
+                        const Costmap& costmap, const PlannerSettings& settings, double budget_s) {
+  if (budget_s <= 0.0) return {std::nullopt, true};
   std::unique_lock<std::mutex> lock(omplMutex());
   initialiseOmpl(settings.seed);
   auto space = std::make_shared<ob::ReedsSheppStateSpace>(settings.turning_radius_m);
@@ -92,7 +91,9 @@ std::optional<Path> planWithOmpl(const geometry::Pose2D& start, const geometry::
       [&iterations, &settings] { return ++iterations > settings.ompl_max_iterations; });
   const ob::PlannerStatus status = setup.solve(ob::plannerOrTerminationCondition(
       out_of_iterations, ob::timedPlannerTerminationCondition(budget_s)));
-  if (status != ob::PlannerStatus::EXACT_SOLUTION) return std::nullopt;
+  if (status != ob::PlannerStatus::EXACT_SOLUTION) {
+    return {std::nullopt, iterations <= settings.ompl_max_iterations};
+  }
 
   og::PathGeometric& solution = setup.getSolutionPath();
   setup.getPathSimplifier()->simplifyMax(solution);
@@ -100,7 +101,7 @@ std::optional<Path> planWithOmpl(const geometry::Pose2D& start, const geometry::
   solution.interpolate(std::max(2, static_cast<int>(std::ceil(length / settings.path_spacing_m))));
   Path path;
   for (const ob::State* state : solution.getStates()) path.poses.push_back(toPose(state));
-  return path;
+  return {std::move(path), false};
 }
 
 }  // namespace p2p::planning

@@ -8,13 +8,19 @@
 
 namespace p2p::planning {
 
+struct OmplSearch {
+  /// Unset when no exact solution was found.
+  std::optional<Path> path;
+  /// The wall-time safety net ended the search (or left it no time): the answer depends on
+  /// the machine, not on the query alone.
+  bool out_of_time = false;
+};
+
 /// RRTConnect in OMPL's Reeds-Shepp space over the costmap's grid, with the costmap's
 /// footprint test as state validity, then OMPL's simplification (shortcuts, vertex
-/// reduction, B-spline smoothing) and interpolation to the path spacing. nullopt when no
-/// exact solution was found within `settings.ompl_max_iterations` iterations (or, as a
-/// safety net, `budget_s` of wall time).
-std::optional<Path> planWithOmpl(const geometry::Pose2D& start, const geometry::Pose2D& goal,
-                                 const Costmap& costmap, const PlannerSettings& settings,
-                                 double budget_s);
+/// reduction, B-spline smoothing) and interpolation to the path spacing, within
+/// `settings.ompl_max_iterations` iterations (or, as a safety net, `budget_s` of wall time).
+OmplSearch planWithOmpl(const geometry::Pose2D& start, const geometry::Pose2D& goal,
+                        const Costmap& costmap, const PlannerSettings& settings, double budget_s);
 
 }  // namespace p2p::planning

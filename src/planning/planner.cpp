@@ -40,6 +40,36 @@ Planner::Planner(PlannerSettings settings, const world::Road* road)
 
 PlanResult Planner::plan(const geometry::Pose2D& start, const geometry::Pose2D& goal,
                          const Costmap& costmap) const {
+  const auto same = [](const geometry::Pose2D& a, const geometry::Pose2D& b) {
+    return a.x == b.x && a.y == b.y && a.yaw == b.yaw;
+  };
+  {
+    std::lock_guard<std::mutex> lock(last_->mutex);
+    if (last_->answer && last_->costmap_revision == costmap.revision() &&
+        same(last_->start, start) && same(last_->goal, goal)) {
+      ++last_->repeated;
+      return *last_->answer;
+    }
+  }
+  bool out_of_time = false;
+  PlanResult answer = search(start, goal, costmap, out_of_time);
+  if (!out_of_time) {
+    std::lock_guard<std::mutex> lock(last_->mutex);
+    last_->start = start;
+    last_->goal = goal;
+    last_->costmap_revision = costmap.revision();
+    last_->answer = answer;
+  }
+  return answer;
+}
+
+std::size_t Planner::repeatedQueries() const {
+  std::lock_guard<std::mutex> lock(last_->mutex);
+  return last_->repeated;
+}
+
+PlanResult Planner::search(const geometry::Pose2D& start, const geometry::Pose2D& goal,
+                           const Costmap& costmap, bool& out_of_time) const {
   const auto begin = std::chrono::steady_clock::now();
   const std::string policy(toString(costmap.lanePolicy()));
   if (!costmap.isFootprintFree(start)) {
@@ -85,9 +115,12 @@ PlanResult Planner::plan(const geometry::Pose2D& start, const geometry::Pose2D& 
   if (settings_.use_ompl) {
     const double used_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
-    std::optional<Path> path =
+    OmplSearch found =
         planWithOmpl(start, goal, costmap, settings_, 1e-3 * settings_.time_budget_ms - used_s);
-    if (path && isPathFree(*path, costmap)) return PlannedPath{std::move(*path), PlanStage::ompl};
+    out_of_time = found.out_of_time;
+    if (found.path && isPathFree(*found.path, costmap)) {
+      return PlannedPath{std::move(*found.path), PlanStage::ompl};
+    }
   }
   return PlanFailure{PlanFailureKind::no_path_within_budget,
                      "no collision-free path from " + describe(start) + " to " + describe(goal) +

@@ -87,6 +87,48 @@ TEST(Costmap, BeamsMarkTheirHitAndClearWhatTheyPassThrough) {
   EXPECT_FALSE(costmap.isObstacle(70.0, -1.75));
 }
 
+TEST(Costmap, ABeamCrossingTheGridClearsTheCellsOnItsWayAndMarksItsHitInside) {
+  const world::Road road = test::makeTwoLaneRoad(100.0);
+  Costmap costmap = test::makeTwoLaneCostmap(road);
+  costmap.updateObstacles({40.0, -1.75}, {{50.0, -1.75}}, 100.0);
+  costmap.updateObstacles({40.0, 1.75}, {{50.0, 1.75}}, 100.0);
+  ASSERT_TRUE(costmap.isObstacle(50.0, -1.75));
+  ASSERT_TRUE(costmap.isObstacle(50.0, 1.75));
+  // From far off the grid on one side to far off it on the other, and from off the grid to
+  // a hit inside it: the walk outside the grid marks and clears nothing.
+  costmap.updateObstacles({50.0, -400.0}, {{50.0, 400.0}}, 1000.0);
+  EXPECT_FALSE(costmap.isObstacle(50.0, -1.75));
+  EXPECT_FALSE(costmap.isObstacle(50.0, 1.75));
+  costmap.updateObstacles({-300.0, -1.75}, {{60.0, -1.75}}, 1000.0);
+  EXPECT_TRUE(costmap.isObstacle(60.0, -1.75));
+  EXPECT_FALSE(costmap.isObstacle(59.0, -1.75));
+  EXPECT_FALSE(costmap.isObstacle(0.5, -1.75));
+  // A beam that never meets the grid leaves it as it was.
+  const std::uint64_t before = costmap.revision();
+  costmap.updateObstacles({-300.0, 50.0}, {{300.0, 60.0}}, 1000.0);
+  EXPECT_TRUE(costmap.isObstacle(60.0, -1.75));
+  EXPECT_EQ(costmap.revision(), before);
+}
+
+TEST(Costmap, TheRevisionChangesWithLethalityAndPolicyButNotWithARepeatedScan) {
+  const world::Road road = test::makeTwoLaneRoad(100.0);
+  Costmap costmap = test::makeTwoLaneCostmap(road);
+  const Costmap twin = test::makeTwoLaneCostmap(road);
+  EXPECT_NE(costmap.revision(), twin.revision()) << "revisions are unique across costmaps";
+  const std::uint64_t empty = costmap.revision();
+  const Eigen::Vector2d sensor(20.0, -1.75);
+  costmap.updateObstacles(sensor, {{30.0, -1.75}}, 50.0, 1.0);
+  const std::uint64_t marked = costmap.revision();
+  EXPECT_NE(marked, empty);
+  costmap.updateObstacles(sensor, {{30.0, -1.75}}, 50.0, 1.1);
+  EXPECT_EQ(costmap.revision(), marked) << "the same scan again changes no cell's lethality";
+  const Costmap copy = costmap;
+  EXPECT_EQ(copy.revision(), marked);
+  costmap.setLanePolicy(LanePolicy::allow_oncoming);
+  EXPECT_NE(costmap.revision(), marked);
+  EXPECT_EQ(copy.revision(), marked);
+}
+
 TEST(Costmap, ClearanceAfterScansEqualsTheClearanceComputedFromScratch) {
   const world::Road road = test::makeTwoLaneRoad(100.0);
   Costmap scanned = test::makeTwoLaneCostmap(road);

@@ -191,6 +191,43 @@ TEST_F(PlannerFailures, BlockedEgoLaneUnderKeepLaneHasNoPathWithinBudget) {
   EXPECT_GT(max_left, 1.0) << "the path passes the truck in the oncoming lane";
 }
 
+TEST_F(PlannerFailures, ARepeatedQueryOverAnUnchangedCostmapIsAnsweredWithoutASearch) {
+  // A truck closes the lane under keep_lane: no search finds a path.
+  costmap_.markBoxes({{{60.0, -1.75}, 0.0, 10.0, 2.5}});
+  const Planner planner(settings_, &road_);
+  const Pose2D beyond{90.0, -1.75, 0.0};
+  const PlanResult first = planner.plan(start_, beyond, costmap_);
+  ASSERT_FALSE(first.ok());
+  EXPECT_EQ(planner.repeatedQueries(), 0u);
+  const PlanResult again = planner.plan(start_, beyond, costmap_);
+  ASSERT_FALSE(again.ok());
+  EXPECT_EQ(again.failure().message, first.failure().message);
+  EXPECT_EQ(planner.repeatedQueries(), 1u);
+
+  // Another goal, a moved start, a changed costmap: searched again.
+  EXPECT_TRUE(planner.plan(start_, {40.0, -1.75, 0.0}, costmap_).ok());
+  EXPECT_FALSE(planner.plan(start_, beyond, costmap_).ok());
+  EXPECT_FALSE(planner.plan({start_.x + 1e-6, start_.y, start_.yaw}, beyond, costmap_).ok());
+  costmap_.markBoxes({{{30.0, -1.75}, 0.0, 1.0, 1.0}});
+  EXPECT_FALSE(planner.plan({start_.x + 1e-6, start_.y, start_.yaw}, beyond, costmap_).ok());
+  EXPECT_EQ(planner.repeatedQueries(), 1u);
+  const Planner copy = planner;
+  EXPECT_FALSE(copy.plan({start_.x + 1e-6, start_.y, start_.yaw}, beyond, costmap_).ok());
+  EXPECT_EQ(planner.repeatedQueries(), 2u) << "copies share what they answered";
+}
+
+TEST_F(PlannerFailures, AQueryTheWallTimeCutShortIsSearchedAgain) {
+  settings_.time_budget_ms = 0.0;
+  const Planner planner(settings_, &road_);
+  const Pose2D behind{2.0, -1.75, 0.0};
+  for (int i = 0; i < 2; ++i) {
+    const PlanResult result = planner.plan(start_, behind, costmap_);
+    ASSERT_FALSE(result.ok());
+    EXPECT_EQ(result.failure().kind, PlanFailureKind::no_path_within_budget);
+  }
+  EXPECT_EQ(planner.repeatedQueries(), 0u);
+}
+
 TEST(Planner, OpenRoadUnderKeepLaneStaysOnTheLaneCentre) {
   const world::Road road = test::makeTwoLaneRoad(100.0);
   const Costmap costmap = test::makeTwoLaneCostmap(road);

@@ -99,6 +99,12 @@ class Costmap {
   /// lethal cell minus the worst-case discretisation error (sqrt(2) cells).
   const std::vector<float>& clearanceField() const;
 
+  /// Names what the queries above answer from: it changes whenever a cell's lethality or the
+  /// lane policy changes and is unique across the process, so two costmaps (or one at two
+  /// times) with equal revisions answer every query alike (a copy keeps its original's).
+  /// A scan that re-marks and re-clears the same cells leaves it as it was.
+  std::uint64_t revision() const { return revision_; }
+
  private:
   /// An inclusive rectangle of cells; empty while x_min > x_max.
   struct CellBox {
@@ -138,6 +144,7 @@ class Costmap {
   std::vector<std::uint8_t> decaying_;
   std::vector<int> decaying_cells_;
   std::vector<std::uint8_t> lethal_;
+  std::uint64_t revision_ = 0;
   // Brought up to date by the const queries (settleClearance).
   mutable std::vector<float> clearance_;
   mutable CellBox pending_;
