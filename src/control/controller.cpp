@@ -20,8 +20,9 @@ std::vector<geometry::Pose2D> trajectoryRow(const Trajectories& trajectories, in
 }
 
 std::string format(const char* pattern, double a, double b = 0.0, double c = 0.0) {
-  char text[160];
-  std::snprintf(text, sizeof(text), pattern, a, b, c);
+  const int length = std::snprintf(nullptr, 0, pattern, a, b, c);
+  std::string text(static_cast<std::size_t>(std::max(length, 0)), '\0');
+  std::snprintf(text.data(), text.size() + 1, pattern, a, b, c);
   return text;
 }
 
@@ -129,6 +130,16 @@ ControllerOutput Controller::computeCommand(const geometry::Pose2D& pose, double
     stopped_at_blockage_since_s_.reset();
   }
   if (is_blocked_) {
+    if (free_m <= 0.0) {
+      // The car's own footprint on the path is not free: "0.0 m ahead" would send a reader
+      // looking for something in front of the car.
+      return stopWith(ControllerStatus::blocked,
+                      format("blocked: the path is obstructed where the car stands, at (%.1f, "
+                             "%.1f): its footprint reaches an obstacle or the margin of a surface "
+                             "the lane policy forbids; back up, replan or change the lane policy",
+                             pose.x, pose.y),
+                      free_m);
+    }
     const geometry::Pose2D at = tracker_.poseAt(tracker_.progressStation() + free_m);
     return stopWith(ControllerStatus::blocked,
                     format("blocked: the path is obstructed %.1f m ahead, near (%.1f, %.1f); "

@@ -309,6 +309,27 @@ TEST(Controller, StandingBeforeABlockedPathReportsBlockedAfterTheBlockedTime) {
       << "a new path starts a new blockage timer";
 }
 
+TEST(Controller, ACarWhoseFootprintIsAlreadyBlockedIsToldSoNotThatTheBlockIsAhead) {
+  auto controller = Controller::create(smallSettings());
+  ASSERT_TRUE(controller.ok());
+  const world::Road road = planning::test::makeTwoLaneRoad(100.0);
+  planning::Costmap costmap = planning::test::makeTwoLaneCostmap(road);
+  // Box 0.1 m ahead of the bumper (rear axle at 20, bumper at 23.8): within the cover.
+  costmap.markBoxes({{{24.4, -1.75}, 0.0, 1.0, 2.0}});
+  ASSERT_FALSE(costmap.isFootprintFree({20.0, -1.75, 0.0}));
+  controller.value()->setPath(straightPath(20.0, 90.0, -1.75));
+  ControllerOutput output;
+  for (double t = 0.0; t <= 1.1 && output.status != ControllerStatus::blocked; t += 0.05) {
+    output = controller.value()->computeCommand({20.0, -1.75, 0.0}, 0.0, costmap, t);
+  }
+  ASSERT_EQ(output.status, ControllerStatus::blocked) << output.message;
+  EXPECT_EQ(output.message,
+            "blocked: the path is obstructed where the car stands, at (20.0, -1.8): its footprint "
+            "reaches an obstacle or the margin of a surface the lane policy forbids; back up, "
+            "replan or change the lane policy");
+  EXPECT_EQ(output.command.v_m_s, 0.0);
+}
+
 TEST(Controller, ReplannedPathsToTheSameGoalKeepTheBlockageTimer) {
   auto controller = Controller::create(smallSettings());
   ASSERT_TRUE(controller.ok());
