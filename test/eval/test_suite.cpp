@@ -162,6 +162,29 @@ TEST(RunScenarioCommand, ExitsZeroOnTheExpectedOutcomeOneOnAnotherTwoOnUnusableI
   EXPECT_EQ(exitCodeOf("--no-such-option"), 2);
 }
 
+TEST(RunScenarioCommand, TheMainJobVerifiesThePatchAndSaysWhereTheArtifactsAre) {
+  const fs::path dir = freshDir("main_job");
+  const fs::path printed = dir / "stdout.txt";
+  const std::string command = std::string(P2P_RUN_SCENARIO) + " " +
+                              packageScenario("fire_truck_blockage") + " --out " +
+                              (dir / "run").string() + " > " + printed.string() + " 2>&1";
+  const int status = std::system(command.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0);
+  std::ifstream in(printed);
+  const std::string text((std::istreambuf_iterator<char>(in)), {});
+  for (const std::string& line :
+       {std::string("offline rule-based reference backend (p2p-rules-v1, no neural model)"),
+        std::string(", patches verified before the swap\n"),
+        std::string("verification: verified, as generated 16/16 copies pass"),
+        std::string("ms wall (agents + validation + verification + swap)\n"),
+        std::string("result: success (expected success) -> PASS\n"),
+        "run folder: " + (dir / "run").string() + "\n"}) {
+    EXPECT_NE(text.find(line), std::string::npos) << "missing '" << line << "' in\n" << text;
+  }
+  EXPECT_TRUE(fs::exists(dir / "run" / "report.json"));
+}
+
 TEST(Suite, WorkersRecordPassesMissesUnusableInputAndWallTimeouts) {
   const fs::path dir = freshDir("workers");
   writeOpenRoadVariants(dir);
