@@ -101,17 +101,29 @@ void Optimizer::sampleControls() {
     for (int t = 0; t < steps; ++t) {
       const auto [column_index, rotation] = (*picks)[static_cast<std::size_t>(t)];
       const float* column = pool->col(column_index).data();
+      const float mean_t = (*mean)[t];
+      const float cost_factor = gamma / scale * mean_t;
+      if (correlation == 0.0f) {
+        // Sample i takes the column's entry (rotation + i) mod batch, read in place: sample 0
+        // is the noise-free mean, then the column's tail from rotation + 1, then its head.
+        const int tail = batch - rotation - 1;
+        const Eigen::Map<const Eigen::ArrayXf> after(column + rotation + 1, tail);
+        const Eigen::Map<const Eigen::ArrayXf> before(column, rotation);
+        (*controls)(0, t) = 0.0f * scale + mean_t;  // as the others with zero noise
+        controls->col(t).segment(1, tail) = after * scale + mean_t;
+        controls->col(t).tail(rotation) = before * scale + mean_t;
+        costs_.segment(1, tail) += after * cost_factor;
+        costs_.tail(rotation) += before * cost_factor;
+        continue;
+      }
       std::copy(column + rotation, column + batch, noise_.data());
       std::copy(column, column + rotation, noise_.data() + (batch - rotation));
       // AR(1) over the steps, with the same marginal std.
-      if (correlation > 0.0f) {
-        if (t > 0) noise_ = correlation * previous_noise_ + innovation * noise_;
-        previous_noise_ = noise_;
-      }
+      if (t > 0) noise_ = correlation * previous_noise_ + innovation * noise_;
+      previous_noise_ = noise_;
       noise_[0] = 0.0f;  // sample 0 is the noise-free mean
-      const float mean_t = (*mean)[t];
       controls->col(t) = noise_ * scale + mean_t;
-      costs_ += noise_ * (gamma / scale * mean_t);
+      costs_ += noise_ * cost_factor;
     }
   }
 }
