@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <mutex>
 #include <tuple>
 #include <utility>
 
@@ -14,6 +16,25 @@ namespace {
 constexpr int kNoisePoolColumnsPerStep = 4;
 
 const std::vector<MovingObstacle> kNoMovingObstacles;
+
+/// Drawing a pool takes about 10 ms, and a verification builds a controller per rollout: the
+/// optimizers alive at once share their pool, read-only.
+std::shared_ptr<const NoisePool> noisePool(unsigned int seed, int batch, int steps) {
+  static std::mutex mutex;
+  static std::map<std::tuple<unsigned int, int, int>, std::weak_ptr<const NoisePool>> pools;
+  std::lock_guard<std::mutex> lock(mutex);
+  std::weak_ptr<const NoisePool>& slot = pools[{seed, batch, steps}];
+  if (std::shared_ptr<const NoisePool> pool = slot.lock()) return pool;
+  auto pool = std::make_shared<NoisePool>();
+  pool->rng_after.seed(seed);
+  std::normal_distribution<float> normal(0.0f, 1.0f);
+  for (Eigen::ArrayXXf* channel : {&pool->v, &pool->w}) {
+    channel->resize(batch, kNoisePoolColumnsPerStep * steps);
+    for (float& value : channel->reshaped()) value = normal(pool->rng_after);
+  }
+  slot = pool;
+  return pool;
+}
 
 }  // namespace
 
@@ -30,14 +51,12 @@ world::Result<std::unique_ptr<Optimizer>> Optimizer::create(const MppiSettings& 
 }
 
 Optimizer::Optimizer(const MppiSettings& settings)
-    : settings_(settings), model_(settings.vehicle), rng_(settings.seed) {
+    : settings_(settings),
+      model_(settings.vehicle),
+      noise_pool_(noisePool(settings.seed, settings.batch_size, settings.time_steps)),
+      rng_(noise_pool_->rng_after) {
   const int batch = settings_.batch_size;
   const int steps = settings_.time_steps;
-  std::normal_distribution<float> normal(0.0f, 1.0f);
-  for (Eigen::ArrayXXf* pool : {&noise_pool_v_, &noise_pool_w_}) {
-    pool->resize(batch, kNoisePoolColumnsPerStep * steps);
-    for (float& value : pool->reshaped()) value = normal(rng_);
-  }
   noise_.resize(batch);
   previous_noise_.resize(batch);
   samples_.resize(batch, steps);
@@ -81,7 +100,7 @@ void Optimizer::sampleControls() {
   // information-theoretic MPPI, gamma * u^T Sigma^-1 epsilon.
   const int batch = settings_.batch_size;
   const int steps = settings_.time_steps;
-  std::uniform_int_distribution<int> pick_column(0, static_cast<int>(noise_pool_v_.cols()) - 1);
+  std::uniform_int_distribution<int> pick_column(0, static_cast<int>(noise_pool_->v.cols()) - 1);
   std::uniform_int_distribution<int> pick_rotation(0, batch - 1);
   for (std::vector<std::pair<int, int>>* picks : {&picks_v_, &picks_w_}) {
     picks->resize(static_cast<std::size_t>(steps));
@@ -95,8 +114,8 @@ void Optimizer::sampleControls() {
   const float gamma = static_cast<float>(settings_.gamma);
   costs_.setZero();
   for (auto [pool, picks, mean, std_dev, controls] :
-       {std::tuple{&noise_pool_v_, &picks_v_, &sequence_.v, settings_.v_std, &samples_.v},
-        {&noise_pool_w_, &picks_w_, &sequence_.w, settings_.w_std, &samples_.w}}) {
+       {std::tuple{&noise_pool_->v, &picks_v_, &sequence_.v, settings_.v_std, &samples_.v},
+        {&noise_pool_->w, &picks_w_, &sequence_.w, settings_.w_std, &samples_.w}}) {
     const float scale = static_cast<float>(std_dev);
     for (int t = 0; t < steps; ++t) {
       const auto [column_index, rotation] = (*picks)[static_cast<std::size_t>(t)];

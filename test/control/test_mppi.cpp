@@ -309,6 +309,35 @@ TEST(Controller, StandingBeforeABlockedPathReportsBlockedAfterTheBlockedTime) {
       << "a new path starts a new blockage timer";
 }
 
+TEST(Controller, ControllersOfOneSeedCommandAlikeWhetherTheyShareTheirNoiseOrNot) {
+  const world::Road road = planning::test::makeTwoLaneRoad(100.0);
+  const planning::Costmap costmap = planning::test::makeTwoLaneCostmap(road);
+  const auto commandOf = [&](Controller& controller) {
+    controller.setPath(straightPath(20.0, 90.0, -1.75));
+    ControllerOutput output;
+    for (double t = 0.0; t < 0.5; t += 0.05) {
+      output = controller.computeCommand({20.0, -1.75, 0.0}, 2.0, costmap, t);
+    }
+    return output.command;
+  };
+  auto first = Controller::create(smallSettings());
+  auto second = Controller::create(smallSettings());  // shares the first's noise pool
+  ASSERT_TRUE(first.ok());
+  ASSERT_TRUE(second.ok());
+  const Command a = commandOf(*first.value());
+  const Command b = commandOf(*second.value());
+  first.value().reset();
+  second.value().reset();
+  auto third = Controller::create(smallSettings());  // draws the pool again
+  ASSERT_TRUE(third.ok());
+  const Command c = commandOf(*third.value());
+  EXPECT_GT(a.v_m_s, 0.0);
+  EXPECT_EQ(a.v_m_s, b.v_m_s);
+  EXPECT_EQ(a.omega_rad_s, b.omega_rad_s);
+  EXPECT_EQ(a.v_m_s, c.v_m_s);
+  EXPECT_EQ(a.omega_rad_s, c.omega_rad_s);
+}
+
 TEST(Controller, ACarWhoseFootprintIsAlreadyBlockedIsToldSoNotThatTheBlockIsAhead) {
   auto controller = Controller::create(smallSettings());
   ASSERT_TRUE(controller.ok());

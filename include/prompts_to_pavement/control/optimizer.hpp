@@ -24,11 +24,20 @@ struct OptimizerInput {
   const std::vector<MovingObstacle>* moving_obstacles = nullptr;
 };
 
+/// Standard normals, batch x (columns per step * steps) per channel, drawn from one seed, and
+/// the generator's state after them.
+struct NoisePool {
+  Eigen::ArrayXXf v;
+  Eigen::ArrayXXf w;
+  std::mt19937 rng_after;
+};
+
 /// The MPPI core: warm-started mean control sequence, batch sampling, rollout, critics,
-/// softmax averaging. Gaussian noise comes from a pool drawn once at construction; each
-/// iteration every time step copies a randomly chosen, randomly rotated pool column, which
-/// costs a copy instead of 2 x batch x steps normal draws. Sample 0 is always the
-/// noise-free mean.
+/// softmax averaging. Gaussian noise comes from a pool drawn from the seed (once per process
+/// for each seed and size while an optimizer uses it: every controller of a verification's
+/// rollouts draws the same); each iteration every time step reads a randomly chosen, randomly
+/// rotated pool column instead of making 2 x batch x steps normal draws. Sample 0 is always
+/// the noise-free mean.
 class Optimizer {
  public:
   /// Fails when a critic name in `settings.critics` is unknown or a critic's settings are
@@ -63,9 +72,8 @@ class Optimizer {
   MppiSettings settings_;
   BicycleMotionModel model_;
   std::vector<std::unique_ptr<CriticFunction>> critics_;
+  std::shared_ptr<const NoisePool> noise_pool_;
   std::mt19937 rng_;
-  Eigen::ArrayXXf noise_pool_v_;  // batch x (columns per step * steps) standard normals
-  Eigen::ArrayXXf noise_pool_w_;
   // The (column, rotation) of the pool that each time step's noise comes from.
   std::vector<std::pair<int, int>> picks_v_;
   std::vector<std::pair<int, int>> picks_w_;
