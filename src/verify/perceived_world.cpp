@@ -129,6 +129,37 @@ PerceivedWorld perceiveWorld(const SensedScene& scene, const PerceptionAssumptio
   return world;
 }
 
+namespace {
+
+/// Where a moving object goes until `time_limit_s`. One in a lane that moves more along the
+/// road than across it is a road user: it keeps its place across the road and follows the
+/// road's course at its speed along it, as the monitor and the drive expect of traffic (a
+/// straight line from a young track's velocity would cross into the next lane within
+/// seconds at a few hundredths of a radian off, and around every bend). Anything else goes
+/// straight on at its velocity (a pedestrian crossing).
+std::vector<world::TimedWaypoint> pathOf(const world::Road& road, const PerceivedObject& object,
+                                         double time_limit_s) {
+  const geometry::PolylineProjection at = road.locate(object.position);
+  const Vec2 along = roadDirection(at.heading_rad);
+  const double along_speed = object.velocity.dot(along);
+  const double across_speed = std::abs(geometry::cross(along, object.velocity));
+  if (!road.laneAt(object.position) || std::abs(along_speed) <= across_speed) {
+    const Vec2 end = object.position + object.velocity * time_limit_s;
+    return {{object.position.x(), object.position.y(), 0.0}, {end.x(), end.y(), time_limit_s}};
+  }
+  constexpr double kWaypointStep_s = 0.25;
+  std::vector<world::TimedWaypoint> path;
+  for (double t = 0.0;; t += kWaypointStep_s) {
+    const double station = std::clamp(at.station_m + along_speed * t, 0.0, road.length());
+    const Vec2 point = road.centerline().offsetPoint(station, at.lateral_m);
+    path.push_back({point.x(), point.y(), t});
+    if (t >= time_limit_s) break;
+  }
+  return path;
+}
+
+}  // namespace
+
 world::Scenario toScenario(const PerceivedWorld& world, const std::vector<PerceivedObject>& objects,
                            double time_limit_s) {
   world::Scenario scenario;
@@ -147,11 +178,7 @@ world::Scenario toScenario(const PerceivedWorld& world, const std::vector<Percei
     obstacle.length = object.length_m;
     obstacle.width = object.width_m;
     obstacle.height = 1.5;
-    if (object.velocity.norm() > 0.0) {
-      const Vec2 end = object.position + object.velocity * time_limit_s;
-      obstacle.path = {{object.position.x(), object.position.y(), 0.0},
-                       {end.x(), end.y(), time_limit_s}};
-    }
+    if (object.velocity.norm() > 0.0) obstacle.path = pathOf(world.road, object, time_limit_s);
     scenario.obstacles.push_back(obstacle);
   }
   return scenario;

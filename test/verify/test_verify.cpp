@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "prompts_to_pavement/geometry/angles.hpp"
 #include "prompts_to_pavement/nav/episode.hpp"
 #include "prompts_to_pavement/nav/in_process_services.hpp"
 #include "prompts_to_pavement/nav/register_nodes.hpp"
@@ -127,6 +128,50 @@ TEST(PerceivedWorld, HoldsTheTracksNotTheObstacleList) {
   const world::Scenario perceived = toScenario(world, world.objects, 30.0);
   ASSERT_EQ(perceived.obstacles.size(), 1u);
   EXPECT_FALSE(perceived.obstacles.front().isMoving());
+}
+
+TEST(PerceivedWorld, ARoadUserKeepsItsPlaceAcrossTheRoadAndACrossingGoesStraightOn) {
+  PerceivedWorld world;
+  // A 30° bend at x = 100 (its arc begins some 10 m before): straight along +x, then up and
+  // to the left.
+  world.road = world::Road(geometry::Polyline({{0.0, 0.0},
+                                               {100.0, 0.0},
+                                               {100.0 + 100.0 * std::cos(geometry::kPi / 6.0),
+                                                100.0 * std::sin(geometry::kPi / 6.0)}}),
+                           {{"ego", -1.75, 3.5, world::LaneDirection::forward},
+                            {"oncoming", 1.75, 3.5, world::LaneDirection::backward}},
+                           1.0);
+  PerceivedObject oncoming;
+  oncoming.label = "T2";
+  oncoming.position = {60.0, 1.9};
+  // A young track's velocity, 0.04 rad off the road: straight on, 1.9 m across in 6 s.
+  oncoming.velocity = {-8.0, -0.32};
+  oncoming.length_m = 4.5;
+  oncoming.width_m = 1.8;
+  PerceivedObject ahead = oncoming;
+  ahead.label = "T3";
+  ahead.position = {80.0, -1.75};
+  ahead.velocity = {10.0, 0.0};  // through the bend at 10 m/s
+  PerceivedObject crossing = oncoming;
+  crossing.label = "T4";
+  crossing.type = world::ObstacleType::pedestrian;
+  crossing.position = {50.0, -4.0};
+  crossing.velocity = {0.0, 1.5};
+  const world::Scenario scenario = toScenario(world, {oncoming, ahead, crossing}, 30.0);
+  ASSERT_EQ(scenario.obstacles.size(), 3u);
+  for (const double t : {0.0, 3.0, 6.0}) {
+    const geometry::Pose2D there = scenario.obstacles[0].poseAt(t);
+    EXPECT_NEAR(there.x, 60.0 - 8.0 * t, 1e-6) << "at t = " << t;
+    EXPECT_NEAR(there.y, 1.9, 1e-6) << "at t = " << t;
+  }
+  const geometry::Pose2D after_bend = scenario.obstacles[1].poseAt(5.0);
+  const geometry::PolylineProjection on_road = world.road.locate({after_bend.x, after_bend.y});
+  EXPECT_NEAR(on_road.station_m, 130.0, 0.1);
+  EXPECT_NEAR(on_road.lateral_m, -1.75, 0.05) << "still in its lane beyond the bend";
+  EXPECT_GT(after_bend.y, 3.0);
+  const geometry::Pose2D crossed = scenario.obstacles[2].poseAt(4.0);
+  EXPECT_NEAR(crossed.x, 50.0, 1e-9);
+  EXPECT_NEAR(crossed.y, 2.0, 1e-9);
 }
 
 TEST(PerceivedWorld, AnObstacleHiddenInTheTrucksShadowChangesNeitherWorldNorVerdict) {
