@@ -83,6 +83,10 @@ PerceivedWorld perceiveWorld(const SensedScene& scene, const PerceptionAssumptio
   world.goal = scene.goal;
   const double car_station = scene.road.locate(geometry::position(scene.pose)).station_m;
 
+  // Each track's box where the scan that the returns come from saw it (the objects stand
+  // where constant velocity puts them at the scene's stamp, a moving car 0.8 m on at 8 m/s
+  // a tenth of a second later): the returns it holds.
+  std::vector<PerceivedObject> measured;
   for (const perception::Track& track : scene.tracks) {
     PerceivedObject object;
     object.label = "T" + std::to_string(track.id);
@@ -100,13 +104,16 @@ PerceivedWorld perceiveWorld(const SensedScene& scene, const PerceptionAssumptio
     lengthenUnseenFarEnd(object, car_station, track.station_m, assumptions);
     object.type = typeOfBox(object.length_m, object.width_m, assumptions);
     world.objects.push_back(object);
+    object.position -= perception::predictedPosition(track, scene.stamp_s - track.stamp_s) -
+                       perception::predictedPosition(track, 0.0);
+    measured.push_back(object);
   }
 
   // Returns that no track holds yet (an object seen for fewer scans than a track needs)
   // are parked boxes around their clusters.
   std::vector<Vec2> loose;
   for (const Vec2& point : scene.returns) {
-    const bool held = std::any_of(world.objects.begin(), world.objects.end(), [&](const auto& o) {
+    const bool held = std::any_of(measured.begin(), measured.end(), [&](const auto& o) {
       return insideInflatedBox(o, point, assumptions.track_margin_m);
     });
     if (!held) loose.push_back(point);

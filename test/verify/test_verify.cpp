@@ -174,6 +174,25 @@ TEST(PerceivedWorld, ARoadUserKeepsItsPlaceAcrossTheRoadAndACrossingGoesStraight
   EXPECT_NEAR(crossed.y, 2.0, 1e-9);
 }
 
+TEST(PerceivedWorld, TheReturnsOfAMovingTrackAreNotAlsoAParkedObject) {
+  // The car drives toward the truck while the oncoming car approaches at 8 m/s, 80 m away.
+  world::Scenario scenario = suiteScene("fire_truck_blockage");
+  scenario.ego.x = 19.0;
+  scenario.ego_speed_m_s = 3.0;
+  scenario.obstacles[1].pose.x = 114.0;
+  nav::InProcessServices services(scenario, fullSettings());
+  services.setGoal(scenario.goal);
+  services.step(2.0);
+  const PerceivedWorld world =
+      perceiveWorld(senseScene(services.perception(), services, scenario.grid_resolution_m));
+  ASSERT_EQ(world.objects.size(), 2u) << "the truck and the oncoming car, nothing else";
+  const PerceivedObject& oncoming = world.objects[1];
+  EXPECT_EQ(oncoming.label.front(), 'T');
+  EXPECT_NEAR(oncoming.velocity.x(), -8.0, 0.5);
+  // Seen end-on: its box is the front face, half a car length before its centre.
+  EXPECT_NEAR(oncoming.position.x(), 114.0 - 8.0 * 2.0 - 0.5 * 4.5, 1.0);
+}
+
 TEST(PerceivedWorld, AnObstacleHiddenInTheTrucksShadowChangesNeitherWorldNorVerdict) {
   const world::Scenario sensed_truth = carBehindFireTruck();
   world::Scenario hidden_truth = sensed_truth;
