@@ -37,7 +37,7 @@ SensedScene senseScene(const nav::RoadPerception& perception, const geometry::Po
 SensedScene senseScene(const nav::RoadPerception& perception, const nav::Services& services,
                        double grid_resolution_m);
 
-/// One object of the perceived world: a road-aligned box at constant velocity, with how
+/// One object of the perceived world: a road-aligned box at its measured velocity, with how
 /// unsure perception is of it.
 struct PerceivedObject {
   /// "T<id>" for a track, "S<k>" for a static cluster of returns no track holds, "U<k>" for
@@ -91,7 +91,9 @@ PerceivedWorld perceiveWorld(const SensedScene& scene,
                              const PerceptionAssumptions& assumptions = {});
 
 /// A scenario for the in-process simulator: the perceived world's road, car and goal, its
-/// objects as obstacles moving at constant velocity from t = 0, and `time_limit_s`.
+/// objects as obstacles from t = 0, and `time_limit_s`. A moving object in a lane that moves
+/// more along the road than across it keeps its place across the road and follows the
+/// road's course at its speed along it; any other goes straight on at its velocity.
 world::Scenario toScenario(const PerceivedWorld& world, const std::vector<PerceivedObject>& objects,
                            double time_limit_s);
 
