@@ -119,20 +119,23 @@ void Optimizer::sampleControls() {
     const float scale = static_cast<float>(std_dev);
     for (int t = 0; t < steps; ++t) {
       const auto [column_index, rotation] = (*picks)[static_cast<std::size_t>(t)];
-      const float* column = pool->col(column_index).data();
       const float mean_t = (*mean)[t];
       const float cost_factor = gamma / scale * mean_t;
-      if (correlation == 0.0f) {
-        // Sample i takes the column's entry (rotation + i) mod batch, read in place: sample 0
-        // is the noise-free mean, then the column's tail from rotation + 1, then its head.
-        const int tail = batch - rotation - 1;
-        const Eigen::Map<const Eigen::ArrayXf> after(column + rotation + 1, tail);
-        const Eigen::Map<const Eigen::ArrayXf> before(column, rotation);
+      // Sample 0 is the noise-free mean; sample i > 0 takes noise[(offset + i) mod batch],
+      // read in place: the tail from offset + 1, then the head.
+      const auto addSamples = [&, controls = controls](const float* noise, int offset) {
+        const int tail = batch - offset - 1;
+        const Eigen::Map<const Eigen::ArrayXf> after(noise + offset + 1, tail);
+        const Eigen::Map<const Eigen::ArrayXf> before(noise, offset);
         (*controls)(0, t) = 0.0f * scale + mean_t;  // as the others with zero noise
         controls->col(t).segment(1, tail) = after * scale + mean_t;
-        controls->col(t).tail(rotation) = before * scale + mean_t;
+        controls->col(t).tail(offset) = before * scale + mean_t;
         costs_.segment(1, tail) += after * cost_factor;
-        costs_.tail(rotation) += before * cost_factor;
+        costs_.tail(offset) += before * cost_factor;
+      };
+      const float* column = pool->col(column_index).data();
+      if (correlation == 0.0f) {
+        addSamples(column, rotation);
         continue;
       }
       std::copy(column + rotation, column + batch, noise_.data());
@@ -140,9 +143,7 @@ void Optimizer::sampleControls() {
       // AR(1) over the steps, with the same marginal std.
       if (t > 0) noise_ = correlation * previous_noise_ + innovation * noise_;
       previous_noise_ = noise_;
-      noise_[0] = 0.0f;  // sample 0 is the noise-free mean
-      controls->col(t) = noise_ * scale + mean_t;
-      costs_ += noise_ * cost_factor;
+      addSamples(noise_.data(), 0);
     }
   }
 }
