@@ -9,6 +9,9 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 add_compile_options(-Wall -Wextra)
+# A multiply and an add stay two roundings on every target, so that the loops compiled for
+# AVX2 and AVX-512 as well (src/control/batch_loop.hpp) compute what the generic build does.
+add_compile_options(-ffp-contract=off)
 
 # Modules of the ROS-free core, in dependency order. Each one lives in cmake/<module>.cmake,
 # which declares its library, its gtest suites and its benchmarks.

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "batch_loop.hpp"
+
 namespace p2p::control {
 
 double BicycleMotionModel::maxYawRate(double speed_m_s) const {
@@ -50,6 +52,7 @@ struct RolloutState {
 
 /// One step of the batch. The arrays never overlap; __restrict tells the compiler so, which
 /// lets it vectorise the loop.
+P2P_BATCH_LOOP
 void rolloutStep(int batch, float dt, const float* __restrict v, const float* __restrict w,
                  RolloutState state, RolloutState out) {
   const float half_dt = 0.5f * dt;

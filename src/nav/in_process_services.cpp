@@ -92,7 +92,6 @@ struct InProcessServices::Impl {
       : settings(s),
         sim(std::move(scenario), s.vehicle, s.simulation),
         global_costmap(makeCostmap(sim.scenario(), s, ownDirection(sim.scenario(), s))),
-        local_costmap(global_costmap),
         planner(s.planner, &sim.scenario().road),
         controller(makeController(s)),
         monitor(s.collision_monitor, s.vehicle),
@@ -140,7 +139,7 @@ struct InProcessServices::Impl {
     // Both costmaps share the grid (the local one starts as a copy of the global one).
     const std::vector<int> traced = global_costmap.traceBeams(origin, beam_ends, scan.range_max_m);
     global_costmap.applyBeams(traced, scan.stamp_s);
-    local_costmap.applyBeams(traced, scan.stamp_s);
+    if (local_apart) local_apart->applyBeams(traced, scan.stamp_s);
   }
 
   double speedCap() const {
@@ -174,7 +173,7 @@ struct InProcessServices::Impl {
     }
     controller->setSpeedLimit(std::min(speedCap(), std::abs(request.speed_m_s)));
     const control::ControllerOutput output =
-        controller->computeCommand(pose(), speed_now, local_costmap, sim.time());
+        controller->computeCommand(pose(), speed_now, localCostmap(), sim.time());
     const MotionStatus status = toMotionStatus(output.status);
     if (status != MotionStatus::running) {
       finish(status, output.message);
@@ -193,7 +192,7 @@ struct InProcessServices::Impl {
   sim::VelocityCommand controlFollow() {
     controller->setSpeedLimit(speedCap());
     const control::ControllerOutput output =
-        controller->computeCommand(pose(), sim.vehicle().speed_m_s, local_costmap, sim.time());
+        controller->computeCommand(pose(), sim.vehicle().speed_m_s, localCostmap(), sim.time());
     const MotionStatus status = toMotionStatus(output.status);
     if (status != MotionStatus::running) {
       finish(status, output.message);
@@ -239,10 +238,22 @@ struct InProcessServices::Impl {
 
   InProcessSettings settings;
   sim::Simulation sim;
+  /// The controller's costmap.
+  const planning::Costmap& localCostmap() const {
+    return local_apart ? *local_apart : global_costmap;
+  }
+  /// The controller's costmap as a costmap of its own, split from the planner's.
+  planning::Costmap& splitLocalCostmap() {
+    if (!local_apart) local_apart = global_costmap;
+    return *local_apart;
+  }
+
   // The planner's and the controller's costmaps, as Nav2 keeps them: the tree clears the
   // planner's to replan without stale marks while the controller keeps seeing the obstacle.
+  // Both take every scan and lane policy alike, so until one of them alone is cleared they
+  // are one costmap: one beam update and one clearance field per scan, not two.
   planning::Costmap global_costmap;
-  planning::Costmap local_costmap;
+  std::optional<planning::Costmap> local_apart;
   planning::Planner planner;
   std::unique_ptr<control::Controller> controller;
   control::CollisionMonitor monitor;
@@ -310,7 +321,7 @@ const planning::Costmap& InProcessServices::globalCostmap() const {
   return impl_->global_costmap;
 }
 const planning::Costmap& InProcessServices::localCostmap() const {
-  return impl_->local_costmap;
+  return impl_->localCostmap();
 }
 const InProcessSettings& InProcessServices::settings() const {
   return impl_->settings;
@@ -420,20 +431,21 @@ void InProcessServices::stop() {
 
 void InProcessServices::clearCostmap() {
   impl_->global_costmap.clearObstacles();
-  impl_->local_costmap.clearObstacles();
+  if (impl_->local_apart) impl_->local_apart->clearObstacles();
 }
 
 void InProcessServices::clearGlobalCostmap() {
+  impl_->splitLocalCostmap();
   impl_->global_costmap.clearObstacles();
 }
 
 void InProcessServices::clearLocalCostmap() {
-  impl_->local_costmap.clearObstacles();
+  impl_->splitLocalCostmap().clearObstacles();
 }
 
 void InProcessServices::setLanePolicy(LanePolicy policy) {
   impl_->global_costmap.setLanePolicy(policy);
-  impl_->local_costmap.setLanePolicy(policy);
+  if (impl_->local_apart) impl_->local_apart->setLanePolicy(policy);
 }
 LanePolicy InProcessServices::lanePolicy() const {
   return impl_->global_costmap.lanePolicy();

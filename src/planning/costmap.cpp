@@ -129,15 +129,30 @@ std::vector<int> Costmap::traceBeams(const Eigen::Vector2d& sensor_origin,
     int last = steps;
     clipWalk(origin_x, step_x, geometry_.width, first, last);
     clipWalk(origin_y, step_y, geometry_.height, first, last);
-    int previous = -1;
-    for (int i = first; i <= last; ++i) {
+    // A step's grid coordinates are monotonic in its index, so the steps within the grid
+    // are one run: trimmed to it, the walk needs no bounds test.
+    const auto inside = [&](int i) {
       const double gx = origin_x + i * step_x;
       const double gy = origin_y + i * step_y;
-      if (!(gx >= 0.0 && gy >= 0.0 && gx < geometry_.width && gy < geometry_.height)) continue;
-      const int index = geometry_.index(static_cast<int>(gx), static_cast<int>(gy));
-      // Half-cell steps meet most cells twice in a row.
-      if (index != previous) traced.push_back(2 * index);
-      previous = index;
+      return gx >= 0.0 && gy >= 0.0 && gx < geometry_.width && gy < geometry_.height;
+    };
+    while (first <= last && !inside(first)) ++first;
+    while (last >= first && !inside(last)) --last;
+    if (first <= last) {
+      const std::size_t begin = traced.size();
+      traced.resize(begin + static_cast<std::size_t>(last - first + 1));
+      int* out = traced.data() + begin;
+      std::size_t count = 0;
+      int previous = -1;
+      for (int i = first; i <= last; ++i) {
+        const int index = geometry_.index(static_cast<int>(origin_x + i * step_x),
+                                          static_cast<int>(origin_y + i * step_y));
+        // Half-cell steps meet most cells twice in a row: a repeat is overwritten.
+        out[count] = 2 * index;
+        count += index != previous;
+        previous = index;
+      }
+      traced.resize(begin + count);
     }
     if (is_hit) {
       const int index = cellIndex(point.x(), point.y());

@@ -124,6 +124,41 @@ TEST(InProcessServices, MarksLeftInALidarShadowDecayWhileTheVisibleObstacleStays
   EXPECT_TRUE(decaying.localCostmap().isObstacle(45.0, -1.75)) << "the truck's rear, in view";
 }
 
+TEST(InProcessServices, ClearingOneCostmapLeavesTheOtherAndBothTakeEveryScanAfter) {
+  // The keeping settings hold the pedestrian's marks, which only a clear removes.
+  InProcessSettings settings;
+  settings.perception.obstacle_decay_s = 0.0;
+  InProcessServices services(pedestrianBeyondATruck(), settings);
+  services.step(1.0);
+  sim::VehicleState behind_the_truck = services.simulation().vehicle();
+  behind_the_truck.pose = {40.0, -1.75, 0.0};
+  services.simulation().setVehicleState(behind_the_truck);
+  services.step(3.0);
+  const int marks = marksBesideTheTruck(services.localCostmap());
+  ASSERT_GT(marks, 0) << "the pedestrian's marks, in the truck's shadow";
+  EXPECT_EQ(marksBesideTheTruck(services.globalCostmap()), marks);
+
+  services.clearGlobalCostmap();
+  EXPECT_EQ(marksBesideTheTruck(services.globalCostmap()), 0);
+  EXPECT_EQ(marksBesideTheTruck(services.localCostmap()), marks);
+  EXPECT_FALSE(services.globalCostmap().isObstacle(45.0, -1.75));
+  EXPECT_TRUE(services.localCostmap().isObstacle(45.0, -1.75));
+  services.step(0.2);
+  EXPECT_TRUE(services.globalCostmap().isObstacle(45.0, -1.75)) << "the truck's rear, seen again";
+  EXPECT_EQ(marksBesideTheTruck(services.globalCostmap()), 0) << "the shadow stays unseen";
+  EXPECT_EQ(marksBesideTheTruck(services.localCostmap()), marks);
+
+  services.setLanePolicy(planning::LanePolicy::allow_oncoming);
+  EXPECT_EQ(services.globalCostmap().lanePolicy(), planning::LanePolicy::allow_oncoming);
+  EXPECT_EQ(services.localCostmap().lanePolicy(), planning::LanePolicy::allow_oncoming);
+  services.clearLocalCostmap();
+  EXPECT_EQ(marksBesideTheTruck(services.localCostmap()), 0);
+  EXPECT_TRUE(services.globalCostmap().isObstacle(45.0, -1.75));
+  EXPECT_FALSE(services.localCostmap().isObstacle(45.0, -1.75));
+  services.step(0.2);
+  EXPECT_TRUE(services.localCostmap().isObstacle(45.0, -1.75));
+}
+
 TEST(InProcessServices, IsLaneClearWaitsForACarAt80MetresOnlyWhenTheManoeuvreTakesLong) {
   auto scenario = world::parseScenario(R"(name: oncoming_at_80m
 road:

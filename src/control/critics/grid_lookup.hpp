@@ -9,7 +9,8 @@ namespace p2p::control {
 /// Nearest-cell reads of a row-major float grid from float world coordinates, with a fixed
 /// value off the grid: the inner loop of the grid-reading critics. A batch of reads takes
 /// the cell indices of all points first, in a loop the compiler vectorises (cellOf is
-/// branch-free), then the loads (plain SSE2 has no gather).
+/// branch-free), then the loads (plain SSE2 has no gather; a P2P_BATCH_LOOP caller's AVX2
+/// and AVX-512 clones gather them).
 class GridLookup {
  public:
   GridLookup(const std::vector<float>& values, const planning::GridGeometry& geometry,

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "../batch_loop.hpp"
 #include "grid_lookup.hpp"
 
 namespace p2p::control {
@@ -20,22 +21,18 @@ void ObstacleCritic::initialize(const CriticParameters& parameters) {
   settings_.step_stride = r.positiveInteger("step_stride", settings_.step_stride);
 }
 
-void ObstacleCritic::score(CriticData& data) {
-  const planning::Costmap& costmap = data.costmap;
-  const planning::CircleCover& cover = costmap.footprintCover();
-  const GridLookup clearance(costmap.clearanceField(), costmap.geometry(), 0.0f);
-  const Trajectories& trajectories = data.trajectories;
+namespace {
+
+/// Over the scored steps, the smallest margin of each sample's footprint cover to the
+/// nearest lethal cell and its summed repulsion within `repulsion_distance`.
+P2P_BATCH_LOOP
+int scoreSteps(const GridLookup& clearance, const Trajectories& trajectories,
+               const planning::CircleCover& cover, int stride, float repulsion_distance,
+               Eigen::ArrayXXi& cells, float* min_margin, float* repulsion) {
   const int batch = static_cast<int>(trajectories.x.rows());
   const int steps = static_cast<int>(trajectories.x.cols());
-  const int stride = std::max(1, settings_.step_stride);
   const int circles = static_cast<int>(cover.offsets_m.size());
   const float radius = static_cast<float>(cover.radius_m);
-  const float repulsion_distance = static_cast<float>(settings_.repulsion_distance_m);
-  min_margin_.setConstant(batch, std::numeric_limits<float>::infinity());
-  repulsion_.setZero(batch);
-  cells_.resize(batch, circles);
-  float* min_margin = min_margin_.data();
-  float* repulsion = repulsion_.data();
   int scored = 0;
   for (int t = stride - 1; t < steps; t += stride, ++scored) {
     const float* x = trajectories.x.col(t).data();
@@ -45,20 +42,36 @@ void ObstacleCritic::score(CriticData& data) {
     // The cells of every circle first (vectorised), then the reads.
     for (int k = 0; k < circles; ++k) {
       const float offset = static_cast<float>(cover.offsets_m[k]);
-      int* cells = cells_.col(k).data();
+      int* cells_k = cells.col(k).data();
       for (int i = 0; i < batch; ++i) {
-        cells[i] = clearance.cellOf(x[i] + offset * c[i], y[i] + offset * s[i]);
+        cells_k[i] = clearance.cellOf(x[i] + offset * c[i], y[i] + offset * s[i]);
       }
     }
     for (int i = 0; i < batch; ++i) {
       float nearest = std::numeric_limits<float>::infinity();
-      for (int k = 0; k < circles; ++k)
-        nearest = std::min(nearest, clearance.valueAt(cells_(i, k)));
+      for (int k = 0; k < circles; ++k) nearest = std::min(nearest, clearance.valueAt(cells(i, k)));
       const float margin = nearest - radius;
       min_margin[i] = std::min(min_margin[i], margin);
       repulsion[i] += std::max(0.0f, repulsion_distance - margin);
     }
   }
+  return scored;
+}
+
+}  // namespace
+
+void ObstacleCritic::score(CriticData& data) {
+  const planning::Costmap& costmap = data.costmap;
+  const planning::CircleCover& cover = costmap.footprintCover();
+  const GridLookup clearance(costmap.clearanceField(), costmap.geometry(), 0.0f);
+  const int batch = static_cast<int>(data.trajectories.x.rows());
+  min_margin_.setConstant(batch, std::numeric_limits<float>::infinity());
+  repulsion_.setZero(batch);
+  cells_.resize(batch, static_cast<int>(cover.offsets_m.size()));
+  const int scored =
+      scoreSteps(clearance, data.trajectories, cover, std::max(1, settings_.step_stride),
+                 static_cast<float>(settings_.repulsion_distance_m), cells_, min_margin_.data(),
+                 repulsion_.data());
   const float collision_cost = static_cast<float>(settings_.collision_cost);
   data.costs += (min_margin_ <= 0.0f).cast<float>() * collision_cost;
   const geometry::Pose2D& goal = data.path.goal();
