@@ -9,8 +9,8 @@ namespace p2p::control {
 /// Nearest-cell reads of a row-major float grid from float world coordinates, with a fixed
 /// value off the grid: the inner loop of the grid-reading critics. A batch of reads takes
 /// the cell indices of all points first, in a loop the compiler vectorises (cellOf is
-/// branch-free), then the loads (plain SSE2 has no gather; a P2P_BATCH_LOOP caller's AVX2
-/// and AVX-512 clones gather them).
+/// branch-free), then the loads (plain SSE2 has no gather; the AVX2 and AVX-512 clones of a
+/// P2P_BATCH_LOOP function gather them).
 class GridLookup {
  public:
   GridLookup(const std::vector<float>& values, const planning::GridGeometry& geometry,
@@ -42,19 +42,10 @@ class GridLookup {
     return cell < 0 ? outside_ : value;
   }
 
-  /// values[i] = the grid at (x[i], y[i]) for i < count.
-  void read(const float* x, const float* y, int count, float* values) {
-    cells_.resize(static_cast<std::size_t>(count));
-    int* cells = cells_.data();
-    for (int i = 0; i < count; ++i) cells[i] = cellOf(x[i], y[i]);
-    for (int i = 0; i < count; ++i) values[i] = valueAt(cells[i]);
-  }
-
  private:
   const float* values_;
   float origin_x_, origin_y_, inverse_resolution_, width_, height_, stride_;
   float outside_;
-  std::vector<int> cells_;
 };
 
 }  // namespace p2p::control

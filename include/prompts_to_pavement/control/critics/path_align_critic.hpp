@@ -18,7 +18,7 @@ class PathAlignCritic : public CriticFunction {
 
  private:
   PathAlignSettings settings_;
-  Eigen::ArrayXf distances_;  // per sample, kept between calls to spare the allocation
+  Eigen::ArrayXi cells_;  // per sample, kept between calls to spare the allocation
 };
 
 }  // namespace p2p::control
