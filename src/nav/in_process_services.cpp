@@ -136,7 +136,7 @@ struct InProcessServices::Impl {
     }
     perception.setScanHits(origin, hits, scan.stamp_s, scan.range_max_m);
     scan_points = std::move(hits);
-    // Both costmaps share the grid (the local one starts as a copy of the global one).
+    // Both costmaps share the grid (the controller's, once apart, is a copy of the planner's).
     const std::vector<int> traced = global_costmap.traceBeams(origin, beam_ends, scan.range_max_m);
     global_costmap.applyBeams(traced, scan.stamp_s);
     if (local_apart) local_apart->applyBeams(traced, scan.stamp_s);
