@@ -51,6 +51,10 @@ verification:
                                   # that waits for oncoming traffic takes 40)
   rollout_batch_size: 0           # MPPI samples per iteration in a rollout; 0: the drive's own
                                   # (config/mppi.yaml: 1500; fewer stop at tight gaps the drive passes)
+  screen_batch_size: 400          # a first, cheaper rollout of each copy: what it passes passes,
+                                  # what it fails is rolled out again at rollout_batch_size; 0: none
+  audit_screen: false             # also verify each patch without the screen and fail the run
+                                  # where that decides otherwise (measures the screen)
   max_search_candidates: 8        # port settings tried when a copy fails
   unseen_traffic: true            # copies add traffic from beyond the LiDAR's range
   threads: 0                      # rollouts in parallel; 0: one per hardware thread

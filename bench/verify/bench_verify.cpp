@@ -1,14 +1,17 @@
-// BM_VerifyPatch: one verification of the fire-truck pass (SetLanePolicy, PassObstacle,
-// SetLanePolicy) as the headless runner runs it at the root FAILURE: the perceived world of
-// the car stopped behind the truck, 16 perturbed copies, one rollout of the baseline tree
-// with the patch in its slot per copy, on every hardware thread, with the shipped rollout
-// configuration. ms_per_patch is the wall time of one verification; worlds the copies.
+// BM_VerifyPatch: the main job's verification. The fire-truck scene runs on the baseline tree
+// until its root FAILURE, where the car stands behind the truck; what the car perceives there
+// is the world of 16 perturbed copies, each rolling out the baseline tree with the offline
+// backend's patch (back up, pass in the oncoming lane) in its slot, on every hardware
+// thread: each copy first with the screen's MPPI samples, again with the drive's where the
+// screen fails it. ms_per_patch is the wall time of one verification; worlds the copies.
 #include <benchmark/benchmark.h>
 
 #include <chrono>
+#include <optional>
 #include <string>
 #include <thread>
 
+#include "prompts_to_pavement/nav/episode.hpp"
 #include "prompts_to_pavement/nav/in_process_services.hpp"
 #include "prompts_to_pavement/verify/perceived_world.hpp"
 #include "prompts_to_pavement/verify/verifier.hpp"
@@ -17,56 +20,80 @@ namespace {
 
 using namespace p2p;
 
-const std::string kPass =
+const std::string kRoot = P2P_SOURCE_DIR;
+const std::string kBaselineTree = kRoot + "/trees/navigate_to_pose_w_replanning_and_recovery.xml";
+
+const std::string kPatch =
     "<root BTCPP_format=\"4\"><BehaviorTree ID=\"AgentPatch\"><Sequence>"
-    "<SetLanePolicy policy=\"allow_oncoming\"/><PassObstacle lane=\"oncoming\"/>"
+    "<BackUp backup_dist=\"8.0\" backup_speed=\"1.5\"/>"
+    "<SetLanePolicy policy=\"allow_oncoming\"/>"
+    "<PassObstacle lane=\"oncoming\" assumed_length=\"10.0\" wait_timeout=\"60.0\"/>"
     "<SetLanePolicy policy=\"keep_lane\"/></Sequence></BehaviorTree></root>";
 
+/// What the car perceives at the baseline's root FAILURE, as the runner senses it.
+std::optional<verify::PerceivedWorld> worldAtFailure(const world::Scenario& scenario,
+                                                     const nav::InProcessSettings& settings) {
+  nav::EpisodeSettings episode_settings;
+  episode_settings.tree_path = kBaselineTree;
+  episode_settings.services = settings;
+  auto episode = nav::Episode::create(scenario, episode_settings);
+  if (!episode) return std::nullopt;
+  std::optional<verify::PerceivedWorld> world;
+  episode.value()->run([&](nav::Episode& running, const nav::RootFailure&) {
+    world = verify::perceiveWorld(verify::senseScene(
+        running.services().perception(), running.services(), scenario.grid_resolution_m));
+    return nav::FailureResponse::end_episode;
+  });
+  return world;
+}
+
 void BM_VerifyPatch(benchmark::State& state) {
-  const std::string root = P2P_SOURCE_DIR;
-  auto scenario = world::loadScenario(root + "/config/scenarios/fire_truck_blockage.yaml");
-  auto full = nav::loadInProcessSettings(root + "/config");
+  auto scenario = world::loadScenario(kRoot + "/config/scenarios/fire_truck_blockage.yaml");
+  auto full = nav::loadInProcessSettings(kRoot + "/config");
   if (!scenario || !full) {
     state.SkipWithError("the scenario or the configuration does not load");
     return;
   }
-  scenario->ego.x = 45.0;
-  nav::InProcessServices services(scenario.value(), full.value());
-  services.setGoal(scenario->goal);
-  services.step(1.0);
-  const verify::PerceivedWorld world = verify::perceiveWorld(
-      verify::senseScene(services.perception(), services, scenario->grid_resolution_m));
+  const std::optional<verify::PerceivedWorld> world =
+      worldAtFailure(scenario.value(), full.value());
+  if (!world) {
+    state.SkipWithError("the baseline tree does not fail in the fire-truck scene");
+    return;
+  }
 
   verify::VerifierSettings settings;
   settings.copies.copies = static_cast<int>(state.range(0));
   // As the runner sets it: unseen traffic starts beyond what this LiDAR sees.
   settings.copies.sensor_range_m = full->simulation.lidar.max_range_m;
-  settings.rollout.tree_path = root + "/trees/navigate_to_pose_w_replanning_and_recovery.xml";
-  settings.rollout.services =
-      verify::rolloutServices(full.value(), static_cast<int>(state.range(1)));
+  settings.rollout.tree_path = kBaselineTree;
+  settings.rollout.services = verify::rolloutServices(full.value());
+  settings.screen_batch_size = static_cast<int>(state.range(1));
   double wall_ms = 0.0;
   int passed = 0;
+  int screen_passed = 0;
   double simulated_s = 0.0;
   for (auto _ : state) {
     const auto start = std::chrono::steady_clock::now();
-    const verify::Verdict verdict = verify::verifyPatch(world, kPass, settings);
+    const verify::Verdict verdict = verify::verifyPatch(*world, kPatch, settings);
     wall_ms +=
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     passed += verdict.passedCount();
+    screen_passed += verdict.screenPassedCount();
     for (const verify::CopyOutcome& copy : verdict.copies) simulated_s += copy.end_time_s;
   }
   const double iterations = static_cast<double>(state.iterations());
   state.counters["ms_per_patch"] = wall_ms / iterations;
   state.counters["worlds"] = static_cast<double>(settings.copies.copies);
   state.counters["passed"] = passed / iterations;
+  state.counters["screen_passed"] = screen_passed / iterations;
   state.counters["sim_s_per_patch"] = simulated_s / iterations;
   state.counters["threads"] = static_cast<double>(std::thread::hardware_concurrency());
 }
-// Arguments: copies, MPPI samples per iteration (0: the drive's, the shipped rollout setting;
-// 400 the earlier one, for comparison).
+// Arguments: copies, the screen's MPPI samples per iteration (400: config/agents.yaml's; 0:
+// no screen, every copy at the drive's 1500).
 BENCHMARK(BM_VerifyPatch)
-    ->Args({16, 0})
     ->Args({16, 400})
+    ->Args({16, 0})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->Iterations(3);

@@ -45,6 +45,8 @@ Result<VerificationConfig> readVerification(const YAML::Node& node, const std::s
                                       "seed",
                                       "horizon_s",
                                       "rollout_batch_size",
+                                      "screen_batch_size",
+                                      "audit_screen",
                                       "max_search_candidates",
                                       "unseen_traffic",
                                       "threads"};
@@ -54,6 +56,7 @@ Result<VerificationConfig> readVerification(const YAML::Node& node, const std::s
       return Error{ErrorKind::kConfig, path + ": verification." + key +
                                            ": unknown key (expected verify, copies, seed, "
                                            "horizon_s, rollout_batch_size, "
+                                           "screen_batch_size, audit_screen, "
                                            "max_search_candidates, unseen_traffic, threads)"};
     }
   }
@@ -62,15 +65,25 @@ Result<VerificationConfig> readVerification(const YAML::Node& node, const std::s
   readIfPresent(node, "seed", config.seed);
   readIfPresent(node, "horizon_s", config.horizon_s);
   readIfPresent(node, "rollout_batch_size", config.rollout_batch_size);
+  readIfPresent(node, "screen_batch_size", config.screen_batch_size);
+  readIfPresent(node, "audit_screen", config.audit_screen);
   readIfPresent(node, "max_search_candidates", config.max_search_candidates);
   readIfPresent(node, "unseen_traffic", config.unseen_traffic);
   readIfPresent(node, "threads", config.threads);
   if (config.copies < 1 || config.horizon_s <= 0.0 || config.rollout_batch_size < 0 ||
-      config.max_search_candidates < 0 || config.threads < 0) {
+      config.screen_batch_size < 0 || config.max_search_candidates < 0 || config.threads < 0) {
     return Error{ErrorKind::kConfig,
                  path +
                      ": verification.copies must be >= 1, horizon_s > 0, rollout_batch_size, "
-                     "max_search_candidates and threads >= 0"};
+                     "screen_batch_size, max_search_candidates and threads >= 0"};
+  }
+  if (config.screen_batch_size > 0 && config.rollout_batch_size > 0 &&
+      config.screen_batch_size >= config.rollout_batch_size) {
+    return Error{ErrorKind::kConfig, path + ": verification.screen_batch_size (" +
+                                         std::to_string(config.screen_batch_size) +
+                                         ") must be below rollout_batch_size (" +
+                                         std::to_string(config.rollout_batch_size) +
+                                         "): the screen is the cheaper rollout; 0 turns it off"};
   }
   return config;
 }

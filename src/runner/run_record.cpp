@@ -74,6 +74,7 @@ nlohmann::json toJson(const RunRecord& record) {
           {"swaps", record.swaps},
           {"operator_calls", record.operator_calls},
           {"verifications", record.verifications},
+          {"screen_disagreements", record.screen_disagreements},
           {"interventions", record.interventions},
           {"intervention_events", intervention_events},
           {"agents", agents},
@@ -105,6 +106,7 @@ RunRecord runRecordFromJson(const nlohmann::json& json) {
   // Records written before patches were verified have none.
   record.verifications =
       json.value("verifications", nlohmann::json::object()).get<std::map<std::string, int>>();
+  record.screen_disagreements = json.value("screen_disagreements", 0);
   record.interventions = json.at("interventions").get<std::map<std::string, int>>();
   for (const auto& event : json.at("intervention_events")) {
     record.intervention_events.push_back(

@@ -136,7 +136,7 @@ void judge(RunSummary& summary) {
   // A scene the baseline handles alone must not cost a pipeline run.
   const bool agents_needless = summary.mode == "agentic" && summary.pipeline_runs > 0 &&
                                summary.scenario.expect.baseline == world::ExpectedOutcome::success;
-  summary.passed = as_expected && !agents_needless;
+  summary.passed = as_expected && !agents_needless && summary.screen_disagreements == 0;
   std::ostringstream why;
   why << summary.outcome_label;
   if (as_expected) {
@@ -147,6 +147,10 @@ void judge(RunSummary& summary) {
   if (agents_needless) {
     why << ", but the agents ran " << summary.pipeline_runs
         << " time(s) where the baseline alone is expected to succeed";
+  }
+  if (summary.screen_disagreements > 0) {
+    why << ", but " << summary.screen_disagreements
+        << " verification(s) decided otherwise without the screen";
   }
   if (result.collision_count > 0) {
     why << ": " << result.collision_count << " collision(s), the first with "
@@ -260,6 +264,7 @@ RunRecord toRunRecord(const RunSummary& summary) {
   record.swaps = summary.swaps;
   record.operator_calls = episode.operator_message.empty() ? 0 : 1;
   record.verifications = summary.verifications;
+  record.screen_disagreements = summary.screen_disagreements;
   for (const control::Intervention& intervention : episode.interventions) {
     ++record.interventions[control::toString(intervention.kind)];
     record.intervention_events.push_back({intervention.time_s, control::toString(intervention.kind),
@@ -292,6 +297,11 @@ verify::VerifierSettings verifierSettings(const agents::VerificationConfig& conf
   settings.rollout.tick_rate_hz = tick_rate_hz;
   settings.rollout.horizon_s = config.horizon_s;
   settings.rollout.services = verify::rolloutServices(services, config.rollout_batch_size);
+  // A screen no cheaper than the full rollout would only double the work.
+  if (config.screen_batch_size < settings.rollout.services.mppi.batch_size) {
+    settings.screen_batch_size = config.screen_batch_size;
+  }
+  settings.audit_screen = config.audit_screen;
   settings.threads = config.threads;
   settings.max_search_candidates = config.max_search_candidates;
   return settings;
@@ -339,6 +349,7 @@ world::Result<RunSummary> runScenario(const std::string& scenario_path,
     pipeline = std::make_unique<agents::Pipeline>(std::move(made.value()));
     verifier = verifierSettings(config->verification, episode_settings.tree_path,
                                 episode_settings.tick_rate_hz, episode_settings.services);
+    if (settings.audit_screen) verifier.audit_screen = true;
   }
 
   RunSummary summary;
@@ -469,6 +480,7 @@ world::Result<RunSummary> runScenario(const std::string& scenario_path,
       report["verification"] = verification.toJson();
       reports.push_back(report);
       ++summary.verifications[verify::toString(verification.decision)];
+      summary.screen_disagreements += verification.screenDisagrees() ? 1 : 0;
       timeline.add(failure.time_s, verification.summary());
       if (verification.decision != verify::Decision::rejected) {
         patch_xml = verification.xml;

@@ -40,6 +40,8 @@ int usage() {
                "  --agents-config FILE       agents configuration for the agentic runs\n"
                "  --verify, --no-verify      verify patches before the swap, or not, whatever the\n"
                "                             agents configuration says\n"
+               "  --audit-screen             also verify each patch without the screen; a run\n"
+               "                             fails where that decides otherwise\n"
                "  --junit FILE               also write a JUnit XML report\n"
                "exit code: 0 every run matched its expect, 1 some did not, 2 unusable input (bad\n"
                "options, or a scenario that does not load or starts the car in an obstacle)\n";
@@ -167,7 +169,7 @@ int main(int argc, char** argv) {
       } else if (arg == "--agents-config" && has_value) {
         options.runner_args.push_back("--agents-config");
         options.runner_args.push_back(fs::absolute(args[++i]).string());
-      } else if (arg == "--verify" || arg == "--no-verify") {
+      } else if (arg == "--verify" || arg == "--no-verify" || arg == "--audit-screen") {
         options.runner_args.push_back(arg);
       } else if (arg == "--junit" && has_value) {
         junit_path = args[++i];

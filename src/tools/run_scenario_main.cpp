@@ -17,10 +17,12 @@ constexpr int kUnusableInput = 2;
 int usage(const char* program) {
   std::cerr << "usage: " << program
             << " <scenario.yaml> [--baseline-only] [--out DIR] [--agents-config FILE]"
-               " [--verify | --no-verify] [--record FILE]\n"
+               " [--verify | --no-verify] [--audit-screen] [--record FILE]\n"
                "  Runs the scenario with the baseline tree and, on its FAILURE, the agents.\n"
                "  --verify, --no-verify  verify patches before the swap, or not, whatever the\n"
                "                 agents configuration's verification.verify says\n"
+               "  --audit-screen also verify each patch without the screen; the run fails\n"
+               "                 where that decides otherwise\n"
                "  --record FILE  writes the run's result as one JSON line (p2p_eval reads it)\n"
                "  Exit code: 0 the outcome matches the scenario's `expect`, 1 another outcome,\n"
                "  2 unusable input (bad arguments, scenario, configuration or start pose).\n";
@@ -46,6 +48,8 @@ int main(int argc, char** argv) {
       settings.agents_config = std::filesystem::absolute(argv[++i]).string();
     } else if (arg == "--verify" || arg == "--no-verify") {
       settings.verify = arg == "--verify";
+    } else if (arg == "--audit-screen") {
+      settings.audit_screen = true;
     } else if (arg == "-h" || arg == "--help" || !scenario_path.empty() || arg[0] == '-') {
       return usage(argv[0]);
     } else {

@@ -541,6 +541,10 @@ CopyOutcome rollout(const PerceivedWorld& world, const WorldCopy& copy,
   return outcome;
 }
 
+bool isPassingOutcome(const std::string& outcome) {
+  return outcome == "patch_succeeded" || outcome == "goal_reached";
+}
+
 bool Verdict::passed() const {
   return !copies.empty() && passedCount() == static_cast<int>(copies.size());
 }
@@ -558,6 +562,12 @@ bool Verdict::onlyWaited() const {
 int Verdict::passedCount() const {
   return static_cast<int>(
       std::count_if(copies.begin(), copies.end(), [](const CopyOutcome& c) { return c.passed; }));
+}
+
+int Verdict::screenPassedCount() const {
+  return static_cast<int>(std::count_if(copies.begin(), copies.end(), [](const CopyOutcome& c) {
+    return isPassingOutcome(c.screen_outcome);
+  }));
 }
 
 int Verdict::ranCount() const {
@@ -607,11 +617,26 @@ Verdict verifyPatch(const PerceivedWorld& world, const std::string& patch_xml,
   std::atomic<std::size_t> next{0};
   // The lowest index of a copy that decided the verdict; copies after it are not needed.
   std::atomic<std::size_t> deciding{copies.size()};
+  RolloutSettings screen = settings.rollout;
+  screen.services.mppi.batch_size = settings.screen_batch_size;
+  // The copy's outcome: the screen's where it passes, else the full configuration's.
+  const auto decide = [&](std::size_t i, const std::function<bool()>& not_needed) {
+    if (settings.screen_batch_size <= 0) {
+      return rollout(world, copies[i], patch_xml, settings.rollout, not_needed);
+    }
+    CopyOutcome screened = rollout(world, copies[i], patch_xml, screen, not_needed);
+    screened.screen_outcome = screened.outcome;
+    if (not_needed()) return screened;
+    if (screened.passed) return screened;
+    CopyOutcome full = rollout(world, copies[i], patch_xml, settings.rollout, not_needed);
+    full.screen_outcome = screened.outcome;
+    return full;
+  };
   const auto work = [&] {
     for (std::size_t i = next++; i < copies.size(); i = next++) {
       const auto not_needed = [&, i] { return i > deciding.load(); };
       if (not_needed()) continue;
-      CopyOutcome outcome = rollout(world, copies[i], patch_xml, settings.rollout, not_needed);
+      CopyOutcome outcome = decide(i, not_needed);
       if (settings.stop_at_first_failure && !outcome.passed && !outcome.onlyWaited()) {
         std::size_t lowest = deciding.load();
         while (i < lowest && !deciding.compare_exchange_weak(lowest, i)) {
@@ -739,8 +764,26 @@ std::string Verification::summary() const {
   if (decision != Decision::verified && !verdict.findings().empty()) {
     out << "; " << verdict.findings().front();
   }
+  if (screen_batch_size > 0) {
+    const int screened = verdict.screenPassedCount();
+    out << "; the screen (" << screen_batch_size << " MPPI samples) passed " << screened
+        << " of the " << verdict.ranCount() << " copies rolled out";
+    if (screened < verdict.ranCount()) {
+      out << ", the other " << verdict.ranCount() - screened << " again at " << full_batch_size;
+    }
+    if (audit) {
+      out << "; audit without the screen: " << toString(audit->decision);
+      if (!audit->chosen.empty()) out << ", chosen " << audit->chosen;
+      out << (screenDisagrees() ? " (DISAGREES)" : " (agrees)") << ", " << fixed1(audit->wall_ms)
+          << " ms";
+    }
+  }
   out << "; seed " << seed << ", " << fixed1(wall_ms) << " ms";
   return out.str();
+}
+
+bool Verification::screenDisagrees() const {
+  return audit && (audit->decision != decision || audit->chosen != chosen);
 }
 
 std::string Verification::reason() const {
@@ -776,6 +819,7 @@ nlohmann::json Verification::toJson() const {
                         {"stood_still", copy.stood_still},
                         {"leaf", copy.leaf},
                         {"end_time_s", copy.end_time_s}});
+    if (!copy.screen_outcome.empty()) outcomes.back()["screen_outcome"] = copy.screen_outcome;
   }
   nlohmann::json search = nlohmann::json::array();
   for (const SearchTrial& trial : trials) {
@@ -786,6 +830,15 @@ nlohmann::json Verification::toJson() const {
                       {"copies", trial.copies},
                       {"min_clearance_m", trial.min_clearance_m}});
   }
+  nlohmann::json rollouts = {{"full_batch_size", full_batch_size},
+                             {"screen_batch_size", screen_batch_size}};
+  if (screen_batch_size > 0) rollouts["screen_passed"] = verdict.screenPassedCount();
+  if (audit) {
+    rollouts["audit"] = {{"decision", toString(audit->decision)},
+                         {"chosen", audit->chosen},
+                         {"agrees", !screenDisagrees()},
+                         {"wall_ms", audit->wall_ms}};
+  }
   return {{"decision", toString(decision)},
           {"copies", verdict.copies.size()},
           {"seed", seed},
@@ -795,15 +848,26 @@ nlohmann::json Verification::toJson() const {
           {"findings", verdict.findings()},
           {"search", search},
           {"chosen", chosen},
+          {"rollouts", rollouts},
           {"wall_ms", wall_ms}};
 }
 
 Verification verifyAndTune(const PerceivedWorld& world, const std::string& patch_xml,
                            const bt::BehaviorTreeFactory& factory,
                            const VerifierSettings& settings) {
-  const auto start = std::chrono::steady_clock::now();
   Verification verification;
   verification.seed = settings.copies.seed;
+  verification.screen_batch_size = std::max(0, settings.screen_batch_size);
+  verification.full_batch_size = settings.rollout.services.mppi.batch_size;
+  if (settings.screen_batch_size > 0 && settings.audit_screen) {
+    VerifierSettings unscreened = settings;
+    unscreened.screen_batch_size = 0;
+    unscreened.progress = nullptr;
+    const Verification full = verifyAndTune(world, patch_xml, factory, unscreened);
+    verification.audit = ScreenAudit{full.decision, full.chosen, full.wall_ms};
+  }
+  // The screened verification's own wall time, without the audit's.
+  const auto start = std::chrono::steady_clock::now();
   verification.verdict = verifyPatch(world, patch_xml, settings);
   const auto finish = [&] {
     verification.wall_ms =

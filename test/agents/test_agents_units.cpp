@@ -174,6 +174,8 @@ TEST(Config, ShippedConfigPointsAtTheOfflineBackend) {
   EXPECT_EQ(config->verification.copies, 16);
   EXPECT_EQ(config->verification.seed, 1u);
   EXPECT_EQ(config->verification.rollout_batch_size, 0) << "the drive's own controller";
+  EXPECT_EQ(config->verification.screen_batch_size, 400);
+  EXPECT_FALSE(config->verification.audit_screen);
   EXPECT_EQ(config->verification.max_search_candidates, 8);
   EXPECT_TRUE(config->verification.unseen_traffic);
 }
@@ -200,6 +202,20 @@ TEST(Config, VerificationIsOnWithoutTheBlockCanBeSwitchedOffAndRefusesUnknownKey
 
   std::ofstream(path) << "verification:\n  copies: 0\n";
   EXPECT_FALSE(loadAgentsConfig(path).ok());
+
+  std::ofstream(path) << "verification:\n  screen_batch_size: 0\n  audit_screen: true\n";
+  const auto unscreened = loadAgentsConfig(path);
+  ASSERT_TRUE(unscreened.ok()) << unscreened.error().describe();
+  EXPECT_EQ(unscreened->verification.screen_batch_size, 0);
+  EXPECT_TRUE(unscreened->verification.audit_screen);
+
+  std::ofstream(path) << "verification:\n  rollout_batch_size: 400\n  screen_batch_size: 400\n";
+  const auto not_cheaper = loadAgentsConfig(path);
+  ASSERT_FALSE(not_cheaper.ok());
+  EXPECT_EQ(not_cheaper.error().message,
+            path +
+                ": verification.screen_batch_size (400) must be below rollout_batch_size "
+                "(400): the screen is the cheaper rollout; 0 turns it off");
 }
 
 TEST(Config, BadImageDetailSaysWhatIsExpected) {

@@ -494,19 +494,102 @@ TEST(Verifier, TheUnperturbedCopyPassesTheShiftedTruckAsTheDriveDoes) {
   EXPECT_TRUE(shifted.copy.passed) << shifted.copy.outcome << ": " << shifted.copy.finding;
 }
 
-TEST(Verifier, TheShiftedTrucksPassIsTunedWhereALongerTruckLeavesItWaiting) {
-  const world::Scenario scenario = suiteScene("truck_shifted_toward_centre");
+/// What the car perceives at the first root FAILURE of the baseline in `scenario`.
+std::optional<PerceivedWorld> worldAtFailure(const world::Scenario& scenario) {
   nav::EpisodeSettings settings;
   settings.tree_path = kBaselineTree;
   settings.services = fullSettings();
   auto episode = nav::Episode::create(scenario, settings);
-  ASSERT_TRUE(episode.ok()) << episode.error();
+  EXPECT_TRUE(episode.ok()) << episode.error();
   std::optional<PerceivedWorld> world;
   episode.value()->run([&](nav::Episode& running, const nav::RootFailure&) {
     world = perceiveWorld(senseScene(running.services().perception(), running.services(),
                                      scenario.grid_resolution_m));
     return nav::FailureResponse::end_episode;
   });
+  return world;
+}
+
+TEST(Verifier, WhatTheScreenFailsTheDrivesControllerDecides) {
+  // In three_lane_both_blocked, as the runner verifies its generated patch: with 400 MPPI
+  // samples the car stops at the blockage in copy 5; with the drive's 1500 it passes, and
+  // that rollout decides the copy.
+  const std::optional<PerceivedWorld> world = worldAtFailure(suiteScene("three_lane_both_blocked"));
+  ASSERT_TRUE(world) << "the baseline did not fail";
+  VerifierSettings settings = verifierSettings(6, 1);
+  settings.copies.sensor_range_m = fullSettings().simulation.lidar.max_range_m;
+  settings.screen_batch_size = 400;
+  const Verdict verdict = verifyPatch(*world, kBackUpThenPass, settings);
+  ASSERT_EQ(verdict.copies.size(), 6u);
+  EXPECT_TRUE(verdict.passed());
+  EXPECT_EQ(verdict.screenPassedCount(), 5);
+  const CopyOutcome& copy = verdict.copies[5];
+  EXPECT_EQ(copy.screen_outcome, "patch_failed");
+  EXPECT_EQ(copy.outcome, "patch_succeeded") << copy.finding;
+
+  Verification verification;
+  verification.decision = Decision::verified;
+  verification.verdict = verdict;
+  verification.screen_batch_size = 400;
+  verification.full_batch_size = 1500;
+  EXPECT_NE(verification.summary().find("; the screen (400 MPPI samples) passed 5 of the 6 "
+                                        "copies rolled out, the other 1 again at 1500; "),
+            std::string::npos)
+      << verification.summary();
+}
+
+TEST(Verifier, TheScreensPassesStandAndTheAuditVerifiesAgainWithoutIt) {
+  const PerceivedWorld world = perceiveWorld(senseAtStart(carBehindFireTruck()));
+  VerifierSettings settings = verifierSettings(4);
+  settings.screen_batch_size = 400;
+  const Verification screened =
+      verifyAndTune(world, kCorrectPass, bt::BehaviorTreeFactory{}, settings);
+  EXPECT_EQ(screened.decision, Decision::verified) << screened.reason();
+  EXPECT_EQ(screened.verdict.screenPassedCount(), 4);
+  for (const CopyOutcome& copy : screened.verdict.copies) {
+    EXPECT_EQ(copy.screen_outcome, copy.outcome) << copy.index << ": the screen's rollout stands";
+  }
+  EXPECT_FALSE(screened.audit);
+  EXPECT_FALSE(screened.screenDisagrees());
+  const nlohmann::json rollouts = screened.toJson()["rollouts"];
+  EXPECT_EQ(rollouts["screen_batch_size"], 400);
+  EXPECT_EQ(rollouts["full_batch_size"], 1500);
+  EXPECT_EQ(rollouts["screen_passed"], 4);
+  EXPECT_FALSE(rollouts.contains("audit"));
+  EXPECT_NE(screened.summary().find("; the screen (400 MPPI samples) passed 4 of the 4 copies "
+                                    "rolled out; seed 3, "),
+            std::string::npos)
+      << screened.summary();
+
+  settings.audit_screen = true;
+  const Verification audited =
+      verifyAndTune(world, kCorrectPass, bt::BehaviorTreeFactory{}, settings);
+  EXPECT_EQ(audited.decision, Decision::verified) << audited.reason();
+  for (std::size_t i = 0; i < audited.verdict.copies.size(); ++i) {
+    EXPECT_EQ(audited.verdict.copies[i].end_time_s, screened.verdict.copies[i].end_time_s)
+        << i << ": the decision is the screened verification's";
+  }
+  ASSERT_TRUE(audited.audit);
+  EXPECT_EQ(audited.audit->decision, Decision::verified);
+  EXPECT_FALSE(audited.screenDisagrees());
+  EXPECT_EQ(audited.toJson()["rollouts"]["audit"]["agrees"], true);
+  EXPECT_NE(audited.summary().find("; audit without the screen: verified (agrees), "),
+            std::string::npos)
+      << audited.summary();
+
+  Verification otherwise = audited;
+  otherwise.audit->decision = Decision::tuned;
+  otherwise.audit->chosen = "PassObstacle.return_gap 20 -> 30";
+  EXPECT_TRUE(otherwise.screenDisagrees());
+  EXPECT_NE(otherwise.summary().find("audit without the screen: tuned, chosen "
+                                     "PassObstacle.return_gap 20 -> 30 (DISAGREES)"),
+            std::string::npos)
+      << otherwise.summary();
+}
+
+TEST(Verifier, TheShiftedTrucksPassIsTunedWhereALongerTruckLeavesItWaiting) {
+  const std::optional<PerceivedWorld> world =
+      worldAtFailure(suiteScene("truck_shifted_toward_centre"));
   ASSERT_TRUE(world) << "the baseline did not fail";
   // As the runner verifies it, on the first 5 of its 16 copies: in copy 4 the truck's unseen
   // far end reaches 13.7 m, beyond the pass's assumed 12 m, and the car waits behind it.

@@ -54,8 +54,12 @@ struct VerificationConfig {
   bool verify = true;  ///< false swaps each validated patch unverified
   int copies = 16;
   std::uint64_t seed = 1;
-  double horizon_s = 60.0;        ///< sim seconds a rollout gives the patch
-  int rollout_batch_size = 0;     ///< MPPI samples per iteration in a rollout; 0: the drive's
+  double horizon_s = 60.0;     ///< sim seconds a rollout gives the patch
+  int rollout_batch_size = 0;  ///< MPPI samples per iteration in a rollout; 0: the drive's
+  /// MPPI samples of the screen, a first rollout of each copy; 0: none
+  /// (verify::VerifierSettings::screen_batch_size).
+  int screen_batch_size = 400;
+  bool audit_screen = false;      ///< also verify without the screen, to compare the decisions
   int max_search_candidates = 8;  ///< port settings tried when a copy fails
   bool unseen_traffic = true;     ///< copies add traffic from beyond the LiDAR's range
   int threads = 0;                ///< rollouts in parallel; 0: one per hardware thread

@@ -71,6 +71,8 @@ struct RunRecord {
   int operator_calls = 0;
   /// Candidate patches by the verification's decision: verified | tuned | rejected.
   std::map<std::string, int> verifications;
+  /// Verifications that decided otherwise without the screen (the screen audit).
+  int screen_disagreements = 0;
   /// The collision monitor's interventions, counted by kind and each as it began.
   std::map<std::string, int> interventions;
   std::vector<InterventionRecord> intervention_events;

@@ -24,6 +24,9 @@ struct RunnerSettings {
   std::string agents_config = "config/agents.yaml";
   /// Set: verify patches before the swap (true) or not, whatever the configuration says.
   std::optional<bool> verify;
+  /// true: also verify each patch without the screen, and fail the run where that decides
+  /// otherwise, whatever the configuration says (verification.audit_screen).
+  bool audit_screen = false;
   /// The run folder; created when missing. Empty: runs/<scenario>-<UTC time> under the
   /// working directory.
   std::string output_dir;
@@ -73,6 +76,9 @@ struct RunSummary {
   int swaps = 0;
   /// Candidate patches by the verification's decision: verified | tuned | rejected.
   std::map<std::string, int> verifications;
+  /// Verifications that decided otherwise without the screen, or chose another setting
+  /// (verification.audit_screen); any fails the run.
+  int screen_disagreements = 0;
   /// Contact onsets, each with the obstacle type or "road_edge".
   std::vector<std::pair<double, std::string>> collisions;
   double wall_time_s = 0.0;

@@ -121,10 +121,18 @@ struct CopyOutcome {
   /// patch was when the copy ended ("" when it never got that far).
   std::string leaf;
 
+  /// With a screen (VerifierSettings::screen_batch_size), how the screen's rollout ended the
+  /// copy: a copy it passed keeps that rollout; one it failed was rolled out again with the
+  /// full configuration, whose outcome is the copy's. Empty without a screen.
+  std::string screen_outcome;
+
   bool ran() const { return outcome != "not_run"; }
   /// Failed, and only by standing and waiting (see Verdict::onlyWaited).
   bool onlyWaited() const;
 };
+
+/// Whether a copy's `outcome` passes it: patch_succeeded or goal_reached.
+bool isPassingOutcome(const std::string& outcome);
 
 /// Rolls the patch out in one copy. `cancelled`, when given, is asked after every tick; the
 /// rollout ends at once when it says true (its outcome is then of no use).
@@ -145,6 +153,17 @@ struct VerifierSettings {
   /// decided (not passed, not only waited) whatever the other copies do. The copies after
   /// the lowest such one are `not_run`, so the verdict still does not depend on threads.
   bool stop_at_first_failure = true;
+  /// MPPI samples per iteration of a first, cheaper rollout of every copy; 0: none. A copy
+  /// the screen passes passes; a copy it fails is rolled out again with `rollout`, which
+  /// decides it. With fewer samples the controller ends some passes through tight gaps that
+  /// the drive's makes (those copies cost both rollouts), and passes a few that the drive's
+  /// leaves waiting; on the scenario suite every verification decides as without it (the
+  /// screen audit, README).
+  int screen_batch_size = 0;
+  /// Also verify without the screen, every copy with `rollout`, and record that decision
+  /// (Verification::audit): measures the screen, at the cost of both verifications. The
+  /// decision stays the screened one.
+  bool audit_screen = false;
   /// Told, in one line each, how the verification goes while it runs: the verdict on the
   /// patch as generated and each port setting the search tried, with wall times (a search
   /// can take minutes on a loaded machine). Unset: nothing is told.
@@ -165,6 +184,8 @@ struct Verdict {
   /// The distinct findings of the failed copies, most frequent first, each with its count.
   std::vector<std::string> findings() const;
   double minClearance() const;
+  /// The copies that the screen passed (and so did not roll out again).
+  int screenPassedCount() const;
 };
 
 Verdict verifyPatch(const PerceivedWorld& world, const std::string& patch_xml,
@@ -210,6 +231,13 @@ struct SearchTrial {
 enum class Decision { verified, tuned, unresolved, rejected };
 const char* toString(Decision decision);
 
+/// What the same verification decides without the screen (VerifierSettings::audit_screen).
+struct ScreenAudit {
+  Decision decision = Decision::rejected;
+  std::string chosen;
+  double wall_ms = 0.0;
+};
+
 /// The verification of one candidate patch: the verdict on it as generated, the settings the
 /// search tried and, unless rejected, the patch to swap.
 struct Verification {
@@ -221,6 +249,13 @@ struct Verification {
   std::string chosen;
   std::string xml;  ///< the patch to swap; empty when rejected
   double wall_ms = 0.0;
+  /// MPPI samples of the screen's and of the full rollouts (the screen's 0: no screen).
+  int screen_batch_size = 0;
+  int full_batch_size = 0;
+  std::optional<ScreenAudit> audit;
+
+  /// The audit decided otherwise, or chose another setting.
+  bool screenDisagrees() const;
 
   /// One line for the timeline.
   std::string summary() const;
