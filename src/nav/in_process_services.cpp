@@ -36,19 +36,30 @@ PlanError toPlanError(planning::PlanFailureKind kind) {
   return PlanError::no_path_within_budget;
 }
 
-planning::Costmap makeCostmap(const world::Scenario& scenario, const InProcessSettings& settings,
-                              world::LaneDirection own_direction) {
-  return planning::makeRoadCostmap(scenario.road, scenario.grid_resolution_m,
-                                   planning::footprintOf(settings.vehicle),
-                                   costmapSettings(settings.perception), own_direction);
-}
-
 world::LaneDirection ownDirection(const world::Scenario& scenario,
                                   const InProcessSettings& settings) {
   return settings.own_direction.value_or(world::egoLaneDirection(scenario));
 }
 
+planning::Costmap startingCostmap(const world::Scenario& scenario,
+                                  const InProcessSettings& settings) {
+  if (!settings.road_costmap) return roadCostmap(scenario, settings);
+  if (settings.road_costmap->geometry().resolution != scenario.grid_resolution_m) {
+    throw std::invalid_argument("InProcessSettings::road_costmap has cells of " +
+                                std::to_string(settings.road_costmap->geometry().resolution) +
+                                " m, the scenario " + std::to_string(scenario.grid_resolution_m) +
+                                " m: it was made for another scenario");
+  }
+  return *settings.road_costmap;
+}
+
 }  // namespace
+
+planning::Costmap roadCostmap(const world::Scenario& scenario, const InProcessSettings& settings) {
+  return planning::makeRoadCostmap(
+      scenario.road, scenario.grid_resolution_m, planning::footprintOf(settings.vehicle),
+      costmapSettings(settings.perception), ownDirection(scenario, settings));
+}
 
 MotionStatus toMotionStatus(control::ControllerStatus status) {
   switch (status) {
@@ -91,7 +102,7 @@ struct InProcessServices::Impl {
   Impl(world::Scenario scenario, const InProcessSettings& s)
       : settings(s),
         sim(std::move(scenario), s.vehicle, s.simulation),
-        global_costmap(makeCostmap(sim.scenario(), s, ownDirection(sim.scenario(), s))),
+        global_costmap(startingCostmap(sim.scenario(), s)),
         planner(s.planner, &sim.scenario().road),
         controller(makeController(s)),
         monitor(s.collision_monitor, s.vehicle),

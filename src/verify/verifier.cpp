@@ -617,20 +617,23 @@ Verdict verifyPatch(const PerceivedWorld& world, const std::string& patch_xml,
   std::atomic<std::size_t> next{0};
   // The lowest index of a copy that decided the verdict; copies after it are not needed.
   std::atomic<std::size_t> deciding{copies.size()};
-  RolloutSettings screen = settings.rollout;
+  // Every copy drives on the same road: its costmap is made once.
+  RolloutSettings full = settings.rollout;
+  full.services.own_direction = world.own_direction;
+  full.services.road_costmap = std::make_shared<const planning::Costmap>(
+      nav::roadCostmap(toScenario(world, {}, 0.0), full.services));
+  RolloutSettings screen = full;
   screen.services.mppi.batch_size = settings.screen_batch_size;
   // The copy's outcome: the screen's where it passes, else the full configuration's.
   const auto decide = [&](std::size_t i, const std::function<bool()>& not_needed) {
-    if (settings.screen_batch_size <= 0) {
-      return rollout(world, copies[i], patch_xml, settings.rollout, not_needed);
-    }
+    if (settings.screen_batch_size <= 0)
+      return rollout(world, copies[i], patch_xml, full, not_needed);
     CopyOutcome screened = rollout(world, copies[i], patch_xml, screen, not_needed);
     screened.screen_outcome = screened.outcome;
-    if (not_needed()) return screened;
-    if (screened.passed) return screened;
-    CopyOutcome full = rollout(world, copies[i], patch_xml, settings.rollout, not_needed);
-    full.screen_outcome = screened.outcome;
-    return full;
+    if (not_needed() || screened.passed) return screened;
+    CopyOutcome decided = rollout(world, copies[i], patch_xml, full, not_needed);
+    decided.screen_outcome = screened.outcome;
+    return decided;
   };
   const auto work = [&] {
     for (std::size_t i = next++; i < copies.size(); i = next++) {

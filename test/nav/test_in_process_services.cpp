@@ -159,6 +159,38 @@ TEST(InProcessServices, ClearingOneCostmapLeavesTheOtherAndBothTakeEveryScanAfte
   EXPECT_TRUE(services.localCostmap().isObstacle(45.0, -1.75));
 }
 
+TEST(InProcessServices,
+     AGivenRoadCostmapDrivesAsTheOneItWouldMakeAndOneOfAnotherCellSizeIsRefused) {
+  const world::Scenario scenario = loadScenario("fire_truck_blockage");
+  InProcessSettings shared;
+  shared.road_costmap = std::make_shared<const planning::Costmap>(roadCostmap(scenario, shared));
+  InProcessServices made(scenario);
+  InProcessServices given(scenario, shared);
+  const Pose2D before_the_truck{45.0, -1.75, 0.0};
+  for (InProcessServices* services : {&made, &given}) {
+    services->setGoal(before_the_truck);
+    services->step(0.2);
+    const PlanResult plan = services->plan(before_the_truck, "");
+    ASSERT_TRUE(plan.ok()) << plan.message;
+    services->follow(plan.path, "FollowPath");
+    services->step(8.0);
+  }
+  EXPECT_GT(made.pose().x, scenario.ego.x + 10.0) << "the car drove";
+  EXPECT_EQ(given.pose().x, made.pose().x);
+  EXPECT_EQ(given.pose().y, made.pose().y);
+  EXPECT_EQ(given.pose().yaw, made.pose().yaw);
+
+  world::Scenario finer = scenario;
+  finer.grid_resolution_m = 0.1;
+  try {
+    InProcessServices refused(finer, shared);
+    ADD_FAILURE() << "a road costmap of 0.2 m cells was taken for a scenario of 0.1 m cells";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_NE(std::string(error.what()).find("it was made for another scenario"), std::string::npos)
+        << error.what();
+  }
+}
+
 TEST(InProcessServices, IsLaneClearWaitsForACarAt80MetresOnlyWhenTheManoeuvreTakesLong) {
   auto scenario = world::parseScenario(R"(name: oncoming_at_80m
 road:

@@ -39,7 +39,15 @@ struct InProcessSettings {
   /// (world::egoLaneDirection). A world that starts with the car mid-pass, in the other
   /// direction's lane, sets it.
   std::optional<world::LaneDirection> own_direction;
+  /// The costmap of the road before any scan, as roadCostmap() makes it for the same road,
+  /// cell size and settings: many runs on one road (the verifier's copies) make it once.
+  /// Unset: made from the scenario.
+  std::shared_ptr<const planning::Costmap> road_costmap;
 };
+
+/// The costmap of `scenario`'s road that InProcessServices starts from: its surfaces, for the
+/// car's footprint and perception's costmap settings, before any scan.
+planning::Costmap roadCostmap(const world::Scenario& scenario, const InProcessSettings& settings);
 
 /// Settings with the car of `<config_dir>/vehicle.yaml`, the controller of
 /// `<config_dir>/mppi.yaml`, the collision monitor of `<config_dir>/collision_monitor.yaml`
