@@ -106,67 +106,6 @@ std::string formatPoint(const geometry::Pose2D& pose) {
   return out.str();
 }
 
-/// Sets outcome, outcome_label and verdict from the episode and the expectation.
-void judge(RunSummary& summary) {
-  const nav::EpisodeResult& result = summary.episode;
-  summary.outcome = classify(result);
-  const auto& region = summary.scenario.expect.failure_near;
-  if (summary.outcome == world::ExpectedOutcome::failure &&
-      summary.expected == world::ExpectedOutcome::failure && region && !result.failures.empty() &&
-      !region->contains(result.failures.front().pose)) {
-    summary.outcome.reset();
-    summary.outcome_label = "failure_elsewhere";
-    std::ostringstream why;
-    why << std::fixed << std::setprecision(1) << "the first root FAILURE came at "
-        << formatPoint(result.failures.front().pose) << ", "
-        << (geometry::position(result.failures.front().pose) - region->center).norm()
-        << " m from expect.failure_near (" << region->center.x() << ", " << region->center.y()
-        << ", radius " << region->radius_m << "): " << result.failures.front().reason;
-    summary.verdict = why.str();
-    return;
-  }
-  if (summary.outcome) {
-    summary.outcome_label = world::toString(*summary.outcome);
-  } else if (result.collision_count > 0) {
-    summary.outcome_label = "collision";
-  } else {
-    summary.outcome_label = nav::toString(result.outcome);
-  }
-  const bool as_expected = summary.outcome && *summary.outcome == summary.expected;
-  // A scene the baseline handles alone must not cost a pipeline run.
-  const bool agents_needless = summary.mode == "agentic" && summary.pipeline_runs > 0 &&
-                               summary.scenario.expect.baseline == world::ExpectedOutcome::success;
-  summary.passed = as_expected && !agents_needless && summary.screen_disagreements == 0;
-  std::ostringstream why;
-  why << summary.outcome_label;
-  if (as_expected) {
-    why << " as expected";
-  } else {
-    why << ", expected " << world::toString(summary.expected);
-  }
-  if (agents_needless) {
-    why << ", but the agents ran " << summary.pipeline_runs
-        << " time(s) where the baseline alone is expected to succeed";
-  }
-  if (summary.screen_disagreements > 0) {
-    why << ", but " << summary.screen_disagreements
-        << " verification(s) decided otherwise without the screen";
-  }
-  if (result.collision_count > 0) {
-    why << ": " << result.collision_count << " collision(s), the first with "
-        << summary.collisions.front().second << " at t=" << std::fixed << std::setprecision(1)
-        << summary.collisions.front().first << " s";
-  } else if (!summary.passed && !summary.failures.empty()) {
-    const FailureRecord& last = summary.failures.back();
-    why << ": last " << toString(last.source) << " FAILURE at " << formatPoint(last.pose) << ": "
-        << last.reason;
-  } else if (!summary.passed) {
-    why << std::fixed << std::setprecision(1) << ": stopped " << result.distance_to_goal_m
-        << " m from the goal at t=" << result.end_time_s << " s";
-  }
-  summary.verdict = why.str();
-}
-
 /// A failure inside the AgentPatch slot is the patch's, whatever ran before it.
 FailureSource failureSource(const std::string& reason, bool patched) {
   if (!patched) return FailureSource::baseline;
@@ -238,6 +177,67 @@ std::string describeCall(const agents::AgentCall& call) {
 }
 
 }  // namespace
+
+void judgeRun(RunSummary& summary) {
+  const nav::EpisodeResult& result = summary.episode;
+  summary.outcome = classify(result);
+  const auto& region = summary.scenario.expect.failure_near;
+  if (summary.outcome == world::ExpectedOutcome::failure &&
+      summary.expected == world::ExpectedOutcome::failure && region && !result.failures.empty() &&
+      !region->contains(result.failures.front().pose)) {
+    summary.outcome.reset();
+    summary.outcome_label = "failure_elsewhere";
+    std::ostringstream why;
+    why << std::fixed << std::setprecision(1) << "the first root FAILURE came at "
+        << formatPoint(result.failures.front().pose) << ", "
+        << (geometry::position(result.failures.front().pose) - region->center).norm()
+        << " m from expect.failure_near (" << region->center.x() << ", " << region->center.y()
+        << ", radius " << region->radius_m << "): " << result.failures.front().reason;
+    summary.verdict = why.str();
+    return;
+  }
+  if (summary.outcome) {
+    summary.outcome_label = world::toString(*summary.outcome);
+  } else if (result.collision_count > 0) {
+    summary.outcome_label = "collision";
+  } else {
+    summary.outcome_label = nav::toString(result.outcome);
+  }
+  const bool as_expected = summary.outcome && *summary.outcome == summary.expected;
+  // A scene the baseline handles alone must not cost a pipeline run.
+  const bool agents_needless = summary.mode == "agentic" && summary.pipeline_runs > 0 &&
+                               summary.scenario.expect.baseline == world::ExpectedOutcome::success;
+  const bool ended_as_expected = as_expected && !agents_needless;
+  summary.passed = ended_as_expected && summary.screen_disagreements == 0;
+  std::ostringstream why;
+  why << summary.outcome_label;
+  if (as_expected) {
+    why << " as expected";
+  } else {
+    why << ", expected " << world::toString(summary.expected);
+  }
+  if (agents_needless) {
+    why << ", but the agents ran " << summary.pipeline_runs
+        << " time(s) where the baseline alone is expected to succeed";
+  }
+  if (summary.screen_disagreements > 0) {
+    why << ", but " << summary.screen_disagreements
+        << " verification(s) decided otherwise without the screen";
+  }
+  if (result.collision_count > 0) {
+    why << ": " << result.collision_count << " collision(s), the first with "
+        << summary.collisions.front().second << " at t=" << std::fixed << std::setprecision(1)
+        << summary.collisions.front().first << " s";
+  } else if (!ended_as_expected && !summary.failures.empty()) {
+    const FailureRecord& last = summary.failures.back();
+    why << ": last " << toString(last.source) << " FAILURE at " << formatPoint(last.pose) << ": "
+        << last.reason;
+  } else if (!ended_as_expected) {
+    why << std::fixed << std::setprecision(1) << ": stopped " << result.distance_to_goal_m
+        << " m from the goal at t=" << result.end_time_s << " s";
+  }
+  summary.verdict = why.str();
+}
 
 RunRecord toRunRecord(const RunSummary& summary) {
   RunRecord record;
@@ -524,7 +524,7 @@ world::Result<RunSummary> runScenario(const std::string& scenario_path,
             ? "road_edge"
             : world::toString(simulation.obstacles()[event.contact.obstacle_index].type));
   }
-  judge(summary);
+  judgeRun(summary);
   const auto& result = summary.episode;
   std::ostringstream ending;
   ending << nav::toString(result.outcome) << ", " << std::fixed << std::setprecision(2)

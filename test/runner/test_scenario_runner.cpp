@@ -248,6 +248,25 @@ TEST(RunRecord, CountsTheMonitorsInterventionsByKindAndKeepsEachThroughJson) {
   EXPECT_EQ(toJson(runRecordFromJson(json)), json);
 }
 
+TEST(ScenarioRunner, ARunWhoseVerificationDecidesOtherwiseWithoutTheScreenDoesNotPass) {
+  RunSummary summary;
+  summary.scenario = world::loadScenario(scenarioPath("open_road")).value();
+  summary.mode = "agentic";
+  summary.episode.outcome = nav::EpisodeOutcome::goal_reached;
+  judgeRun(summary);
+  EXPECT_TRUE(summary.passed) << summary.verdict;
+  EXPECT_EQ(summary.verdict, "success as expected");
+
+  summary.screen_disagreements = 1;
+  judgeRun(summary);
+  EXPECT_FALSE(summary.passed);
+  EXPECT_EQ(summary.verdict,
+            "success as expected, but 1 verification(s) decided otherwise without the screen");
+  const RunRecord record = toRunRecord(summary);
+  EXPECT_FALSE(record.pass);
+  EXPECT_EQ(runRecordFromJson(toJson(record)).screen_disagreements, 1);
+}
+
 TEST(ScenarioRunner, AnExpectedFailureElsewhereThanFailureNearDoesNotPass) {
   const std::string path = scenarioVariant("fire_truck_blockage", "failure_near: [45, -1.75, 12]",
                                            "failure_near: [100, -1.75, 5]");

@@ -107,6 +107,11 @@ RunRecord toRunRecord(const RunSummary& summary);
 world::Result<RunSummary> runScenario(const std::string& scenario_path,
                                       const RunnerSettings& settings, std::ostream& log);
 
+/// Sets `outcome`, `outcome_label`, `passed` and `verdict` of a finished run from its
+/// episode, its scenario's expectation, its pipeline runs and the screen audit's
+/// disagreements (runScenario calls it once the episode has ended).
+void judgeRun(RunSummary& summary);
+
 /// The verifier as the `verification:` block of the agents configuration sets it, rolling
 /// out `tree_path` ticked at `tick_rate_hz` over in-process `services` (the stack's own
 /// vehicle, controller, monitor and perception; the LiDAR's range bounds what is seen, so
