@@ -626,8 +626,9 @@ Verdict verifyPatch(const PerceivedWorld& world, const std::string& patch_xml,
   screen.services.mppi.batch_size = settings.screen_batch_size;
   // The copy's outcome: the screen's where it passes, else the full configuration's.
   const auto decide = [&](std::size_t i, const std::function<bool()>& not_needed) {
-    if (settings.screen_batch_size <= 0)
+    if (settings.screen_batch_size <= 0) {
       return rollout(world, copies[i], patch_xml, full, not_needed);
+    }
     CopyOutcome screened = rollout(world, copies[i], patch_xml, screen, not_needed);
     screened.screen_outcome = screened.outcome;
     if (not_needed() || screened.passed) return screened;
