@@ -11,7 +11,6 @@
 #include <string>
 #include <thread>
 
-#include "prompts_to_pavement/nav/episode.hpp"
 #include "prompts_to_pavement/nav/in_process_services.hpp"
 #include "prompts_to_pavement/verify/perceived_world.hpp"
 #include "prompts_to_pavement/verify/verifier.hpp"
@@ -30,23 +29,6 @@ const std::string kPatch =
     "<PassObstacle lane=\"oncoming\" assumed_length=\"10.0\" wait_timeout=\"60.0\"/>"
     "<SetLanePolicy policy=\"keep_lane\"/></Sequence></BehaviorTree></root>";
 
-/// What the car perceives at the baseline's root FAILURE, as the runner senses it.
-std::optional<verify::PerceivedWorld> worldAtFailure(const world::Scenario& scenario,
-                                                     const nav::InProcessSettings& settings) {
-  nav::EpisodeSettings episode_settings;
-  episode_settings.tree_path = kBaselineTree;
-  episode_settings.services = settings;
-  auto episode = nav::Episode::create(scenario, episode_settings);
-  if (!episode) return std::nullopt;
-  std::optional<verify::PerceivedWorld> world;
-  episode.value()->run([&](nav::Episode& running, const nav::RootFailure&) {
-    world = verify::perceiveWorld(verify::senseScene(
-        running.services().perception(), running.services(), scenario.grid_resolution_m));
-    return nav::FailureResponse::end_episode;
-  });
-  return world;
-}
-
 void BM_VerifyPatch(benchmark::State& state) {
   auto scenario = world::loadScenario(kRoot + "/config/scenarios/fire_truck_blockage.yaml");
   auto full = nav::loadInProcessSettings(kRoot + "/config");
@@ -55,7 +37,7 @@ void BM_VerifyPatch(benchmark::State& state) {
     return;
   }
   const std::optional<verify::PerceivedWorld> world =
-      worldAtFailure(scenario.value(), full.value());
+      verify::perceivedWorldAtFailure(scenario.value(), kBaselineTree, full.value());
   if (!world) {
     state.SkipWithError("the baseline tree does not fail in the fire-truck scene");
     return;

@@ -666,6 +666,23 @@ Verdict verifyPatch(const PerceivedWorld& world, const std::string& patch_xml,
   return verdict;
 }
 
+std::optional<PerceivedWorld> perceivedWorldAtFailure(const world::Scenario& scenario,
+                                                      const std::string& tree_path,
+                                                      const nav::InProcessSettings& services) {
+  nav::EpisodeSettings settings;
+  settings.tree_path = tree_path;
+  settings.services = services;
+  auto episode = nav::Episode::create(scenario, settings);
+  if (!episode) return std::nullopt;
+  std::optional<PerceivedWorld> world;
+  episode.value()->run([&](nav::Episode& running, const nav::RootFailure&) {
+    world = perceiveWorld(senseScene(running.services().perception(), running.services(),
+                                     scenario.grid_resolution_m));
+    return nav::FailureResponse::end_episode;
+  });
+  return world;
+}
+
 std::vector<TunablePort> tunablePorts(const std::string& patch_xml,
                                       const bt::BehaviorTreeFactory& factory) {
   tinyxml2::XMLDocument document;

@@ -496,18 +496,7 @@ TEST(Verifier, TheUnperturbedCopyPassesTheShiftedTruckAsTheDriveDoes) {
 
 /// What the car perceives at the first root FAILURE of the baseline in `scenario`.
 std::optional<PerceivedWorld> worldAtFailure(const world::Scenario& scenario) {
-  nav::EpisodeSettings settings;
-  settings.tree_path = kBaselineTree;
-  settings.services = fullSettings();
-  auto episode = nav::Episode::create(scenario, settings);
-  EXPECT_TRUE(episode.ok()) << episode.error();
-  std::optional<PerceivedWorld> world;
-  episode.value()->run([&](nav::Episode& running, const nav::RootFailure&) {
-    world = perceiveWorld(senseScene(running.services().perception(), running.services(),
-                                     scenario.grid_resolution_m));
-    return nav::FailureResponse::end_episode;
-  });
-  return world;
+  return perceivedWorldAtFailure(scenario, kBaselineTree, fullSettings());
 }
 
 TEST(Verifier, WhatTheScreenFailsTheDrivesControllerDecides) {

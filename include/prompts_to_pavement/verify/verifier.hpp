@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -190,6 +191,13 @@ struct Verdict {
 
 Verdict verifyPatch(const PerceivedWorld& world, const std::string& patch_xml,
                     const VerifierSettings& settings);
+
+/// What the car perceives at the first root FAILURE of the tree at `tree_path` driving
+/// `scenario` in process, sensed as the runner senses it there; nullopt when the episode
+/// does not start or the tree never fails.
+std::optional<PerceivedWorld> perceivedWorldAtFailure(const world::Scenario& scenario,
+                                                      const std::string& tree_path,
+                                                      const nav::InProcessSettings& services);
 
 /// A numeric port of a catalog leaf in the patch that the search may set: distances, speeds,
 /// wait times, clearances, within the catalog's range.
