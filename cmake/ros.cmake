@@ -29,7 +29,7 @@ add_dependencies(p2p_ros ${PROJECT_NAME}_generate_messages_cpp)
 
 # The trigger's input bounds, budgets and coalescing: ROS-free, tested without a roscore.
 add_library(p2p_ros_trigger_policy src/ros/trigger_policy.cpp)
-target_link_libraries(p2p_ros_trigger_policy PUBLIC p2p_geometry)
+target_link_libraries(p2p_ros_trigger_policy PUBLIC p2p_repair)
 
 p2p_add_ros_node(sim SOURCES src/ros/sim_node.cpp)
 p2p_add_ros_node(planner_server SOURCES src/ros/planner_server.cpp)
@@ -39,7 +39,7 @@ p2p_add_ros_node(bt_navigator
   SOURCES src/ros/ros_services.cpp src/ros/bt_navigator.cpp
   LIBS p2p_nav p2p_ros_trigger_policy nlohmann_json::nlohmann_json PkgConfig::TINYXML2)
 p2p_add_ros_node(trigger SOURCES src/ros/trigger.cpp
-  LIBS p2p_nav p2p_runner p2p_agents p2p_ros_trigger_policy)
+  LIBS p2p_repair p2p_agents_bt p2p_ros_trigger_policy)
 p2p_add_ros_node(offline_agents SOURCES src/ros/offline_agents_node.cpp LIBS p2p_offline)
 
 p2p_add_gtest(test_ros_convert SOURCES test/ros/test_convert.cpp LIBS p2p_ros gtest_main)

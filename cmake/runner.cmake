@@ -5,7 +5,7 @@ add_library(p2p_runner STATIC
   src/runner/run_record.cpp
   src/runner/scenario_runner.cpp
   src/runner/top_down_view.cpp)
-target_link_libraries(p2p_runner PUBLIC p2p_nav_in_process p2p_verify p2p_agents_bt p2p_offline
+target_link_libraries(p2p_runner PUBLIC p2p_repair p2p_nav_in_process p2p_agents_bt p2p_offline
                       PRIVATE opencv_imgcodecs opencv_imgproc)
 
 add_executable(p2p_run_scenario src/tools/run_scenario_main.cpp)

@@ -8,21 +8,16 @@
 #include "prompts_to_pavement/agents/bt_validator.hpp"
 #include "prompts_to_pavement/agents/config.hpp"
 #include "prompts_to_pavement/agents/prompts.hpp"
-#include "prompts_to_pavement/nav/grounded_context.hpp"
 #include "prompts_to_pavement/nav/in_process_services.hpp"
 #include "prompts_to_pavement/nav/register_nodes.hpp"
+#include "prompts_to_pavement/repair/failure_context.hpp"
 #include "prompts_to_pavement/ros/convert.hpp"
 #include "prompts_to_pavement/ros/node_support.hpp"
-#include "prompts_to_pavement/runner/scenario_runner.hpp"
 #include "prompts_to_pavement/verify/perceived_world.hpp"
 
 namespace p2p::ros {
 
 namespace {
-
-/// Pipeline runs per request when verification rejects the first patch: the findings go to
-/// one more run, as in the headless runner (RunnerSettings::max_patch_attempts).
-constexpr int kPatchAttempts = 2;
 
 /// The URL in the parameter `name`, once it is set; throws after `wait_s` wall seconds.
 std::string waitForUrlParam(const std::string& name, double wait_s) {
@@ -46,20 +41,36 @@ std::string underRoot(const std::string& root, const std::string& path) {
   return root + "/" + path;
 }
 
-nlohmann::json poseJson(const geometry_msgs::Pose2D& pose) {
-  return {{"x", pose.x}, {"y", pose.y}, {"yaw", pose.theta}};
+/// The failure report the agents see, from msg/BtFailure and what the trigger perceives.
+repair::FailureContext failureContext(const prompts_to_pavement::BtFailure& failure,
+                                      const nav::RoadPerception& perception) {
+  repair::FailureContext context;
+  context.tree_id = failure.tree_id;
+  context.failed_node_path = failure.failed_node_path;
+  context.reason = failure.reason;
+  context.goal = fromPose2DMsg(failure.goal);
+  context.pose = fromPose2DMsg(failure.pose);
+  context.stamp_s = failure.header.stamp.toSec();
+  context.blackboard = nlohmann::json::parse(failure.blackboard_json, nullptr, false);
+  if (context.blackboard.is_discarded()) context.blackboard = nlohmann::json::object();
+  repair::ground(context, perception);
+  return context;
 }
 
-/// The failure report the agents see: the fields of msg/BtFailure (the keys the headless
-/// runner sends too).
-nlohmann::json failureContext(const prompts_to_pavement::BtFailure& failure) {
-  nlohmann::json blackboard = nlohmann::json::parse(failure.blackboard_json, nullptr, false);
-  if (blackboard.is_discarded()) blackboard = nlohmann::json::object();
-  return {{"tree_id", failure.tree_id},     {"failed_node_path", failure.failed_node_path},
-          {"reason", failure.reason},       {"goal", poseJson(failure.goal)},
-          {"pose", poseJson(failure.pose)}, {"stamp_s", failure.header.stamp.toSec()},
-          {"blackboard", blackboard}};
-}
+/// The trigger's log and /agents/report, for the repair loop's progress.
+class TriggerListener final : public repair::RepairListener {
+ public:
+  explicit TriggerListener(const ::ros::Publisher& report_pub) : report_pub_(report_pub) {}
+  void progress(const std::string& line) override { ROS_INFO("trigger: %s", line.c_str()); }
+  void attemptFinished(const repair::RepairAttempt& attempt) override {
+    std_msgs::String message;
+    message.data = attempt.report.dump();
+    report_pub_.publish(message);
+  }
+
+ private:
+  const ::ros::Publisher& report_pub_;
+};
 
 }  // namespace
 
@@ -90,7 +101,8 @@ TriggerSettings TriggerSettings::fromParams(const ::ros::NodeHandle& private_nh)
       settings.package_root + "/trees/navigate_to_pose_w_replanning_and_recovery.xml");
   private_nh.param("tick_rate", settings.tick_rate_hz, settings.tick_rate_hz);
   TriggerLimits& limits = settings.limits;
-  private_nh.param("max_attempts", limits.max_runs_per_incident, limits.max_runs_per_incident);
+  repair::BudgetSettings& budget = settings.budget;
+  private_nh.param("max_attempts", budget.max_pipeline_runs, budget.max_pipeline_runs);
   int max_chars = static_cast<int>(limits.max_instruction_chars);
   private_nh.param("max_instruction_chars", max_chars, max_chars);
   int max_bytes = static_cast<int>(limits.max_failure_bytes);
@@ -103,7 +115,7 @@ TriggerSettings TriggerSettings::fromParams(const ::ros::NodeHandle& private_nh)
   private_nh.param("max_requests_per_window", limits.max_arrivals_per_window,
                    limits.max_arrivals_per_window);
   private_nh.param("request_window", limits.window_s, limits.window_s);
-  private_nh.param("incident_radius", limits.incident_radius_m, limits.incident_radius_m);
+  private_nh.param("incident_radius", budget.incident_radius_m, budget.incident_radius_m);
   return settings;
 }
 
@@ -112,7 +124,7 @@ Trigger::Trigger(::ros::NodeHandle nh, ::ros::NodeHandle private_nh)
       settings_(TriggerSettings::fromParams(private_nh)),
       navigator_name_(::ros::names::resolve(settings_.navigator)),
       tf_listener_(tf_buffer_),
-      gate_(settings_.limits),
+      gate_(settings_.limits, settings_.budget),
       step_reporter_(nh) {
   // The road is the map's, as for the servers; obstacles reach the trigger only through /scan.
   const world::Scenario scenario = loadScenarioParam(private_nh);
@@ -145,15 +157,16 @@ Trigger::Trigger(::ros::NodeHandle nh, ::ros::NodeHandle private_nh)
                                agents::makeBtValidator(factory_, nav::patchValidatorOptions()));
   if (!pipeline) throw std::runtime_error(pipeline.error().describe());
   pipeline_ = std::make_unique<agents::Pipeline>(std::move(pipeline).value());
+  verify::VerifierSettings verifier;
   if (config->verification.verify) {
     // The rollouts drive the stack's own car, controller, monitor and perception settings.
     auto services = nav::loadInProcessSettings(settings_.package_root + "/config");
     if (!services) throw std::runtime_error(services.error());
-    verifier_ = runner::verifierSettings(config->verification, settings_.tree_path,
-                                         settings_.tick_rate_hz, services.value());
+    verifier = repair::verifierSettings(config->verification, settings_.tree_path,
+                                        settings_.tick_rate_hz, services.value());
   }
-  verifier_.enabled = config->verification.verify;
-  verifier_.progress = [](const std::string& line) { ROS_INFO("trigger: %s", line.c_str()); };
+  verifier.enabled = config->verification.verify;
+  repair_ = std::make_unique<repair::RepairLoop>(*pipeline_, factory_, verifier);
 
   report_pub_ = nh_.advertise<std_msgs::String>("agents/report", 5);
   operator_pub_ = nh_.advertise<std_msgs::String>("bt/request_operator", 1);
@@ -166,10 +179,11 @@ Trigger::Trigger(::ros::NodeHandle nh, ::ros::NodeHandle private_nh)
   status_sub_ = nh_.subscribe("bt/status", 5, &Trigger::onStatus, this);
   goal_sub_ = nh_.subscribe("bt/goal", 5, &Trigger::onGoal, this);
   odom_sub_ = nh_.subscribe("odom", 5, &Trigger::onOdom, this);
-  ROS_INFO("trigger: agents at %s, model %s, %d runs per incident, failures only from %s, %s",
-           config->endpoint.base_url.c_str(), config->endpoint.model.c_str(),
-           settings_.limits.max_runs_per_incident, navigator_name_.c_str(),
-           verifier_.enabled ? "patches verified before the swap" : "patches not verified");
+  ROS_INFO(
+      "trigger: agents at %s, model %s, %d pipeline runs per incident, failures only from %s, %s",
+      config->endpoint.base_url.c_str(), config->endpoint.model.c_str(),
+      settings_.budget.max_pipeline_runs, navigator_name_.c_str(),
+      repair_->verifies() ? "patches verified before the swap" : "patches not verified");
 }
 
 Trigger::~Trigger() {
@@ -232,11 +246,9 @@ void Trigger::onFailure(const ::ros::MessageEvent<const prompts_to_pavement::BtF
     ROS_WARN("trigger: an action server is gone; no agents for an infrastructure failure");
     return;
   }
-  nlohmann::json context = failureContext(failure);
   const Incident incident{fromPose2DMsg(failure.goal), fromPose2DMsg(failure.pose)};
   std::lock_guard<std::mutex> lock(mutex_);
-  context["grounded"] = nav::groundedContext(
-      *perception_, {failure.pose.x, failure.pose.y, failure.pose.theta}, failure.reason);
+  nlohmann::json context = failureContext(failure, *perception_).toJson();
   last_failure_ = context;
   admit(gate_.offerFailure(incident, ::ros::Time::now().toSec()),
         {std::move(context), "", /*from_failure=*/true});
@@ -249,8 +261,7 @@ void Trigger::onReplan(const std_msgs::String& instruction) {
   }
   ROS_INFO("trigger: operator instruction '%s'", instruction.data.c_str());
   std::lock_guard<std::mutex> lock(mutex_);
-  nlohmann::json context =
-      last_failure_.value_or(nlohmann::json{{"reason", "operator instruction"}});
+  nlohmann::json context = last_failure_.value_or(repair::instructionOnlyContext());
   admit(gate_.offerInstruction(::ros::Time::now().toSec()),
         {std::move(context), instruction.data, /*from_failure=*/false});
 }
@@ -303,93 +314,54 @@ void Trigger::admit(Admission admission, Request request) {
 
 void Trigger::work(Request request) {
   while (true) {
+    int pipeline_runs = 0;
     {
       const ClockHold hold(step_reporter_);
-      run(request);
+      pipeline_runs = run(request);
     }
     std::lock_guard<std::mutex> lock(mutex_);
-    if (!gate_.finishRun()) return;
+    if (!gate_.finishRun(pipeline_runs)) return;
     request = std::move(follow_up_).value();
     follow_up_.reset();
   }
 }
 
-void Trigger::run(const Request& request) {
-  agents::PipelineInput input;
+int Trigger::run(const Request& request) {
+  repair::RepairRequest repair_request;
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    input.frame_bgr = latest_frame_.clone();
-  }
-  if (input.frame_bgr.empty()) ROS_WARN("trigger: no camera frame yet; the Descriptor sees none");
-  input.failure_context = request.failure_context;
-  input.operator_instruction = request.instruction;
-
-  // Each pass: one pipeline run, then (unless off) the verification of its patch; a rejected
-  // patch's findings go to the next run while attempts remain.
-  for (int attempt = 1;; ++attempt) {
-    const agents::PipelineResult result = pipeline_->run(input);
-    logCalls(result.report);
-    nlohmann::json report = result.report.toJson();
-    const auto publishReport = [&] {
-      std_msgs::String message;
-      message.data = report.dump();
-      report_pub_.publish(message);
-    };
-    if (result.outcome != agents::PipelineOutcome::kPatched) {
-      publishReport();
-      const std::string message =
-          std::string("agents: ") + agents::toString(result.outcome) + ": " + result.reason;
-      ROS_WARN("trigger: no patch (%s)", message.c_str());
-      if (request.from_failure) requestOperator(message);
-      return;
-    }
-    std::string xml = result.xml;
-    if (verifier_.enabled) {
-      const std::optional<verify::PerceivedWorld> world = perceivedWorld();
-      if (!world) {
-        publishReport();
-        requestOperator("the patch cannot be verified: no pose of the car in the map frame");
-        return;
-      }
-      const verify::Verification verification =
-          verify::verifyAndTune(*world, result.xml, factory_, verifier_);
-      report["verification"] = verification.toJson();
-      publishReport();
-      ROS_INFO("trigger: %s", verification.summary().c_str());
-      if (verification.decision == verify::Decision::rejected) {
-        if (attempt >= kPatchAttempts) {
-          requestOperator("no patch passes verification after " + std::to_string(attempt) +
-                          " attempts: " + verification.reason());
-          return;
-        }
-        input.failure_context["verification_findings"] = verification.verdict.findings();
-        ROS_INFO("trigger: re-asking the agents with the verification's findings");
-        continue;
-      }
-      xml = verification.xml;
+    repair_request.frame_bgr = latest_frame_.clone();
+    if (request.from_failure) {
+      repair_request.pipeline_runs_spent = gate_.incidentRuns();
+      repair_request.pipeline_runs_left = gate_.incidentRunsLeft();
     } else {
-      publishReport();
+      // An operator instruction has its own runs, whatever the incident's budget.
+      repair_request.pipeline_runs_left = settings_.budget.max_pipeline_runs;
     }
-    load(xml, request, result.report);
-    return;
   }
+  if (repair_request.frame_bgr.empty()) {
+    ROS_WARN("trigger: no camera frame yet; the Descriptor sees none");
+  }
+  repair_request.failure_context = request.failure_context;
+  repair_request.operator_instruction = request.instruction;
+  TriggerListener listener(report_pub_);
+  const repair::RepairOutcome outcome = repair_->run(
+      repair_request, [this] { return perceivedWorld(); }, listener);
+  if (outcome.operator_call) {
+    const repair::OperatorCall& call = *outcome.operator_call;
+    ROS_WARN("trigger: no patch (%s: %s)", repair::toString(call.cause), call.message.c_str());
+    // An instruction's run that brings no patch is reported, not escalated: the operator
+    // who sent it is there. A rejected or unverifiable patch is escalated either way.
+    if (request.from_failure || call.cause != repair::OperatorCause::no_patch) {
+      requestOperator(call.message);
+    }
+    return outcome.pipeline_runs;
+  }
+  load(outcome.patch_xml, request);
+  return outcome.pipeline_runs;
 }
 
-void Trigger::logCalls(const agents::RunReport& report) const {
-  for (const agents::AgentCall& call : report.calls) {
-    ROS_INFO("trigger: %s%s: %.1f ms, %d + %d tokens%s%s%s", call.agent.c_str(),
-             call.agent == "generator" ? (" [sub-goal " + std::to_string(call.subgoal_index + 1) +
-                                          ", attempt " + std::to_string(call.attempt) + "]")
-                                             .c_str()
-                                       : "",
-             call.latency_ms, call.prompt_tokens, call.completion_tokens,
-             call.tokens_estimated ? " (estimated)" : "",
-             call.error.empty() ? "" : ", error: ", call.error.c_str());
-  }
-}
-
-void Trigger::load(const std::string& xml, const Request& request,
-                   const agents::RunReport& report) {
+void Trigger::load(const std::string& xml, const Request& request) {
   prompts_to_pavement::LoadSubtree load;
   load.request.slot = agents::kAgentPatchTreeId;
   load.request.xml = xml;
@@ -404,8 +376,7 @@ void Trigger::load(const std::string& xml, const Request& request,
     ROS_ERROR("trigger: the navigator rejected the subtree:%s", errors.c_str());
     return;
   }
-  ROS_INFO("trigger: subtree swapped in (%.0f ms pipeline, %d tokens)", report.total_ms,
-           report.totalTokens());
+  ROS_INFO("trigger: subtree swapped in");
 }
 
 void Trigger::requestOperator(const std::string& message) {

@@ -6,8 +6,6 @@ namespace p2p::ros {
 
 namespace {
 
-/// Goals closer than this are the same goal (a re-sent one included).
-constexpr double kSameGoal_m = 0.5;
 constexpr std::string_view kUnavailable = " unavailable";
 constexpr std::string_view kServers[] = {"planner_server", "controller_server"};
 
@@ -60,12 +58,8 @@ const char* toString(Admission admission) {
   return "unknown";
 }
 
-IncidentGate::IncidentGate(TriggerLimits limits) : limits_(std::move(limits)) {}
-
-bool IncidentGate::sameIncident(const Incident& incident) const {
-  return incident_ && geometry::planarDistance(incident_->goal, incident.goal) < kSameGoal_m &&
-         geometry::planarDistance(incident_->where, incident.where) <= limits_.incident_radius_m;
-}
+IncidentGate::IncidentGate(TriggerLimits limits, repair::BudgetSettings budget)
+    : limits_(std::move(limits)), budget_(budget) {}
 
 bool IncidentGate::admitRate(double now_s) {
   while (!arrivals_s_.empty() && arrivals_s_.front() <= now_s - limits_.window_s) {
@@ -77,7 +71,7 @@ bool IncidentGate::admitRate(double now_s) {
 }
 
 Admission IncidentGate::offerFailure(const Incident& incident, double now_s) {
-  if (sameIncident(incident) && incident_runs_ >= limits_.max_runs_per_incident) {
+  if (budget_.runsLeftFor(incident) == 0) {
     if (operator_asked_) return Admission::budget_spent_again;
     operator_asked_ = true;
     return Admission::budget_spent;
@@ -106,17 +100,16 @@ Admission IncidentGate::offerInstruction(double now_s) {
 
 void IncidentGate::startRun(Kind kind, const std::optional<Incident>& incident) {
   running_ = true;
+  running_kind_ = kind;
   if (kind != Kind::failure) return;
-  if (!sameIncident(*incident)) {
-    incident_ = incident;
-    incident_runs_ = 0;
-    operator_asked_ = false;
-  }
-  ++incident_runs_;
+  if (!budget_.sameIncident(*incident)) operator_asked_ = false;
+  budget_.enter(*incident);
 }
 
-std::optional<IncidentGate::Kind> IncidentGate::finishRun() {
+std::optional<IncidentGate::Kind> IncidentGate::finishRun(int pipeline_runs) {
+  if (running_kind_ == Kind::failure) budget_.spend(pipeline_runs);
   running_ = false;
+  running_kind_.reset();
   if (!follow_up_) return std::nullopt;
   const Kind kind = *follow_up_;
   follow_up_.reset();
@@ -126,8 +119,7 @@ std::optional<IncidentGate::Kind> IncidentGate::finishRun() {
 }
 
 void IncidentGate::reset() {
-  incident_.reset();
-  incident_runs_ = 0;
+  budget_.reset();
   operator_asked_ = false;
 }
 

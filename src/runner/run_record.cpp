@@ -1,5 +1,7 @@
 #include "prompts_to_pavement/runner/run_record.hpp"
 
+#include "prompts_to_pavement/repair/failure_context.hpp"
+
 #include <algorithm>
 
 namespace p2p::runner {
@@ -18,10 +20,6 @@ int RunRecord::interventionCount() const {
   int count = 0;
   for (const auto& [kind, n] : interventions) count += n;
   return count;
-}
-
-nlohmann::json poseJson(const geometry::Pose2D& pose) {
-  return {{"x", pose.x}, {"y", pose.y}, {"yaw", pose.yaw}};
 }
 
 namespace {
@@ -44,7 +42,7 @@ nlohmann::json toJson(const RunRecord& record) {
   nlohmann::json failures = nlohmann::json::array();
   for (const FailureRecord& failure : record.failures) {
     failures.push_back({{"t", failure.time_s},
-                        {"pose", poseJson(failure.pose)},
+                        {"pose", repair::poseJson(failure.pose)},
                         {"source", toString(failure.source)},
                         {"reason", failure.reason}});
   }
@@ -52,7 +50,7 @@ nlohmann::json toJson(const RunRecord& record) {
   for (const InterventionRecord& event : record.intervention_events) {
     intervention_events.push_back({{"t", event.time_s},
                                    {"kind", event.kind},
-                                   {"pose", poseJson(event.pose)},
+                                   {"pose", repair::poseJson(event.pose)},
                                    {"reason", event.reason}});
   }
   return {{"scenario", record.scenario},

@@ -17,8 +17,10 @@
 #include "prompts_to_pavement/agents/bt_validator.hpp"
 #include "prompts_to_pavement/agents/pipeline.hpp"
 #include "prompts_to_pavement/bt/patch_slot.hpp"
-#include "prompts_to_pavement/nav/grounded_context.hpp"
 #include "prompts_to_pavement/nav/register_nodes.hpp"
+#include "prompts_to_pavement/repair/failure_context.hpp"
+#include "prompts_to_pavement/repair/incident_budget.hpp"
+#include "prompts_to_pavement/repair/repair_loop.hpp"
 #include "prompts_to_pavement/runner/endpoint.hpp"
 #include "prompts_to_pavement/runner/top_down_view.hpp"
 #include "prompts_to_pavement/verify/perceived_world.hpp"
@@ -33,28 +35,6 @@ constexpr const char* kBaselineTree = "trees/navigate_to_pose_w_replanning_and_r
 
 std::string resolve(const std::string& root, const std::string& path) {
   return fs::path(path).is_absolute() ? path : (fs::path(root) / path).string();
-}
-
-/// The failure report the agents see: the fields of msg/BtFailure.
-nlohmann::json failureContext(nav::Episode& episode, const nav::RootFailure& failure) {
-  const auto separator = failure.reason.find(": ");
-  const std::string reason =
-      separator == std::string::npos ? failure.reason : failure.reason.substr(separator + 2);
-  nlohmann::json blackboard = nlohmann::json::object();
-  for (const auto& [key, text] : episode.tree().rootBlackboard()->snapshot())
-    blackboard[key] = text;
-  // What the car senses: the HD map of the road, the returns of its latest LiDAR scan and
-  // the tracks of all its scans.
-  const nav::RoadPerception& perception = episode.services().perception();
-  return {{"tree_id", episode.tree().mainTreeId()},
-          {"failed_node_path",
-           separator == std::string::npos ? "" : failure.reason.substr(0, separator)},
-          {"reason", reason},
-          {"goal", poseJson(episode.scenario().goal)},
-          {"pose", poseJson(failure.pose)},
-          {"stamp_s", failure.time_s},
-          {"blackboard", blackboard},
-          {"grounded", nav::groundedContext(perception, failure.pose, reason)}};
 }
 
 std::string defaultRunDir(const std::string& scenario_name) {
@@ -154,27 +134,6 @@ class Timeline {
   std::ostream& log_;
   std::vector<TimelineEvent> events_;
 };
-
-std::string formatMs(double ms) {
-  std::ostringstream out;
-  out << std::fixed << std::setprecision(1) << ms << " ms";
-  return out.str();
-}
-
-/// The report lines of one agent call, for the timeline.
-std::string describeCall(const agents::AgentCall& call) {
-  std::ostringstream out;
-  out << call.agent;
-  if (call.agent == "generator") {
-    out << " [sub-goal " << call.subgoal_index + 1;
-    if (call.attempt > 0) out << ", re-ask " << call.attempt;
-    out << ']';
-  }
-  out << ": " << formatMs(call.latency_ms) << ", " << call.prompt_tokens << " + "
-      << call.completion_tokens << " tokens" << (call.tokens_estimated ? " (estimated)" : "");
-  if (!call.error.empty()) out << ", error: " << call.error;
-  return out.str();
-}
 
 }  // namespace
 
@@ -284,28 +243,242 @@ RunRecord toRunRecord(const RunSummary& summary) {
   return record;
 }
 
-verify::VerifierSettings verifierSettings(const agents::VerificationConfig& config,
-                                          const std::string& tree_path, double tick_rate_hz,
-                                          const nav::InProcessSettings& services) {
-  verify::VerifierSettings settings;
-  settings.enabled = config.verify;
-  settings.copies.copies = config.copies;
-  settings.copies.seed = config.seed;
-  settings.copies.unseen_traffic = config.unseen_traffic;
-  settings.copies.sensor_range_m = services.simulation.lidar.max_range_m;
-  settings.rollout.tree_path = tree_path;
-  settings.rollout.tick_rate_hz = tick_rate_hz;
-  settings.rollout.horizon_s = config.horizon_s;
-  settings.rollout.services = verify::rolloutServices(services, config.rollout_batch_size);
-  // A screen no cheaper than the full rollout would only double the work.
-  if (config.screen_batch_size < settings.rollout.services.mppi.batch_size) {
-    settings.screen_batch_size = config.screen_batch_size;
-  }
-  settings.audit_screen = config.audit_screen;
-  settings.threads = config.threads;
-  settings.max_search_candidates = config.max_search_candidates;
-  return settings;
+namespace {
+
+/// The agents of an agentic run: the endpoint they answer at, their pipeline and the repair
+/// loop around it.
+struct Agents {
+  std::unique_ptr<Endpoint> endpoint;
+  std::unique_ptr<agents::Pipeline> pipeline;
+  std::unique_ptr<repair::RepairLoop> loop;
+};
+
+world::Result<Agents> startAgents(const RunnerSettings& settings, nav::Episode& episode,
+                                  const nav::EpisodeSettings& episode_settings, std::ostream& log) {
+  auto config = agents::loadAgentsConfig(resolve(settings.package_root, settings.agents_config));
+  if (!config) return world::Error{config.error().describe()};
+  if (settings.verify) config->verification.verify = *settings.verify;
+  Agents started;
+  auto endpoint = Endpoint::ensure(config.value(), log);
+  if (!endpoint) return world::Error{endpoint.error()};
+  started.endpoint = std::move(endpoint.value());
+  auto prompts =
+      agents::PromptLibrary::load(resolve(settings.package_root, config->pipeline.prompts_dir));
+  if (!prompts) return world::Error{prompts.error().describe()};
+  std::ifstream catalog_file(resolve(settings.package_root, config->pipeline.catalog));
+  if (!catalog_file) return world::Error{"cannot read the catalog " + config->pipeline.catalog};
+  const std::string catalog((std::istreambuf_iterator<char>(catalog_file)), {});
+  auto pipeline = agents::Pipeline::create(
+      config.value(), std::move(prompts.value()), catalog,
+      agents::makeBtValidator(episode.factory(), nav::patchValidatorOptions()));
+  if (!pipeline) return world::Error{pipeline.error().describe()};
+  started.pipeline = std::make_unique<agents::Pipeline>(std::move(pipeline.value()));
+  verify::VerifierSettings verifier =
+      repair::verifierSettings(config->verification, episode_settings.tree_path,
+                               episode_settings.tick_rate_hz, episode_settings.services);
+  if (settings.audit_screen) verifier.audit_screen = true;
+  started.loop =
+      std::make_unique<repair::RepairLoop>(*started.pipeline, episode.factory(), verifier);
+  return started;
 }
+
+/// One headless run: the episode, the repair of each root FAILURE through the shared loop,
+/// the timeline and the run folder.
+class ScenarioRun final : public repair::RepairListener {
+ public:
+  ScenarioRun(nav::Episode& episode, const RunnerSettings& settings, const Agents* agents,
+              RunSummary summary, std::ostream& log)
+      : episode_(episode),
+        agents_(agents),
+        run_dir_(summary.run_dir),
+        summary_(std::move(summary)),
+        timeline_(log),
+        slot_(episode.tree(), kSlotTreeId),
+        budget_(settings.budget) {}
+
+  RunSummary execute() {
+    std::ostringstream goal;
+    const geometry::Pose2D& target = summary_.scenario.goal;
+    goal << std::fixed << std::setprecision(1) << "goal sent: (" << target.x << ", " << target.y
+         << ", yaw " << target.yaw << ")";
+    timeline_.add(0.0, goal.str());
+    summary_.episode = episode_.run([this](nav::Episode& running, const nav::RootFailure& failure) {
+      return onFailure(running, failure);
+    });
+    catchUp();
+    const auto& simulation = episode_.services().simulation();
+    for (const auto& event : simulation.collisionEvents()) {
+      summary_.collisions.emplace_back(
+          event.time_s,
+          event.contact.kind == world::Collision::Kind::road_edge
+              ? "road_edge"
+              : world::toString(simulation.obstacles()[event.contact.obstacle_index].type));
+    }
+    judgeRun(summary_);
+    const auto& result = summary_.episode;
+    std::ostringstream ending;
+    ending << nav::toString(result.outcome) << ", " << std::fixed << std::setprecision(2)
+           << result.distance_to_goal_m << " m from the goal, " << result.collision_count
+           << " collisions";
+    if (!result.operator_message.empty()) ending << ", operator: " << result.operator_message;
+    timeline_.add(result.end_time_s, ending.str());
+    summary_.timeline = timeline_.events();
+    writeRunFolder();
+    return std::move(summary_);
+  }
+
+  void progress(const std::string& line) override { timeline_.add(failure_time_s_, line); }
+
+  void pipelineRunStarting(const cv::Mat& frame) override {
+    ++summary_.pipeline_runs;
+    const std::string name = "descriptor_frame_" + std::to_string(summary_.pipeline_runs) + ".png";
+    cv::imwrite((run_dir_ / name).string(), frame);
+    summary_.frames.push_back(name);
+  }
+
+  void attemptFinished(const repair::RepairAttempt& attempt) override {
+    const agents::RunReport& report = attempt.pipeline.report;
+    summary_.agent_calls.insert(summary_.agent_calls.end(), report.calls.begin(),
+                                report.calls.end());
+    summary_.pipeline_ms.push_back(report.total_ms);
+    reports_.push_back(attempt.report);
+    if (!attempt.verification) return;
+    ++summary_.verifications[verify::toString(attempt.verification->decision)];
+    summary_.screen_disagreements += attempt.verification->screenDisagrees() ? 1 : 0;
+  }
+
+ private:
+  nav::FailureResponse onFailure(nav::Episode& running, const nav::RootFailure& failure) {
+    const auto failed_at = std::chrono::steady_clock::now();
+    const FailureSource source = failureSource(failure.reason, slot_.patched());
+    catchUp();
+    failure_time_s_ = failure.time_s;
+    summary_.failures.push_back({failure.time_s, failure.pose, source, failure.reason});
+    const std::string tag = "F" + std::to_string(summary_.failures.size());
+    events_.push_back({failure.time_s, failure.pose, tag + " " + toString(source) + " FAILURE"});
+    timeline_.add(failure.time_s, std::string(toString(source)) + " FAILURE: " + failure.reason);
+    if (!agents_) return nav::FailureResponse::end_episode;
+
+    budget_.enter({running.scenario().goal, failure.pose});
+    repair::RepairRequest request;
+    request.frame_bgr = running.services().simulation().renderCamera();
+    request.failure_context = failureContext(running, failure).toJson();
+    request.pipeline_runs_spent = budget_.spent();
+    request.pipeline_runs_left = budget_.runsLeft();
+    // What the car perceives now; the scenario gives only the costmap's cell size.
+    const repair::PerceiveWorld perceive = [&running] {
+      return std::optional<verify::PerceivedWorld>(verify::perceiveWorld(
+          verify::senseScene(running.services().perception(), running.services(),
+                             running.scenario().grid_resolution_m)));
+    };
+    const repair::RepairOutcome repaired = agents_->loop->run(request, perceive, *this);
+    budget_.spend(repaired.pipeline_runs);
+    if (repaired.operator_call) {
+      running.services().requestOperator(repaired.operator_call->message);
+      timeline_.add(failure.time_s, "RequestOperator: " + repaired.operator_call->message);
+      return nav::FailureResponse::end_episode;
+    }
+    const auto swapped = slot_.load(repaired.patch_xml, nav::patchValidatorOptions());
+    if (!swapped) {
+      timeline_.add(failure.time_s, "swap rejected: " + swapped.errorText());
+      return nav::FailureResponse::end_episode;
+    }
+    ++summary_.swaps;
+    writeText(run_dir_ / ("patched_tree_" + std::to_string(summary_.swaps) + ".xml"),
+              running.tree().toXml());
+    summary_.swap_time_s = running.services().now();
+    events_.back().label += " -> swap";
+    summary_.failure_to_swap_ms.push_back(
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - failed_at)
+            .count());
+    timeline_.add(*summary_.swap_time_s, "swap: AgentPatch loaded, resuming toward the goal");
+    return nav::FailureResponse::resume;
+  }
+
+  /// The failure report the agents see, from the episode's tree and perception.
+  static repair::FailureContext failureContext(nav::Episode& episode,
+                                               const nav::RootFailure& failure) {
+    repair::FailureContext context;
+    const repair::NodePathAndReason split = repair::splitFailureReason(failure.reason);
+    context.tree_id = episode.tree().mainTreeId();
+    context.failed_node_path = split.failed_node_path;
+    context.reason = split.reason;
+    context.goal = episode.scenario().goal;
+    context.pose = failure.pose;
+    context.stamp_s = failure.time_s;
+    for (const auto& [key, text] : episode.tree().rootBlackboard()->snapshot()) {
+      context.blackboard[key] = text;
+    }
+    repair::ground(context, episode.services().perception());
+    return context;
+  }
+
+  /// A patch belongs to its incident: once its part has succeeded, the slot's default goes
+  /// back where the tree stands still (the next root FAILURE, the end), so no later start of
+  /// the tree runs it again.
+  void retireDonePatch() {
+    const std::optional<double> done_at = slot_.done();
+    if (!done_at) return;
+    const bt::Result<bool> restored = slot_.restoreDefault();
+    timeline_.add(*done_at, restored ? std::string(kSlotTreeId) +
+                                           " done: its part succeeded; the slot is back to its "
+                                           "default"
+                                     : "the default of " + std::string(kSlotTreeId) +
+                                           " does not load again: " + restored.errorText());
+  }
+
+  /// The monitor's interventions join the timeline at the next event, so it stays in order:
+  /// those up to `until_s` now, the rest with a later event.
+  void showInterventions(double until_s) {
+    const auto& interventions = episode_.services().interventions();
+    for (; interventions_shown_ < interventions.size() &&
+           interventions[interventions_shown_].time_s <= until_s;
+         ++interventions_shown_) {
+      const control::Intervention& intervention = interventions[interventions_shown_];
+      timeline_.add(intervention.time_s, std::string("collision monitor ") +
+                                             control::toString(intervention.kind) + ": " +
+                                             intervention.reason);
+    }
+  }
+
+  /// What happened up to now, in time order: the interventions before the patch was done,
+  /// its end, then the later ones.
+  void catchUp() {
+    if (const std::optional<double> done_at = slot_.done()) showInterventions(*done_at);
+    retireDonePatch();
+    showInterventions(std::numeric_limits<double>::infinity());
+  }
+
+  void writeRunFolder() const {
+    const nav::EpisodeResult& result = summary_.episode;
+    writeText(run_dir_ / "final_tree.xml", episode_.tree().toXml());
+    writeText(run_dir_ / "report.json", reports_.dump(2));
+    writeText(run_dir_ / "timeline.txt", timeline_.text());
+    writeText(run_dir_ / "trajectory.csv", trajectoryCsv(result.trajectory));
+    TopDownMarks marks;
+    marks.trajectory = result.trajectory;
+    marks.events = events_;
+    const auto first_swap = std::find_if(events_.begin(), events_.end(), [](const TopDownEvent& e) {
+      return e.label.find("swap") != std::string::npos;
+    });
+    if (first_swap != events_.end()) marks.swap_time_s = first_swap->time_s;
+    cv::imwrite((run_dir_ / "top_down.png").string(), renderTopDown(summary_.scenario, marks));
+  }
+
+  nav::Episode& episode_;
+  const Agents* agents_;  ///< null in a baseline run
+  const fs::path run_dir_;
+  RunSummary summary_;
+  Timeline timeline_;
+  bt::PatchSlot slot_;
+  repair::IncidentBudget budget_;
+  nlohmann::json reports_ = nlohmann::json::array();
+  std::vector<TopDownEvent> events_;
+  std::size_t interventions_shown_ = 0;
+  double failure_time_s_ = 0.0;  ///< the sim time of the failure being repaired
+};
+
+}  // namespace
 
 world::Result<RunSummary> runScenario(const std::string& scenario_path,
                                       const RunnerSettings& settings, std::ostream& log) {
@@ -325,31 +498,11 @@ world::Result<RunSummary> runScenario(const std::string& scenario_path,
     return world::Error{scenario->source + ": " + *problem};
   }
 
-  std::unique_ptr<agents::Pipeline> pipeline;
-  std::unique_ptr<Endpoint> endpoint;
-  verify::VerifierSettings verifier;
-  verifier.enabled = false;
+  std::optional<Agents> agents;
   if (settings.use_agents) {
-    auto config = agents::loadAgentsConfig(resolve(settings.package_root, settings.agents_config));
-    if (!config) return world::Error{config.error().describe()};
-    if (settings.verify) config->verification.verify = *settings.verify;
-    auto started = Endpoint::ensure(config.value(), log);
+    auto started = startAgents(settings, episode, episode_settings, log);
     if (!started) return world::Error{started.error()};
-    endpoint = std::move(started.value());
-    auto prompts =
-        agents::PromptLibrary::load(resolve(settings.package_root, config->pipeline.prompts_dir));
-    if (!prompts) return world::Error{prompts.error().describe()};
-    std::ifstream catalog_file(resolve(settings.package_root, config->pipeline.catalog));
-    if (!catalog_file) return world::Error{"cannot read the catalog " + config->pipeline.catalog};
-    const std::string catalog((std::istreambuf_iterator<char>(catalog_file)), {});
-    auto made = agents::Pipeline::create(
-        config.value(), std::move(prompts.value()), catalog,
-        agents::makeBtValidator(episode.factory(), nav::patchValidatorOptions()));
-    if (!made) return world::Error{made.error().describe()};
-    pipeline = std::make_unique<agents::Pipeline>(std::move(made.value()));
-    verifier = verifierSettings(config->verification, episode_settings.tree_path,
-                                episode_settings.tick_rate_hz, episode_settings.services);
-    if (settings.audit_screen) verifier.audit_screen = true;
+    agents = std::move(started.value());
   }
 
   RunSummary summary;
@@ -366,190 +519,18 @@ world::Result<RunSummary> runScenario(const std::string& scenario_path,
                         mkdir_error.message()};
   }
   writeText(run_dir / "baseline_tree.xml", episode.tree().toXml());
-
-  Timeline timeline(log);
   log << "scenario " << scenario->name << " (" << scenario->source << "), "
-      << (settings.use_agents ? "agents on, endpoint " + endpoint->baseUrl() +
-                                    (verifier.enabled ? ", patches verified before the swap"
-                                                      : ", patches swapped unverified")
-                              : "baseline only")
+      << (agents ? "agents on, endpoint " + agents->endpoint->baseUrl() +
+                       (agents->loop->verifies() ? ", patches verified before the swap"
+                                                 : ", patches swapped unverified")
+                 : "baseline only")
       << '\n';
-  std::ostringstream goal;
-  goal << std::fixed << std::setprecision(1) << "goal sent: (" << scenario->goal.x << ", "
-       << scenario->goal.y << ", yaw " << scenario->goal.yaw << ")";
-  timeline.add(0.0, goal.str());
 
-  // A patch belongs to its incident: once its part has succeeded, the slot's default goes
-  // back where the tree stands still (the next root FAILURE, the end), so no later start
-  // of the tree runs it again.
-  bt::PatchSlot slot(episode.tree(), kSlotTreeId);
-  const auto retireDonePatch = [&] {
-    const std::optional<double> done_at = slot.done();
-    if (!done_at) return;
-    const bt::Result<bool> restored = slot.restoreDefault();
-    timeline.add(*done_at, restored ? std::string(kSlotTreeId) +
-                                          " done: its part succeeded; the slot is back to its "
-                                          "default"
-                                    : "the default of " + std::string(kSlotTreeId) +
-                                          " does not load again: " + restored.errorText());
-  };
-
-  nlohmann::json reports = nlohmann::json::array();
-  std::vector<TopDownEvent> events;
-  // The monitor's interventions join the timeline at the next event, so it stays in order:
-  // those up to `until_s` now, the rest with a later event.
-  std::size_t interventions_shown = 0;
-  const auto showInterventions = [&](double until_s) {
-    const auto& interventions = episode.services().interventions();
-    for (; interventions_shown < interventions.size() &&
-           interventions[interventions_shown].time_s <= until_s;
-         ++interventions_shown) {
-      const control::Intervention& intervention = interventions[interventions_shown];
-      timeline.add(intervention.time_s, std::string("collision monitor ") +
-                                            control::toString(intervention.kind) + ": " +
-                                            intervention.reason);
-    }
-  };
-  // What happened up to now, in time order: the interventions before the patch was done,
-  // its end, then the later ones.
-  const auto catchUp = [&] {
-    if (const std::optional<double> done_at = slot.done()) showInterventions(*done_at);
-    retireDonePatch();
-    showInterventions(std::numeric_limits<double>::infinity());
-  };
-  const auto on_failure = [&](nav::Episode& running,
-                              const nav::RootFailure& failure) -> nav::FailureResponse {
-    const auto failed_at = std::chrono::steady_clock::now();
-    const FailureSource source = failureSource(failure.reason, slot.patched());
-    catchUp();
-    summary.failures.push_back({failure.time_s, failure.pose, source, failure.reason});
-    const std::string tag = "F" + std::to_string(summary.failures.size());
-    events.push_back({failure.time_s, failure.pose, tag + " " + toString(source) + " FAILURE"});
-    timeline.add(failure.time_s, std::string(toString(source)) + " FAILURE: " + failure.reason);
-    if (!pipeline) return nav::FailureResponse::end_episode;
-    if (summary.pipeline_runs >= settings.max_patch_attempts) {
-      const std::string message = "no patch after " + std::to_string(summary.pipeline_runs) +
-                                  " attempts; stopped and waiting for an operator";
-      running.services().requestOperator(message);
-      timeline.add(failure.time_s, "RequestOperator: " + message);
-      return nav::FailureResponse::end_episode;
-    }
-    agents::PipelineInput input;
-    input.frame_bgr = running.services().simulation().renderCamera();
-    input.failure_context = failureContext(running, failure);
-    std::string patch_xml;
-    // Each pass: one pipeline run, then the verification of its patch; a rejected patch's
-    // findings go to the next run while patch attempts remain.
-    while (patch_xml.empty()) {
-      ++summary.pipeline_runs;
-      const std::string frame =
-          "descriptor_frame_" + std::to_string(summary.pipeline_runs) + ".png";
-      cv::imwrite((run_dir / frame).string(), input.frame_bgr);
-      summary.frames.push_back(frame);
-      const agents::PipelineResult result = pipeline->run(input);
-      nlohmann::json report = result.report.toJson();
-      summary.agent_calls.insert(summary.agent_calls.end(), result.report.calls.begin(),
-                                 result.report.calls.end());
-      summary.pipeline_ms.push_back(result.report.total_ms);
-      for (const auto& call : result.report.calls) timeline.add(failure.time_s, describeCall(call));
-      if (result.outcome != agents::PipelineOutcome::kPatched) {
-        reports.push_back(report);
-        const std::string message =
-            std::string("agents: ") + agents::toString(result.outcome) + ": " + result.reason;
-        running.services().requestOperator(message);
-        timeline.add(failure.time_s, "RequestOperator: " + message);
-        return nav::FailureResponse::end_episode;
-      }
-      timeline.add(failure.time_s, "validator: patch accepted (" +
-                                       std::to_string(result.report.validator_messages.size()) +
-                                       " problems fixed by re-asks), pipeline " +
-                                       formatMs(result.report.total_ms));
-      if (!verifier.enabled) {
-        reports.push_back(report);
-        patch_xml = result.xml;
-        break;
-      }
-      // What the car perceives now; the scenario gives only the costmap's cell size.
-      const verify::PerceivedWorld world = verify::perceiveWorld(
-          verify::senseScene(running.services().perception(), running.services(),
-                             running.scenario().grid_resolution_m));
-      verify::VerifierSettings verifying = verifier;
-      verifying.progress = [&](const std::string& line) { timeline.add(failure.time_s, line); };
-      const verify::Verification verification =
-          verify::verifyAndTune(world, result.xml, running.factory(), verifying);
-      report["verification"] = verification.toJson();
-      reports.push_back(report);
-      ++summary.verifications[verify::toString(verification.decision)];
-      summary.screen_disagreements += verification.screenDisagrees() ? 1 : 0;
-      timeline.add(failure.time_s, verification.summary());
-      if (verification.decision != verify::Decision::rejected) {
-        patch_xml = verification.xml;
-        break;
-      }
-      if (summary.pipeline_runs >= settings.max_patch_attempts) {
-        const std::string message =
-            "no patch passes verification after " + std::to_string(summary.pipeline_runs) +
-            " attempts; stopped and waiting for an operator: " + verification.reason();
-        running.services().requestOperator(message);
-        timeline.add(failure.time_s, "RequestOperator: " + message);
-        return nav::FailureResponse::end_episode;
-      }
-      input.failure_context["verification_findings"] = verification.verdict.findings();
-      timeline.add(failure.time_s, "re-asking the agents with the verification's findings");
-    }
-    const auto swapped = slot.load(patch_xml, nav::patchValidatorOptions());
-    if (!swapped) {
-      timeline.add(failure.time_s, "swap rejected: " + swapped.errorText());
-      return nav::FailureResponse::end_episode;
-    }
-    ++summary.swaps;
-    writeText(run_dir / ("patched_tree_" + std::to_string(summary.swaps) + ".xml"),
-              running.tree().toXml());
-    summary.swap_time_s = running.services().now();
-    events.back().label += " -> swap";
-    summary.failure_to_swap_ms.push_back(
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - failed_at)
-            .count());
-    timeline.add(*summary.swap_time_s, "swap: AgentPatch loaded, resuming toward the goal");
-    return nav::FailureResponse::resume;
-  };
-
-  summary.episode = episode.run(on_failure);
-  catchUp();
-  const auto& simulation = episode.services().simulation();
-  for (const auto& event : simulation.collisionEvents()) {
-    summary.collisions.emplace_back(
-        event.time_s,
-        event.contact.kind == world::Collision::Kind::road_edge
-            ? "road_edge"
-            : world::toString(simulation.obstacles()[event.contact.obstacle_index].type));
-  }
-  judgeRun(summary);
-  const auto& result = summary.episode;
-  std::ostringstream ending;
-  ending << nav::toString(result.outcome) << ", " << std::fixed << std::setprecision(2)
-         << result.distance_to_goal_m << " m from the goal, " << result.collision_count
-         << " collisions";
-  if (!result.operator_message.empty()) ending << ", operator: " << result.operator_message;
-  timeline.add(result.end_time_s, ending.str());
-  summary.timeline = timeline.events();
-
-  writeText(run_dir / "final_tree.xml", episode.tree().toXml());
-  writeText(run_dir / "report.json", reports.dump(2));
-  writeText(run_dir / "timeline.txt", timeline.text());
-  writeText(run_dir / "trajectory.csv", trajectoryCsv(result.trajectory));
-  TopDownMarks marks;
-  marks.trajectory = result.trajectory;
-  marks.events = events;
-  const auto first_swap = std::find_if(events.begin(), events.end(), [](const TopDownEvent& e) {
-    return e.label.find("swap") != std::string::npos;
-  });
-  if (first_swap != events.end()) marks.swap_time_s = first_swap->time_s;
-  cv::imwrite((run_dir / "top_down.png").string(), renderTopDown(summary.scenario, marks));
-
-  summary.wall_time_s =
+  ScenarioRun run(episode, settings, agents ? &*agents : nullptr, std::move(summary), log);
+  RunSummary finished = run.execute();
+  finished.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  return summary;
+  return finished;
 }
 
 }  // namespace p2p::runner

@@ -49,12 +49,12 @@ TEST(ServerUnavailable, RecognisesBothServersInsideALeafMessage) {
 }
 
 TEST(IncidentGate, BudgetCountsPerIncidentThenAsksTheOperatorOnce) {
-  IncidentGate gate{TriggerLimits{}};
+  IncidentGate gate{TriggerLimits{}, repair::BudgetSettings{}};
   EXPECT_EQ(gate.offerFailure(at(50.0), 0.0), Admission::run);
-  EXPECT_EQ(gate.finishRun(), std::nullopt);
+  EXPECT_EQ(gate.finishRun(1), std::nullopt);
   // The car moved a few metres under the patch and failed again: the same incident.
   EXPECT_EQ(gate.offerFailure(at(54.0), 20.0), Admission::run);
-  EXPECT_EQ(gate.finishRun(), std::nullopt);
+  EXPECT_EQ(gate.finishRun(1), std::nullopt);
   EXPECT_EQ(gate.incidentRuns(), 2);
   EXPECT_EQ(gate.offerFailure(at(55.0), 40.0), Admission::budget_spent);
   EXPECT_EQ(gate.offerFailure(at(55.0), 60.0), Admission::budget_spent_again);
@@ -62,40 +62,42 @@ TEST(IncidentGate, BudgetCountsPerIncidentThenAsksTheOperatorOnce) {
 }
 
 TEST(IncidentGate, AFailureFarAwayOrForAnotherGoalIsANewIncident) {
-  IncidentGate gate{TriggerLimits{}};
+  IncidentGate gate{TriggerLimits{}, repair::BudgetSettings{}};
   for (double t : {0.0, 20.0}) {
     ASSERT_EQ(gate.offerFailure(at(50.0), t), Admission::run);
-    gate.finishRun();
+    gate.finishRun(1);
   }
   EXPECT_EQ(gate.offerFailure(at(90.0), 40.0), Admission::run);
+  EXPECT_EQ(gate.incidentRuns(), 0);
+  EXPECT_EQ(gate.incidentRunsLeft(), 2);
+  gate.finishRun(1);
   EXPECT_EQ(gate.incidentRuns(), 1);
-  gate.finishRun();
   EXPECT_EQ(gate.offerFailure(at(90.0, {200.0, -1.75, 0.0}), 60.0), Admission::run);
-  EXPECT_EQ(gate.incidentRuns(), 1);
+  EXPECT_EQ(gate.incidentRunsLeft(), 2);
 }
 
 TEST(IncidentGate, ResetStartsTheBudgetOver) {
-  IncidentGate gate{TriggerLimits{}};
+  IncidentGate gate{TriggerLimits{}, repair::BudgetSettings{}};
   for (double t : {0.0, 20.0}) {
     ASSERT_EQ(gate.offerFailure(at(50.0), t), Admission::run);
-    gate.finishRun();
+    gate.finishRun(1);
   }
   ASSERT_EQ(gate.offerFailure(at(50.0), 40.0), Admission::budget_spent);
   gate.reset();
   EXPECT_EQ(gate.offerFailure(at(50.0), 60.0), Admission::run);
-  EXPECT_EQ(gate.incidentRuns(), 1);
+  EXPECT_EQ(gate.incidentRunsLeft(), 2);
 }
 
 TEST(IncidentGate, InstructionsNeverUseTheBudgetAndRunAfterItIsSpent) {
-  IncidentGate gate{TriggerLimits{}};
+  IncidentGate gate{TriggerLimits{}, repair::BudgetSettings{}};
   for (double t : {0.0, 11.0, 22.0, 33.0}) {
     ASSERT_EQ(gate.offerInstruction(t), Admission::run);
-    gate.finishRun();
+    gate.finishRun(1);
   }
   EXPECT_EQ(gate.incidentRuns(), 0);
   for (double t : {44.0, 55.0}) {
     ASSERT_EQ(gate.offerFailure(at(50.0), t), Admission::run);
-    gate.finishRun();
+    gate.finishRun(1);
   }
   ASSERT_EQ(gate.offerFailure(at(50.0), 66.0), Admission::budget_spent);
   EXPECT_EQ(gate.offerInstruction(77.0), Admission::run);
@@ -104,36 +106,49 @@ TEST(IncidentGate, InstructionsNeverUseTheBudgetAndRunAfterItIsSpent) {
 TEST(IncidentGate, ArrivalsDuringARunCoalesceIntoOneFollowUp) {
   TriggerLimits limits;
   limits.max_arrivals_per_window = 100;
-  IncidentGate gate{limits};
+  IncidentGate gate{limits, repair::BudgetSettings{}};
   ASSERT_EQ(gate.offerInstruction(0.0), Admission::run);
   for (int i = 0; i < 20; ++i) EXPECT_EQ(gate.offerInstruction(0.1), Admission::follow_up);
-  EXPECT_EQ(gate.finishRun(), Kind::instruction);
+  EXPECT_EQ(gate.finishRun(1), Kind::instruction);
   EXPECT_TRUE(gate.running());
-  EXPECT_EQ(gate.finishRun(), std::nullopt);
+  EXPECT_EQ(gate.finishRun(1), std::nullopt);
   EXPECT_FALSE(gate.running());
 }
 
 TEST(IncidentGate, AWaitingInstructionIsKeptOverALaterFailure) {
-  IncidentGate gate{TriggerLimits{}};
+  IncidentGate gate{TriggerLimits{}, repair::BudgetSettings{}};
   ASSERT_EQ(gate.offerFailure(at(50.0), 0.0), Admission::run);
   EXPECT_EQ(gate.offerInstruction(1.0), Admission::follow_up);
   EXPECT_EQ(gate.offerFailure(at(50.0), 2.0), Admission::superseded);
-  EXPECT_EQ(gate.finishRun(), Kind::instruction);
+  EXPECT_EQ(gate.finishRun(1), Kind::instruction);
   EXPECT_EQ(gate.incidentRuns(), 1);
 }
 
-TEST(IncidentGate, AFailureFollowUpCountsWhenItStarts) {
-  IncidentGate gate{TriggerLimits{}};
+TEST(IncidentGate, AFailureFollowUpHasWhatTheRunBeforeItLeft) {
+  IncidentGate gate{TriggerLimits{}, repair::BudgetSettings{}};
   ASSERT_EQ(gate.offerFailure(at(50.0), 0.0), Admission::run);
   EXPECT_EQ(gate.offerFailure(at(51.0), 1.0), Admission::follow_up);
+  EXPECT_EQ(gate.incidentRuns(), 0);
+  EXPECT_EQ(gate.finishRun(1), Kind::failure);
   EXPECT_EQ(gate.incidentRuns(), 1);
-  EXPECT_EQ(gate.finishRun(), Kind::failure);
-  EXPECT_EQ(gate.incidentRuns(), 2);
+  EXPECT_EQ(gate.incidentRunsLeft(), 1);
+  EXPECT_EQ(gate.finishRun(1), std::nullopt);
   EXPECT_EQ(gate.offerFailure(at(51.0), 2.0), Admission::budget_spent);
 }
 
+TEST(IncidentGate, ARunThatReAskedSpendsEveryPipelineRunItUsed) {
+  IncidentGate gate{TriggerLimits{}, repair::BudgetSettings{}};
+  ASSERT_EQ(gate.offerFailure(at(50.0), 0.0), Admission::run);
+  EXPECT_EQ(gate.offerFailure(at(52.0), 1.0), Admission::follow_up);
+  // The first patch failed verification and the agents were asked again: two runs.
+  EXPECT_EQ(gate.finishRun(2), Kind::failure);
+  EXPECT_EQ(gate.incidentRunsLeft(), 0);
+  EXPECT_EQ(gate.finishRun(0), std::nullopt);
+  EXPECT_EQ(gate.offerFailure(at(52.0), 3.0), Admission::budget_spent);
+}
+
 TEST(IncidentGate, FloodsAreRateLimitedPerWindow) {
-  IncidentGate gate{TriggerLimits{}};  // 5 arrivals per 10 s
+  IncidentGate gate{TriggerLimits{}, repair::BudgetSettings{}};  // 5 arrivals per 10 s
   int admitted = 0;
   int limited = 0;
   for (int i = 0; i < 100; ++i) {
@@ -143,7 +158,7 @@ TEST(IncidentGate, FloodsAreRateLimitedPerWindow) {
     } else {
       ++admitted;
     }
-    if (i == 50) gate.finishRun();
+    if (i == 50) gate.finishRun(1);
   }
   EXPECT_EQ(admitted, 5);
   EXPECT_EQ(limited, 95);

@@ -21,9 +21,9 @@
 #include "prompts_to_pavement/agents/pipeline.hpp"
 #include "prompts_to_pavement/bt/factory.hpp"
 #include "prompts_to_pavement/nav/road_perception.hpp"
+#include "prompts_to_pavement/repair/repair_loop.hpp"
 #include "prompts_to_pavement/ros/lockstep.hpp"
 #include "prompts_to_pavement/ros/trigger_policy.hpp"
-#include "prompts_to_pavement/verify/verifier.hpp"
 
 namespace p2p::ros {
 
@@ -44,6 +44,9 @@ struct TriggerSettings {
   std::string tree_path;
   double tick_rate_hz = 10.0;  ///< ~tick_rate: the navigator's, for the rollouts
   TriggerLimits limits;
+  /// ~max_attempts: pipeline runs per incident; ~incident_radius: how far from an incident's
+  /// first failure a failure still belongs to it.
+  repair::BudgetSettings budget;
 
   static TriggerSettings fromParams(const ::ros::NodeHandle& private_nh);
 };
@@ -60,14 +63,14 @@ struct TriggerSettings {
 /// /bt/request_operator. Every run's report goes to /agents/report (JSON); each agent
 /// call's latency and tokens are logged. The failure context carries the grounded context
 /// (nav::groundedContext) from the road of `~scenario` (its map only) and the newest /scan.
-/// With `verification.verify` on, each validated patch is verified first, as the headless
-/// runner does (runner::verifierSettings): rolled out with the navigator's tree in perturbed
-/// copies of what the trigger perceives (the map's road, the car's pose from tf and speed from
-/// /odom, the goal of /bt/goal, the tracks and returns of /scan), swapped only when every copy
-/// passes or a setting of its numeric ports does, else the agents are asked once more with
-/// the findings, then the operator; the report carries the `verification` section.
-/// With /lockstep the sim's clock waits for each pipeline run and its swap, as the headless
-/// runner's world does: the agents' latency costs no sim time (a run longer than the sim's
+/// The repair itself is repair::RepairLoop, as in the headless runner. With
+/// `verification.verify` on, each validated patch is verified first: rolled out with the
+/// navigator's tree in perturbed copies of what the trigger perceives (the map's road, the car's
+/// pose from tf and speed from /odom, the goal of /bt/goal, the tracks and returns of /scan),
+/// swapped only when every copy passes or a setting of its numeric ports does, else the agents are
+/// asked once more with the findings, then the operator; the report carries the `verification`
+/// section. With /lockstep the sim's clock waits for each pipeline run and its swap, as the
+/// headless runner's world does: the agents' latency costs no sim time (a run longer than the sim's
 /// ~lockstep_timeout, a slow remote model, is left to run on with a warning).
 class Trigger {
  public:
@@ -98,16 +101,17 @@ class Trigger {
   void admit(Admission admission, Request request);
   /// Runs `request`, then each follow-up the gate hands out, in the worker thread.
   void work(Request request);
-  void run(const Request& request);
-  void logCalls(const agents::RunReport& report) const;
+  /// Runs the repair loop for `request`; returns the pipeline runs it used.
+  int run(const Request& request);
   /// Hands `xml` to the navigator's load_subtree.
-  void load(const std::string& xml, const Request& request, const agents::RunReport& report);
+  void load(const std::string& xml, const Request& request);
   void requestOperator(const std::string& message);
 
   ::ros::NodeHandle nh_;
   TriggerSettings settings_;
   bt::BehaviorTreeFactory factory_;  ///< node models for the validator; outlives pipeline_
   std::unique_ptr<agents::Pipeline> pipeline_;
+  std::unique_ptr<repair::RepairLoop> repair_;  ///< the pipeline, verification and re-asks
 
   std::string navigator_name_;  ///< the navigator's resolved node name, e.g. /bt_navigator
   ::ros::Subscriber failure_sub_, replan_sub_, image_sub_, scan_sub_, status_sub_, goal_sub_,
@@ -122,7 +126,6 @@ class Trigger {
   cv::Mat latest_frame_;
   std::unique_ptr<nav::RoadPerception> perception_;  ///< the map's road and the newest /scan
   double grid_resolution_m_ = 0.2;                   ///< the map's costmap cell size
-  verify::VerifierSettings verifier_;                ///< enabled by `verification.verify`
   std::optional<geometry::Pose2D> goal_;             ///< the navigator's latest; mutex_
   double speed_m_s_ = 0.0;                           ///< from /odom; mutex_
   double scan_stamp_s_ = 0.0;                        ///< the newest /scan's; mutex_

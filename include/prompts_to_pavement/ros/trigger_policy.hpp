@@ -10,18 +10,15 @@
 #include <string>
 #include <string_view>
 
-#include "prompts_to_pavement/geometry/pose2d.hpp"
+#include "prompts_to_pavement/repair/incident_budget.hpp"
 
 namespace p2p::ros {
 
 struct TriggerLimits {
   std::size_t max_instruction_chars = 500;  ///< ~max_instruction_chars
   std::size_t max_failure_bytes = 16384;    ///< ~max_failure_bytes: a serialized BtFailure
-  int max_runs_per_incident = 2;            ///< ~max_attempts: failure-triggered runs
   int max_arrivals_per_window = 5;          ///< ~max_requests_per_window
   double window_s = 10.0;                   ///< ~request_window: sim seconds
-  /// Failures this close to an incident's first failure, for the same goal, belong to it.
-  double incident_radius_m = 10.0;
 };
 
 /// Why an operator instruction is refused (empty, too long), or nullopt. The text never
@@ -40,11 +37,7 @@ inline constexpr char kGoalReachedStatus[] = "GOAL REACHED";
 std::string serverUnavailableReason(std::string_view server);
 bool isServerUnavailable(std::string_view reason);
 
-/// The situation a failure belongs to: the goal, and where the car was when it failed.
-struct Incident {
-  geometry::Pose2D goal;
-  geometry::Pose2D where;
-};
+using repair::Incident;
 
 /// What to do with an arrival.
 enum class Admission {
@@ -60,43 +53,46 @@ const char* toString(Admission admission);
 
 /// Decides which arrivals become pipeline runs. One run at a time; arrivals during a run
 /// coalesce into at most one follow-up, the latest (a waiting operator instruction is kept
-/// over a later failure). Failure-triggered runs count against the budget of their
-/// incident; an operator instruction always gets its own run. Arrivals that would start or
-/// queue a run count against the rate limit. Times are the caller's clock (sim seconds).
+/// over a later failure). The pipeline runs of a failure-triggered run count against the
+/// budget of its incident (repair::IncidentBudget, the headless runner's too); an operator
+/// instruction always gets its own run. Arrivals that would start or queue a run count
+/// against the rate limit. Times are the caller's clock (sim seconds).
 /// Not thread-safe: the caller serialises calls.
 class IncidentGate {
  public:
   enum class Kind { failure, instruction };
 
-  explicit IncidentGate(TriggerLimits limits);
+  IncidentGate(TriggerLimits limits, repair::BudgetSettings budget);
 
   Admission offerFailure(const Incident& incident, double now_s);
   Admission offerInstruction(double now_s);
-  /// The current run ended. Returns the kind of the follow-up to start now (already
-  /// counted as running), or nullopt when the gate is idle again.
-  std::optional<Kind> finishRun();
+  /// The current run ended after `pipeline_runs` pipeline runs, which a failure-triggered
+  /// run spends from its incident's budget. Returns the kind of the follow-up to start now
+  /// (already counted as running), or nullopt when the gate is idle again.
+  std::optional<Kind> finishRun(int pipeline_runs);
   /// The goal succeeded or a new goal arrived: every budget starts over.
   void reset();
 
   bool running() const { return running_; }
-  /// Failure-triggered runs started for the current incident.
-  int incidentRuns() const { return incident_runs_; }
+  /// Pipeline runs the current incident has used, and has left (what the running
+  /// failure-triggered run may use).
+  int incidentRuns() const { return budget_.spent(); }
+  int incidentRunsLeft() const { return budget_.runsLeft(); }
 
  private:
-  bool sameIncident(const Incident& incident) const;
   /// Records an arrival in the window; false when the window is full.
   bool admitRate(double now_s);
-  /// Marks a run as going on; a failure run counts against its incident (a new incident
-  /// starts a new budget).
+  /// Marks a run as going on; a failure run makes its incident the current one (a new
+  /// incident starts a new budget).
   void startRun(Kind kind, const std::optional<Incident>& incident);
 
   TriggerLimits limits_;
+  repair::IncidentBudget budget_;
   bool running_ = false;
+  std::optional<Kind> running_kind_;
   std::optional<Kind> follow_up_;
-  std::optional<Incident> incident_;
-  /// The incident of the waiting failure follow-up, counted when it starts.
+  /// The incident of the waiting failure follow-up, entered when it starts.
   std::optional<Incident> follow_up_incident_;
-  int incident_runs_ = 0;
   bool operator_asked_ = false;
   std::deque<double> arrivals_s_;
 };

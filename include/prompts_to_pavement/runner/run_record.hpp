@@ -88,8 +88,6 @@ struct RunRecord {
 };
 
 nlohmann::json toJson(const RunRecord& record);
-/// {"x": .., "y": .., "yaw": ..}
-nlohmann::json poseJson(const geometry::Pose2D& pose);
 /// Throws nlohmann::json::exception on a malformed record.
 RunRecord runRecordFromJson(const nlohmann::json& json);
 

@@ -10,8 +10,8 @@
 #include "prompts_to_pavement/agents/config.hpp"
 #include "prompts_to_pavement/agents/report.hpp"
 #include "prompts_to_pavement/nav/episode.hpp"
+#include "prompts_to_pavement/repair/incident_budget.hpp"
 #include "prompts_to_pavement/runner/run_record.hpp"
-#include "prompts_to_pavement/verify/verifier.hpp"
 #include "prompts_to_pavement/world/result.hpp"
 #include "prompts_to_pavement/world/scenario.hpp"
 
@@ -32,8 +32,8 @@ struct RunnerSettings {
   std::string output_dir;
   /// false runs the baseline tree alone and checks the scenario's `expect.baseline`.
   bool use_agents = true;
-  /// Patches tried per goal before the runner raises RequestOperator.
-  int max_patch_attempts = 2;
+  /// Pipeline runs per incident before the runner raises RequestOperator.
+  repair::BudgetSettings budget;
 };
 
 /// One line of the timeline the runner prints.
@@ -111,14 +111,5 @@ world::Result<RunSummary> runScenario(const std::string& scenario_path,
 /// episode, its scenario's expectation, its pipeline runs and the screen audit's
 /// disagreements (runScenario calls it once the episode has ended).
 void judgeRun(RunSummary& summary);
-
-/// The verifier as the `verification:` block of the agents configuration sets it, rolling
-/// out `tree_path` ticked at `tick_rate_hz` over in-process `services` (the stack's own
-/// vehicle, controller, monitor and perception; the LiDAR's range bounds what is seen, so
-/// the copies' unseen traffic starts beyond it). The headless runner and the ROS trigger
-/// both verify with it.
-verify::VerifierSettings verifierSettings(const agents::VerificationConfig& config,
-                                          const std::string& tree_path, double tick_rate_hz,
-                                          const nav::InProcessSettings& services);
 
 }  // namespace p2p::runner

@@ -1,0 +1,120 @@
+#pragma once
+
+/// The repair loop both stacks run on a failure: the agent pipeline, then the verification
+/// (and tuning) of its patch, the findings of a rejected patch back to the agents while the
+/// incident's budget lasts, and either a patch to swap or an operator call with its cause.
+/// The headless runner and the ROS trigger keep only their I/O: where the frame, the failure
+/// and the perceived world come from, and where progress, reports and the patch go.
+
+#include <functional>
+#include <optional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
+
+#include "prompts_to_pavement/agents/config.hpp"
+#include "prompts_to_pavement/agents/pipeline.hpp"
+#include "prompts_to_pavement/bt/factory.hpp"
+#include "prompts_to_pavement/nav/in_process_services.hpp"
+#include "prompts_to_pavement/verify/perceived_world.hpp"
+#include "prompts_to_pavement/verify/verifier.hpp"
+
+namespace p2p::repair {
+
+/// Why the operator is called instead of a swap.
+enum class OperatorCause {
+  no_patch,           ///< the agents returned no patch (the pipeline's reason says why)
+  no_verified_patch,  ///< every patch of the incident's budget failed verification
+  budget,             ///< the incident's pipeline runs were used up before this failure
+  no_perception,      ///< the patch cannot be verified: the car's pose is unknown
+};
+
+const char* toString(OperatorCause cause);
+
+struct OperatorCall {
+  OperatorCause cause = OperatorCause::no_patch;
+  std::string message;
+};
+
+struct RepairRequest {
+  cv::Mat frame_bgr;  ///< what the Descriptor sees
+  /// FailureContext::toJson(), or instructionOnlyContext() for an instruction alone.
+  nlohmann::json failure_context = nlohmann::json::object();
+  std::string operator_instruction;
+  /// The incident's budget (IncidentBudget): runs used before this request, and left.
+  int pipeline_runs_spent = 0;
+  int pipeline_runs_left = 0;
+};
+
+/// One pipeline run and, when it returned a patch and verification is on, its verification.
+struct RepairAttempt {
+  agents::PipelineResult pipeline;
+  std::optional<verify::Verification> verification;
+  /// The run's report (agents::RunReport::toJson) with its `verification` section.
+  nlohmann::json report;
+};
+
+struct RepairOutcome {
+  /// The patch to swap (verified, or tuned, when verification is on); empty: none.
+  std::string patch_xml;
+  std::optional<OperatorCall> operator_call;
+  int pipeline_runs = 0;
+
+  bool patched() const { return !patch_xml.empty(); }
+};
+
+/// Where the loop's progress goes: the runner's timeline and run folder, the trigger's log
+/// and /agents/report.
+class RepairListener {
+ public:
+  virtual ~RepairListener() = default;
+  /// One line as it happens: each agent call, the validator's acceptance, the verification's
+  /// progress and summary, a re-ask, an operator call.
+  virtual void progress(const std::string& line) = 0;
+  /// Before each pipeline run, with the frame the Descriptor gets.
+  virtual void pipelineRunStarting(const cv::Mat& /*frame*/) {}
+  /// After each pipeline run and its verification.
+  virtual void attemptFinished(const RepairAttempt& /*attempt*/) {}
+};
+
+/// What the car perceives now, for a verification; nullopt when it cannot be known.
+using PerceiveWorld = std::function<std::optional<verify::PerceivedWorld>()>;
+
+/// One line for an agent call: agent (generator: sub-goal, re-ask), latency and tokens, each
+/// token count labelled estimated where the server sent no usage, the error if any.
+std::string describeAgentCall(const agents::AgentCall& call);
+
+/// The operator call once the incident's budget is spent.
+OperatorCall budgetSpent(int pipeline_runs);
+
+class RepairLoop {
+ public:
+  /// `factory` has the node models the verification's rollouts build; `verifier.enabled`
+  /// false swaps validated patches unverified.
+  RepairLoop(const agents::Pipeline& pipeline, const bt::BehaviorTreeFactory& factory,
+             verify::VerifierSettings verifier);
+
+  /// Runs the pipeline up to `request.pipeline_runs_left` times: a patch that verification
+  /// rejects sends its findings (`verification_findings` in the failure context) to the next
+  /// run; a run without a patch ends the loop.
+  RepairOutcome run(const RepairRequest& request, const PerceiveWorld& perceive,
+                    RepairListener& listener) const;
+
+  bool verifies() const { return verifier_.enabled; }
+
+ private:
+  const agents::Pipeline& pipeline_;
+  const bt::BehaviorTreeFactory& factory_;
+  verify::VerifierSettings verifier_;
+};
+
+/// The verifier as the `verification:` block of the agents configuration sets it, rolling
+/// out `tree_path` ticked at `tick_rate_hz` over in-process `services` (the stack's own
+/// vehicle, controller, monitor and perception; the LiDAR's range bounds what is seen, so
+/// the copies' unseen traffic starts beyond it).
+verify::VerifierSettings verifierSettings(const agents::VerificationConfig& config,
+                                          const std::string& tree_path, double tick_rate_hz,
+                                          const nav::InProcessSettings& services);
+
+}  // namespace p2p::repair
