@@ -32,7 +32,7 @@ if(CATKIN_ENABLE_TESTING)
 
   # The screen audit: the whole suite's agentic runs, each patch also verified without the
   # screen; a verification that decides otherwise there, or chooses another setting, fails its
-  # run (README, "Verifying a patch before it drives").
+  # run (docs/verification.md).
   set(P2P_EVAL_AUDIT_XUNIT ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/eval-screen_audit.xml)
   catkin_run_tests_target(eval screen_audit eval-screen_audit.xml
     COMMAND "$<TARGET_FILE:p2p_eval_main> ${CMAKE_CURRENT_SOURCE_DIR}/config/scenarios --modes agentic --audit-screen --jobs 2 --out ${CMAKE_BINARY_DIR}/eval_screen_audit --junit ${P2P_EVAL_AUDIT_XUNIT}"

@@ -41,7 +41,7 @@ agents:
 # it drives; it is swapped only when every copy passes, else its numeric ports are searched,
 # then the agents are asked again with the findings, then the operator is called; the
 # headless runner and the ROS trigger both do it. A verification takes seconds to minutes of
-# wall time (README, "Verifying a patch before it drives"); verify: false swaps a validated
+# wall time (docs/verification.md); verify: false swaps a validated
 # patch unverified, for experiments.
 verification:
   verify: true                    # false swaps each validated patch unverified
