@@ -1,6 +1,7 @@
 # eval: the scenario suite evaluator p2p_eval: scene generation, worker processes running
 # p2p_run_scenario, results, summaries (pass rates, Table I, driving scores) and plots.
 add_library(p2p_eval STATIC
+  src/eval/diff.cpp
   src/eval/scene_generator.cpp
   src/eval/scores.cpp
   src/eval/summary.cpp
@@ -15,10 +16,11 @@ add_dependencies(p2p_eval_main p2p_run_scenario)
 install(TARGETS p2p_eval_main RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 p2p_add_gtest(test_eval SOURCES test/eval/test_scores.cpp test/eval/test_scene_generator.cpp
-  test/eval/test_suite.cpp LIBS p2p_eval gtest_main)
+  test/eval/test_suite.cpp test/eval/test_diff.cpp LIBS p2p_eval gtest_main)
 if(TARGET test_eval)
-  add_dependencies(test_eval p2p_run_scenario)
-  target_compile_definitions(test_eval PRIVATE P2P_RUN_SCENARIO="$<TARGET_FILE:p2p_run_scenario>")
+  add_dependencies(test_eval p2p_run_scenario p2p_eval_main)
+  target_compile_definitions(test_eval PRIVATE P2P_RUN_SCENARIO="$<TARGET_FILE:p2p_run_scenario>"
+                             P2P_EVAL="$<TARGET_FILE:p2p_eval_main>")
 endif()
 
 # The CI subset of the scenario suite in both modes, through p2p_eval, as one xunit file that

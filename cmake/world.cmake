@@ -2,6 +2,7 @@
 find_package(yaml-cpp REQUIRED)
 add_library(p2p_world STATIC
   src/world/yaml_reader.cpp
+  src/world/goal_rules.cpp
   src/world/road.cpp
   src/world/obstacle.cpp
   src/world/occupancy_grid.cpp

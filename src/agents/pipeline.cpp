@@ -227,7 +227,9 @@ PipelineResult Pipeline::run(const PipelineInput& input) const {
       reason = "deadline of " + std::to_string(config_.pipeline.deadline_ms) +
                " ms passed in the " + capitalized(agent) + ": " + error.message;
     }
-    return finish(std::move(report), PipelineOutcome::kFailSafe, reason, start);
+    PipelineResult result = finish(std::move(report), PipelineOutcome::kFailSafe, reason, start);
+    result.error_kind = error.kind;
+    return result;
   };
   auto checkJson = [](const nlohmann::json& schema) {
     return [&schema](const std::string& raw) { return checkJsonAnswer(raw, schema); };
@@ -289,7 +291,9 @@ PipelineResult Pipeline::run(const PipelineInput& input) const {
       reason += " " + problem.describe() + ";";
     }
     reason.pop_back();
-    return finish(std::move(report), PipelineOutcome::kFailSafe, reason, start);
+    PipelineResult result = finish(std::move(report), PipelineOutcome::kFailSafe, reason, start);
+    result.error_kind = ErrorKind::kInvalidTree;
+    return result;
   }
   return finish(std::move(report), PipelineOutcome::kPatched, "", start, joined_xml);
 }

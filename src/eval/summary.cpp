@@ -82,6 +82,7 @@ SuiteSummary summarize(const std::vector<runner::RunRecord>& records) {
     }
     mode.collisions += record.collisionCount();
     for (const auto& [kind, count] : record.interventions) mode.interventions[kind] += count;
+    if (!record.operator_cause.empty()) ++mode.operator_causes[record.operator_cause];
     for (const auto& [decision, count] : record.verifications) {
       mode.verifications[decision] += count;
     }
@@ -210,6 +211,20 @@ std::string toMarkdown(const SuiteSummary& summary) {
     out << " | " << verified("verified") << " / " << verified("tuned") << " / "
         << verified("unresolved") << " / " << verified("rejected") << " |\n";
   }
+  out << "\n## Operator calls by cause\n\n"
+      << "planned: the patch asked for the operator; no_verified_patch: every patch failed "
+         "verification (the two a scenario's `expect: operator` accepts); the others say which "
+         "part failed.\n\n| mode | calls | by cause |\n| --- | --- | --- |\n";
+  for (const auto& mode : modes) {
+    const ModeSummary& result = summary.modes.at(mode);
+    int calls = 0;
+    std::string causes;
+    for (const auto& [cause, count] : result.operator_causes) {
+      calls += count;
+      causes += (causes.empty() ? "" : ", ") + cause + " " + std::to_string(count);
+    }
+    out << "| " << mode << " | " << calls << " | " << (causes.empty() ? "—" : causes) << " |\n";
+  }
   out << "\n## Generation efficiency (the paper's Table I)\n\n"
       << "Per scene where the agent pipeline ran (" << summary.pipeline_scenes
       << " scenes): generation time GT in seconds and token count TC (prompt + completion) of "
@@ -263,7 +278,8 @@ nlohmann::json toJson(const SuiteSummary& summary) {
                    {"driving_score", mode.driving_score},
                    {"collisions", mode.collisions},
                    {"interventions", mode.interventions},
-                   {"verifications", mode.verifications}};
+                   {"verifications", mode.verifications},
+                   {"operator_causes", mode.operator_causes}};
   }
   nlohmann::json agents = nlohmann::json::object();
   for (const auto& [name, cost] : summary.agents) {

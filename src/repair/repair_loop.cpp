@@ -17,16 +17,49 @@ std::string formatMs(double ms) {
 
 const char* toString(OperatorCause cause) {
   switch (cause) {
-    case OperatorCause::no_patch:
-      return "no_patch";
+    case OperatorCause::planned:
+      return "planned";
     case OperatorCause::no_verified_patch:
       return "no_verified_patch";
+    case OperatorCause::not_critical:
+      return "not_critical";
+    case OperatorCause::endpoint:
+      return "endpoint";
+    case OperatorCause::invalid_answer:
+      return "invalid_answer";
+    case OperatorCause::deadline:
+      return "deadline";
     case OperatorCause::budget:
       return "budget";
     case OperatorCause::no_perception:
       return "no_perception";
   }
   return "unknown";
+}
+
+bool isExpectedOperatorCause(OperatorCause cause) {
+  return cause == OperatorCause::planned || cause == OperatorCause::no_verified_patch;
+}
+
+OperatorCause causeOfNoPatch(const agents::PipelineResult& result) {
+  if (result.outcome == agents::PipelineOutcome::kNotCritical) return OperatorCause::not_critical;
+  switch (result.error_kind.value_or(agents::ErrorKind::kConnection)) {
+    case agents::ErrorKind::kDeadline:
+      return OperatorCause::deadline;
+    case agents::ErrorKind::kRefusal:
+    case agents::ErrorKind::kTruncated:
+    case agents::ErrorKind::kInvalidAnswer:
+    case agents::ErrorKind::kInvalidTree:
+      return OperatorCause::invalid_answer;
+    case agents::ErrorKind::kConfig:
+    case agents::ErrorKind::kConnection:
+    case agents::ErrorKind::kTimeout:
+    case agents::ErrorKind::kHttpStatus:
+    case agents::ErrorKind::kInvalidResponse:
+    case agents::ErrorKind::kResponseTooLarge:
+      break;
+  }
+  return OperatorCause::endpoint;
 }
 
 std::string describeAgentCall(const agents::AgentCall& call) {
@@ -53,6 +86,10 @@ RepairLoop::RepairLoop(const agents::Pipeline& pipeline, const bt::BehaviorTreeF
                        verify::VerifierSettings verifier)
     : pipeline_(pipeline), factory_(factory), verifier_(std::move(verifier)) {}
 
+nlohmann::json toJson(const OperatorCall& call) {
+  return {{"cause", toString(call.cause)}, {"message", call.message}};
+}
+
 RepairOutcome RepairLoop::run(const RepairRequest& request, const PerceiveWorld& perceive,
                               RepairListener& listener) const {
   RepairOutcome outcome;
@@ -66,6 +103,12 @@ RepairOutcome RepairLoop::run(const RepairRequest& request, const PerceiveWorld&
   input.operator_instruction = request.operator_instruction;
   verify::VerifierSettings verifying = verifier_;
   verifying.progress = [&listener](const std::string& line) { listener.progress(line); };
+  // The attempt's report, with the operator call it ended in, if any, goes to the listener.
+  const auto finishAttempt = [&](RepairAttempt& attempt, std::optional<OperatorCall> call) {
+    if (call) attempt.report["operator_call"] = toJson(*call);
+    listener.attemptFinished(attempt);
+    outcome.operator_call = std::move(call);
+  };
 
   while (outcome.pipeline_runs < request.pipeline_runs_left) {
     ++outcome.pipeline_runs;
@@ -78,45 +121,48 @@ RepairOutcome RepairLoop::run(const RepairRequest& request, const PerceiveWorld&
       listener.progress(describeAgentCall(call));
     }
     if (result.outcome != agents::PipelineOutcome::kPatched) {
-      listener.attemptFinished(attempt);
-      outcome.operator_call = OperatorCall{
-          OperatorCause::no_patch,
-          std::string("agents: ") + agents::toString(result.outcome) + ": " + result.reason};
+      finishAttempt(attempt,
+                    OperatorCall{causeOfNoPatch(result), std::string("agents: ") +
+                                                             agents::toString(result.outcome) +
+                                                             ": " + result.reason});
       return outcome;
     }
     listener.progress("validator: patch accepted (" +
                       std::to_string(result.report.validator_messages.size()) +
                       " problems fixed by re-asks), pipeline " + formatMs(result.report.total_ms));
     if (!verifier_.enabled) {
-      listener.attemptFinished(attempt);
+      finishAttempt(attempt, std::nullopt);
       outcome.patch_xml = result.xml;
       return outcome;
     }
     const std::optional<verify::PerceivedWorld> world = perceive();
     if (!world) {
-      listener.attemptFinished(attempt);
-      outcome.operator_call =
+      finishAttempt(
+          attempt,
           OperatorCall{OperatorCause::no_perception,
-                       "the patch cannot be verified: no pose of the car in the map frame"};
+                       "the patch cannot be verified: no pose of the car in the map frame"});
       return outcome;
     }
     attempt.verification = verify::verifyAndTune(*world, result.xml, factory_, verifying);
     const verify::Verification& verification = *attempt.verification;
     attempt.report["verification"] = verification.toJson();
     listener.progress(verification.summary());
-    listener.attemptFinished(attempt);
     if (verification.decision != verify::Decision::rejected) {
+      finishAttempt(attempt, std::nullopt);
       outcome.patch_xml = verification.xml;
       return outcome;
     }
     if (outcome.pipeline_runs >= request.pipeline_runs_left) {
-      outcome.operator_call = OperatorCall{
-          OperatorCause::no_verified_patch,
-          "no patch passes verification after " +
-              std::to_string(request.pipeline_runs_spent + outcome.pipeline_runs) +
-              " attempts; stopped and waiting for an operator: " + verification.reason()};
+      finishAttempt(
+          attempt,
+          OperatorCall{
+              OperatorCause::no_verified_patch,
+              "no patch passes verification after " +
+                  std::to_string(request.pipeline_runs_spent + outcome.pipeline_runs) +
+                  " attempts; stopped and waiting for an operator: " + verification.reason()});
       return outcome;
     }
+    finishAttempt(attempt, std::nullopt);
     input.failure_context["verification_findings"] = verification.verdict.findings();
     listener.progress("re-asking the agents with the verification's findings");
   }

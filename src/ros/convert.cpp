@@ -8,6 +8,7 @@
 
 #include "prompts_to_pavement/geometry/angles.hpp"
 #include "prompts_to_pavement/sim/renderer.hpp"
+#include "prompts_to_pavement/world/goal_rules.hpp"
 
 namespace p2p::ros {
 
@@ -55,56 +56,6 @@ geometry_msgs::PoseStamped transformPose(const geometry_msgs::TransformStamped& 
   return result;
 }
 
-namespace {
-
-std::string formatPoint(const Pose2D& pose) {
-  char text[64];
-  std::snprintf(text, sizeof(text), "(%.2f, %.2f)", pose.x, pose.y);
-  return text;
-}
-
-/// Why the lane rules keep a car driving `our_direction` from stopping at `goal` (on the
-/// road), or nullopt: the goal must lie in a lane of our direction or on the shoulder
-/// beside one, and face along it.
-std::optional<std::string> laneRuleRefusal(const Pose2D& goal, const world::Road& road,
-                                           world::LaneDirection our_direction) {
-  const geometry::PolylineProjection projection = road.locate(geometry::position(goal));
-  const world::Lane* lane = nullptr;
-  if (const auto match = road.laneAt(geometry::position(goal))) {
-    lane = match->lane;
-  } else {
-    // On a shoulder: the lane beside it.
-    for (const world::Lane& candidate : road.lanes()) {
-      if (!lane || std::abs(candidate.offset - projection.lateral_m) <
-                       std::abs(lane->offset - projection.lateral_m)) {
-        lane = &candidate;
-      }
-    }
-  }
-  if (lane && lane->direction != our_direction) {
-    return "goal " + formatPoint(goal) + " lies " +
-           (road.laneAt(geometry::position(goal)) ? "in" : "on the shoulder beside") + " lane '" +
-           lane->id + "', which runs against our direction (" + world::toString(our_direction) +
-           "); the lane rules never let the car stop there";
-  }
-  const double travel_heading =
-      our_direction == world::LaneDirection::forward
-          ? projection.heading_rad
-          : geometry::normalizeAngle(projection.heading_rad + geometry::kPi);
-  const double off = std::abs(geometry::normalizeAngle(goal.yaw - travel_heading));
-  if (off > 0.5 * geometry::kPi) {
-    char text[200];
-    std::snprintf(text, sizeof(text),
-                  "goal %s faces backwards: its heading %.2f rad is %.2f rad off the lane's "
-                  "direction of travel (%.2f rad there); the car may not drive against it",
-                  formatPoint(goal).c_str(), goal.yaw, off, travel_heading);
-    return std::string(text);
-  }
-  return std::nullopt;
-}
-
-}  // namespace
-
 p2p::Result<Pose2D, std::string> goalFromMsg(const geometry_msgs::PoseStamped& goal,
                                              const world::Road& road,
                                              world::LaneDirection our_direction) {
@@ -130,11 +81,7 @@ p2p::Result<Pose2D, std::string> goalFromMsg(const geometry_msgs::PoseStamped& g
   unit.z /= norm;
   unit.w /= norm;
   const Pose2D pose{p.x, p.y, yawOf(unit)};
-  if (!road.isDrivable(geometry::position(pose), /*include_shoulder=*/true)) {
-    return "goal " + formatPoint(pose) +
-           " is off the road (expected a point on a lane or shoulder)";
-  }
-  if (const auto refusal = laneRuleRefusal(pose, road, our_direction)) return *refusal;
+  if (const auto refusal = world::goalRefusal(pose, road, our_direction)) return *refusal;
   return pose;
 }
 

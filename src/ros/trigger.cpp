@@ -303,8 +303,7 @@ void Trigger::admit(Admission admission, Request request) {
                         settings_.limits.max_arrivals_per_window, settings_.limits.window_s);
       return;
     case Admission::budget_spent:
-      requestOperator("no working patch after " + std::to_string(gate_.incidentRuns()) +
-                      " pipeline runs for this incident");
+      requestOperator(repair::budgetSpent(gate_.incidentRuns()).message);
       return;
     case Admission::budget_spent_again:
       ROS_WARN_THROTTLE(5.0, "trigger: this incident's budget is spent; the operator was asked");
@@ -349,12 +348,12 @@ int Trigger::run(const Request& request) {
       repair_request, [this] { return perceivedWorld(); }, listener);
   if (outcome.operator_call) {
     const repair::OperatorCall& call = *outcome.operator_call;
-    ROS_WARN("trigger: no patch (%s: %s)", repair::toString(call.cause), call.message.c_str());
+    ROS_WARN("trigger: no patch (%s): %s", repair::toString(call.cause), call.message.c_str());
     // An instruction's run that brings no patch is reported, not escalated: the operator
-    // who sent it is there. A rejected or unverifiable patch is escalated either way.
-    if (request.from_failure || call.cause != repair::OperatorCause::no_patch) {
-      requestOperator(call.message);
-    }
+    // who sent it is there. A patch that was refused is escalated either way.
+    const bool patch_refused = call.cause == repair::OperatorCause::no_verified_patch ||
+                               call.cause == repair::OperatorCause::no_perception;
+    if (request.from_failure || patch_refused) requestOperator(call.message);
     return outcome.pipeline_runs;
   }
   load(outcome.patch_xml, request);

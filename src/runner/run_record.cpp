@@ -71,6 +71,7 @@ nlohmann::json toJson(const RunRecord& record) {
           {"pipeline_runs", record.pipeline_runs},
           {"swaps", record.swaps},
           {"operator_calls", record.operator_calls},
+          {"operator_cause", record.operator_cause},
           {"verifications", record.verifications},
           {"screen_disagreements", record.screen_disagreements},
           {"interventions", record.interventions},
@@ -101,6 +102,7 @@ RunRecord runRecordFromJson(const nlohmann::json& json) {
   record.pipeline_runs = json.at("pipeline_runs").get<int>();
   record.swaps = json.at("swaps").get<int>();
   record.operator_calls = json.at("operator_calls").get<int>();
+  record.operator_cause = json.value("operator_cause", std::string());
   // Records written before patches were verified have none.
   record.verifications =
       json.value("verifications", nlohmann::json::object()).get<std::map<std::string, int>>();

@@ -25,6 +25,7 @@
 #include "prompts_to_pavement/runner/top_down_view.hpp"
 #include "prompts_to_pavement/verify/perceived_world.hpp"
 #include "prompts_to_pavement/verify/verifier.hpp"
+#include "prompts_to_pavement/world/goal_rules.hpp"
 
 namespace p2p::runner {
 namespace fs = std::filesystem;
@@ -97,8 +98,14 @@ FailureSource failureSource(const std::string& reason, bool patched) {
   return in_slot ? FailureSource::patch : FailureSource::baseline;
 }
 
-/// Unusable input: a car that starts inside an obstacle or not wholly on the road.
+/// Unusable input: a car that starts inside an obstacle or not wholly on the road, or a goal
+/// the lane rules refuse (the navigator's rule for each goal it is sent).
 std::optional<std::string> startProblem(const sim::Simulation& simulation) {
+  const world::Scenario& scenario = simulation.scenario();
+  if (const auto refusal =
+          world::goalRefusal(scenario.goal, scenario.road, world::egoLaneDirection(scenario))) {
+    return *refusal;
+  }
   for (const world::Collision& contact : simulation.contacts()) {
     if (contact.kind == world::Collision::Kind::road_edge) {
       return "the car's footprint at the start " + formatPoint(simulation.scenario().ego) +
@@ -162,7 +169,13 @@ void judgeRun(RunSummary& summary) {
   } else {
     summary.outcome_label = nav::toString(result.outcome);
   }
-  const bool as_expected = summary.outcome && *summary.outcome == summary.expected;
+  // An operator call matches `expect: operator` only when the stack chose it: a dead model
+  // server or answers that stayed invalid leave the car with the operator too.
+  const bool operator_chosen =
+      summary.outcome != world::ExpectedOutcome::operator_request ||
+      (summary.operator_cause && repair::isExpectedOperatorCause(*summary.operator_cause));
+  const bool as_expected =
+      summary.outcome && *summary.outcome == summary.expected && operator_chosen;
   // A scene the baseline handles alone must not cost a pipeline run.
   const bool agents_needless = summary.mode == "agentic" && summary.pipeline_runs > 0 &&
                                summary.scenario.expect.baseline == world::ExpectedOutcome::success;
@@ -170,10 +183,15 @@ void judgeRun(RunSummary& summary) {
   summary.passed = ended_as_expected && summary.screen_disagreements == 0;
   std::ostringstream why;
   why << summary.outcome_label;
+  if (summary.operator_cause) why << " (" << repair::toString(*summary.operator_cause) << ")";
   if (as_expected) {
     why << " as expected";
   } else {
     why << ", expected " << world::toString(summary.expected);
+  }
+  if (!operator_chosen) {
+    why << ", but the operator was called because a part failed, not as planned: "
+        << result.operator_message;
   }
   if (agents_needless) {
     why << ", but the agents ran " << summary.pipeline_runs
@@ -187,11 +205,11 @@ void judgeRun(RunSummary& summary) {
     why << ": " << result.collision_count << " collision(s), the first with "
         << summary.collisions.front().second << " at t=" << std::fixed << std::setprecision(1)
         << summary.collisions.front().first << " s";
-  } else if (!ended_as_expected && !summary.failures.empty()) {
+  } else if (!ended_as_expected && operator_chosen && !summary.failures.empty()) {
     const FailureRecord& last = summary.failures.back();
     why << ": last " << toString(last.source) << " FAILURE at " << formatPoint(last.pose) << ": "
         << last.reason;
-  } else if (!ended_as_expected) {
+  } else if (!ended_as_expected && operator_chosen) {
     why << std::fixed << std::setprecision(1) << ": stopped " << result.distance_to_goal_m
         << " m from the goal at t=" << result.end_time_s << " s";
   }
@@ -222,6 +240,7 @@ RunRecord toRunRecord(const RunSummary& summary) {
   record.pipeline_runs = summary.pipeline_runs;
   record.swaps = summary.swaps;
   record.operator_calls = episode.operator_message.empty() ? 0 : 1;
+  if (summary.operator_cause) record.operator_cause = repair::toString(*summary.operator_cause);
   record.verifications = summary.verifications;
   record.screen_disagreements = summary.screen_disagreements;
   for (const control::Intervention& intervention : episode.interventions) {
@@ -373,9 +392,13 @@ class ScenarioRun final : public repair::RepairListener {
     };
     const repair::RepairOutcome repaired = agents_->loop->run(request, perceive, *this);
     budget_.spend(repaired.pipeline_runs);
-    if (repaired.operator_call) {
-      running.services().requestOperator(repaired.operator_call->message);
-      timeline_.add(failure.time_s, "RequestOperator: " + repaired.operator_call->message);
+    if (const auto& call = repaired.operator_call) {
+      // A spent budget ends the repair before any pipeline run, so no report carries it yet.
+      if (repaired.pipeline_runs == 0) reports_.push_back({{"operator_call", toJson(*call)}});
+      summary_.operator_cause = call->cause;
+      running.services().requestOperator(call->message);
+      timeline_.add(failure.time_s, std::string("RequestOperator (") +
+                                        repair::toString(call->cause) + "): " + call->message);
       return nav::FailureResponse::end_episode;
     }
     const auto swapped = slot_.load(repaired.patch_xml, nav::patchValidatorOptions());

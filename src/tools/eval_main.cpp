@@ -12,6 +12,7 @@
 #include <thread>
 #include <vector>
 
+#include "prompts_to_pavement/eval/diff.hpp"
 #include "prompts_to_pavement/eval/scene_generator.hpp"
 #include "prompts_to_pavement/eval/suite.hpp"
 #include "prompts_to_pavement/eval/summary.hpp"
@@ -31,6 +32,7 @@ int usage() {
                ".txt list\n"
                "       p2p_eval --generate N --seed S [--family F] [--no-run] [options]\n"
                "       p2p_eval merge DIR... [--out DIR]  combine shards into one summary\n"
+               "       p2p_eval diff BEFORE AFTER       compare two result folders run for run\n"
                "options:\n"
                "  --modes baseline,agentic   modes to run (default both)\n"
                "  --jobs N                   worker processes (default: the number of cores)\n"
@@ -44,7 +46,8 @@ int usage() {
                "                             fails where that decides otherwise\n"
                "  --junit FILE               also write a JUnit XML report\n"
                "exit code: 0 every run matched its expect, 1 some did not, 2 unusable input (bad\n"
-               "options, or a scenario that does not load or starts the car in an obstacle)\n";
+               "options, or a scenario that does not load or starts the car in an obstacle);\n"
+               "diff: 0 no run that passed before fails now, 1 some does, 2 unreadable folders\n";
   return kUnusableInput;
 }
 
@@ -131,11 +134,28 @@ int merge(const std::vector<std::string>& args) {
   return finish(records.value(), out_dir.empty() ? defaultOutDir() : out_dir, "");
 }
 
+int diff(const std::vector<std::string>& args) {
+  if (args.size() != 2) return usage();
+  std::vector<std::vector<runner::RunRecord>> sets;
+  for (const std::string& dir : args) {
+    const auto records = eval::readResults((fs::path(dir) / "results.jsonl").string());
+    if (!records) {
+      std::cerr << "p2p_eval diff: " << records.error() << '\n';
+      return kUnusableInput;
+    }
+    sets.push_back(records.value());
+  }
+  const eval::ResultsDiff changes = eval::diffResults(sets[0], sets[1]);
+  std::cout << eval::formatDiff(changes);
+  return changes.regressed() ? kSomeNotPassed : kAllPassed;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   std::vector<std::string> args(argv + 1, argv + argc);
   if (!args.empty() && args[0] == "merge") return merge({args.begin() + 1, args.end()});
+  if (!args.empty() && args[0] == "diff") return diff({args.begin() + 1, args.end()});
 
   std::string suite;
   std::vector<std::string> modes = {"baseline", "agentic"};

@@ -229,13 +229,46 @@ TEST_F(RepairLoopTest, AServerErrorEndsInAnOperatorCallWithThePipelinesReason) {
       repair({ScriptedReply(500, errorBody("model overloaded"))}, true, nothingPerceived);
   EXPECT_FALSE(outcome.patched());
   ASSERT_TRUE(outcome.operator_call);
-  EXPECT_EQ(outcome.operator_call->cause, OperatorCause::no_patch);
+  EXPECT_EQ(outcome.operator_call->cause, OperatorCause::endpoint);
   EXPECT_EQ(outcome.operator_call->message.rfind("agents: fail_safe: Descriptor failed: ", 0), 0u)
       << outcome.operator_call->message;
   EXPECT_NE(outcome.operator_call->message.find("model overloaded"), std::string::npos);
   EXPECT_EQ(outcome.pipeline_runs, 1) << "no re-run without a patch to learn from";
   ASSERT_EQ(listener_.attempts.size(), 1u);
   EXPECT_EQ(listener_.attempts[0].report["outcome"], "fail_safe");
+  EXPECT_EQ(listener_.attempts[0].report["operator_call"]["cause"], "endpoint");
+  EXPECT_EQ(listener_.attempts[0].report["operator_call"]["message"],
+            outcome.operator_call->message);
+}
+
+TEST_F(RepairLoopTest, ProseUntilTheReAsksAreSpentIsAnInvalidAnswer) {
+  const RepairOutcome outcome =
+      repair({ScriptedReply(200, completionBody("I think it is fine."))}, true, nothingPerceived);
+  ASSERT_TRUE(outcome.operator_call);
+  EXPECT_EQ(outcome.operator_call->cause, OperatorCause::invalid_answer)
+      << outcome.operator_call->message;
+}
+
+TEST_F(RepairLoopTest, ASceneJudgedNotCriticalIsNotAPlannedStop) {
+  json scene = json::parse(sceneAnswer());
+  scene["isCritical"] = false;
+  const RepairOutcome outcome =
+      repair({ScriptedReply(200, completionBody(scene.dump()))}, true, nothingPerceived);
+  ASSERT_TRUE(outcome.operator_call);
+  EXPECT_EQ(outcome.operator_call->cause, OperatorCause::not_critical);
+  EXPECT_EQ(
+      outcome.operator_call->message.rfind("agents: not_critical: Descriptor: not critical", 0), 0u)
+      << outcome.operator_call->message;
+  EXPECT_FALSE(isExpectedOperatorCause(outcome.operator_call->cause));
+}
+
+TEST_F(RepairLoopTest, ASlowServerEndsAtTheDeadline) {
+  config_.pipeline.deadline_ms = 50;
+  const RepairOutcome outcome =
+      repair({ScriptedReply(200, completionBody(sceneAnswer()), {}, 400)}, true, nothingPerceived);
+  ASSERT_TRUE(outcome.operator_call);
+  EXPECT_EQ(outcome.operator_call->cause, OperatorCause::deadline)
+      << outcome.operator_call->message;
 }
 
 TEST_F(RepairLoopTest, APatchThatCannotBeVerifiedIsNeverReturned) {
@@ -249,11 +282,22 @@ TEST_F(RepairLoopTest, APatchThatCannotBeVerifiedIsNeverReturned) {
   EXPECT_FALSE(listener_.attempts[0].verification);
 }
 
-TEST(OperatorCause, HasTextForReports) {
-  EXPECT_STREQ(toString(OperatorCause::no_patch), "no_patch");
-  EXPECT_STREQ(toString(OperatorCause::no_verified_patch), "no_verified_patch");
-  EXPECT_STREQ(toString(OperatorCause::budget), "budget");
-  EXPECT_STREQ(toString(OperatorCause::no_perception), "no_perception");
+TEST(OperatorCause, HasTextForReportsAndOnlyTheStacksOwnChoicesAreExpected) {
+  const std::vector<std::pair<OperatorCause, const char*>> causes = {
+      {OperatorCause::planned, "planned"},
+      {OperatorCause::no_verified_patch, "no_verified_patch"},
+      {OperatorCause::not_critical, "not_critical"},
+      {OperatorCause::endpoint, "endpoint"},
+      {OperatorCause::invalid_answer, "invalid_answer"},
+      {OperatorCause::deadline, "deadline"},
+      {OperatorCause::budget, "budget"},
+      {OperatorCause::no_perception, "no_perception"}};
+  for (const auto& [cause, text] : causes) {
+    EXPECT_STREQ(toString(cause), text);
+    EXPECT_EQ(isExpectedOperatorCause(cause),
+              cause == OperatorCause::planned || cause == OperatorCause::no_verified_patch)
+        << text;
+  }
 }
 
 }  // namespace

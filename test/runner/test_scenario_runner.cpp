@@ -191,6 +191,38 @@ TEST(ScenarioRunner, UnreachableEndpointStopsTheCarAndRaisesTheOperatorWithoutAS
       << run->episode.operator_message;
   ASSERT_FALSE(run->episode.trajectory.empty());
   EXPECT_NEAR(run->episode.trajectory.back().speed_m_s, 0.0, 0.1);
+  EXPECT_EQ(run->operator_cause, repair::OperatorCause::endpoint);
+  EXPECT_EQ(toRunRecord(run.value()).operator_cause, "endpoint");
+}
+
+TEST(ScenarioRunner, AClosedRoadPassesOnlyWhenTheStackChoseTheOperator) {
+  // A dead model server also leaves the car with the operator: that is not the expected one.
+  RunnerSettings dead = settingsFor("closed_road_dead_endpoint", true);
+  dead.agents_config = agentsConfigFor("http://127.0.0.1:9/v1");
+  std::ostringstream dead_log;
+  const auto unreached = runScenario(scenarioPath("closed_road_barriers"), dead, dead_log);
+  ASSERT_TRUE(unreached.ok()) << unreached.error();
+  EXPECT_EQ(unreached->outcome, world::ExpectedOutcome::operator_request);
+  EXPECT_EQ(unreached->operator_cause, repair::OperatorCause::endpoint);
+  EXPECT_FALSE(unreached->passed);
+  EXPECT_EQ(unreached->verdict.rfind("operator (endpoint), expected operator, but the operator was "
+                                     "called because a part failed, not as planned: agents: "
+                                     "fail_safe: Descriptor failed: ",
+                                     0),
+            0u)
+      << unreached->verdict;
+  EXPECT_NE(dead_log.str().find("RequestOperator (endpoint): agents: fail_safe:"),
+            std::string::npos)
+      << dead_log.str();
+
+  std::ostringstream log;
+  const auto run = runScenario(scenarioPath("closed_road_barriers"),
+                               settingsFor("closed_road_offline", true), log);
+  ASSERT_TRUE(run.ok()) << run.error();
+  EXPECT_TRUE(run->passed) << run->verdict << "\n" << log.str();
+  ASSERT_TRUE(run->operator_cause);
+  EXPECT_TRUE(repair::isExpectedOperatorCause(*run->operator_cause))
+      << repair::toString(*run->operator_cause);
 }
 
 TEST(ScenarioRunner, BrokenScenarioFileIsReportedWithItsLoaderMessage) {
@@ -292,6 +324,19 @@ TEST(ScenarioRunner, ACarThatDoesNotStartWhollyOnTheRoadIsUnusableInput) {
       << run.error();
 }
 
+TEST(ScenarioRunner, AGoalInTheOncomingLaneIsUnusableInputAsTheNavigatorRefusesIt) {
+  const std::string path =
+      scenarioVariant("open_road", "goal: {x: 120, y: -1.75", "goal: {x: 120, y: 1.75");
+  std::ostringstream log;
+  const auto run = runScenario(path, settingsFor("goal_oncoming", false), log);
+  ASSERT_FALSE(run.ok());
+  EXPECT_NE(run.error().find(": goal (120.00, 1.75) lies in lane 'oncoming', which runs against "
+                             "our direction (forward); the lane rules never let the car stop "
+                             "there"),
+            std::string::npos)
+      << run.error();
+}
+
 /// A model that answers every scene with a patch that fails: by default at once.
 std::vector<agents::testing::ScriptedReply> failingPatchScript(
     const std::string& patch =
@@ -378,6 +423,9 @@ TEST(ScenarioRunner, APatchThatFailsVerificationIsNeverSwappedAndTheOperatorIsTo
   ASSERT_EQ(verification.at("outcomes").size(), 16u);
   EXPECT_EQ(verification.at("outcomes")[0].at("outcome"), "patch_failed");
   EXPECT_EQ(verification.at("search").size(), 8u) << "every setting tried is reported";
+  EXPECT_FALSE(report[0].contains("operator_call"));
+  EXPECT_EQ(report[1].at("operator_call").at("cause"), "no_verified_patch");
+  EXPECT_EQ(run->operator_cause, repair::OperatorCause::no_verified_patch);
   EXPECT_EQ(toRunRecord(run.value()).verifications.at("rejected"), 2);
 }
 

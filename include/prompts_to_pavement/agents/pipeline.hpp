@@ -2,6 +2,7 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,7 @@
 #include "prompts_to_pavement/agents/catalog_text.hpp"
 #include "prompts_to_pavement/agents/chat_client.hpp"
 #include "prompts_to_pavement/agents/config.hpp"
+#include "prompts_to_pavement/agents/error.hpp"
 #include "prompts_to_pavement/agents/prompts.hpp"
 #include "prompts_to_pavement/agents/report.hpp"
 #include "prompts_to_pavement/agents/subtree.hpp"
@@ -31,6 +33,9 @@ struct PipelineResult {
   PipelineOutcome outcome = PipelineOutcome::kFailSafe;
   std::string xml;  ///< empty unless kPatched; always passed the validator
   std::string reason;
+  /// The error that ended a kFailSafe run (kInvalidTree for a joined tree the validator
+  /// refuses); unset otherwise.
+  std::optional<ErrorKind> error_kind;
   RunReport report;
 };
 

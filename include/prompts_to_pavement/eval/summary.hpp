@@ -39,6 +39,8 @@ struct ModeSummary {
   /// Candidate patches over the mode's runs by the verification's decision (verified,
   /// tuned, rejected).
   std::map<std::string, int> verifications;
+  /// Operator calls over the mode's runs by cause (repair::OperatorCause as text).
+  std::map<std::string, int> operator_causes;
   int interventionCount() const;
 };
 

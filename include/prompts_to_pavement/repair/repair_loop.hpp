@@ -22,20 +22,35 @@
 
 namespace p2p::repair {
 
-/// Why the operator is called instead of a swap.
+/// Why the operator is called instead of a swap. Only `planned` and `no_verified_patch` are
+/// the answers of a working stack to a road it cannot pass; the others say that a part
+/// failed.
 enum class OperatorCause {
-  no_patch,           ///< the agents returned no patch (the pipeline's reason says why)
+  planned,            ///< the patch itself asks for the operator (RequestOperator), as planned
   no_verified_patch,  ///< every patch of the incident's budget failed verification
+  not_critical,       ///< the Descriptor judged the scene not critical, so nothing was planned
+  endpoint,           ///< the model server could not be reached or kept failing
+  invalid_answer,     ///< answers stayed invalid after the re-asks
+  deadline,           ///< the pipeline's deadline passed
   budget,             ///< the incident's pipeline runs were used up before this failure
   no_perception,      ///< the patch cannot be verified: the car's pose is unknown
 };
 
 const char* toString(OperatorCause cause);
 
+/// True for the causes a scenario's `expect: operator` accepts: planned, no_verified_patch.
+bool isExpectedOperatorCause(OperatorCause cause);
+
+/// The cause of a pipeline run that returned no patch, from its outcome and error kind.
+OperatorCause causeOfNoPatch(const agents::PipelineResult& result);
+
 struct OperatorCall {
-  OperatorCause cause = OperatorCause::no_patch;
+  OperatorCause cause = OperatorCause::endpoint;
   std::string message;
 };
+
+/// {"cause": .., "message": ..}, as reports carry it.
+nlohmann::json toJson(const OperatorCall& call);
 
 struct RepairRequest {
   cv::Mat frame_bgr;  ///< what the Descriptor sees
@@ -51,7 +66,8 @@ struct RepairRequest {
 struct RepairAttempt {
   agents::PipelineResult pipeline;
   std::optional<verify::Verification> verification;
-  /// The run's report (agents::RunReport::toJson) with its `verification` section.
+  /// The run's report (agents::RunReport::toJson) with its `verification` section and, when
+  /// the repair ended in an operator call after this run, its `operator_call`.
   nlohmann::json report;
 };
 

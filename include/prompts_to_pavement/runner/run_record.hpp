@@ -69,6 +69,8 @@ struct RunRecord {
   int pipeline_runs = 0;
   int swaps = 0;
   int operator_calls = 0;
+  /// Why the operator was called (repair::OperatorCause as text); empty without a call.
+  std::string operator_cause;
   /// Candidate patches by the verification's decision: verified | tuned | rejected.
   std::map<std::string, int> verifications;
   /// Verifications that decided otherwise without the screen (the screen audit).

@@ -11,6 +11,7 @@
 #include "prompts_to_pavement/agents/report.hpp"
 #include "prompts_to_pavement/nav/episode.hpp"
 #include "prompts_to_pavement/repair/incident_budget.hpp"
+#include "prompts_to_pavement/repair/repair_loop.hpp"
 #include "prompts_to_pavement/runner/run_record.hpp"
 #include "prompts_to_pavement/world/result.hpp"
 #include "prompts_to_pavement/world/scenario.hpp"
@@ -74,6 +75,10 @@ struct RunSummary {
   std::vector<double> pipeline_ms;
   int pipeline_runs = 0;
   int swaps = 0;
+  /// Why the operator was called, when it was: the repair loop's cause, or `planned` when
+  /// the tree itself asked (a patch's RequestOperator). Only planned and no_verified_patch
+  /// match `expect: operator`.
+  std::optional<repair::OperatorCause> operator_cause;
   /// Candidate patches by the verification's decision: verified | tuned | rejected.
   std::map<std::string, int> verifications;
   /// Verifications that decided otherwise without the screen, or chose another setting
