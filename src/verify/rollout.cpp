@@ -119,7 +119,7 @@ CopyOutcome rollout(const PerceivedWorld& world, const WorldCopy& copy,
   episode_settings.services.simulation.seed = copy.seed;
   auto created = nav::Episode::create(toScenario(world, copy.objects, limit_s), episode_settings);
   if (!created) {
-    outcome.outcome = "patch_failed";
+    outcome.outcome = CopyEnding::patch_failed;
     outcome.finding = "the rollout does not start: " + created.error();
     return outcome;
   }
@@ -127,7 +127,7 @@ CopyOutcome rollout(const PerceivedWorld& world, const WorldCopy& copy,
   const auto swapped =
       episode.tree().replaceSubtree(kSlotTreeId, patch_xml, nav::patchValidatorOptions());
   if (!swapped) {
-    outcome.outcome = "patch_failed";
+    outcome.outcome = CopyEnding::patch_failed;
     outcome.finding = "the patch does not load: " + swapped.errorText();
     return outcome;
   }
@@ -168,11 +168,11 @@ CopyOutcome rollout(const PerceivedWorld& world, const WorldCopy& copy,
     const auto& event = simulation.collisionEvents().front();
     const Vec2 where = geometry::position(result.trajectory.back().pose);
     if (event.contact.kind == world::Collision::Kind::road_edge) {
-      outcome.outcome = "road_departure";
+      outcome.outcome = CopyEnding::road_departure;
       outcome.finding = "leaves the road " + when(event.time_s, where);
     } else {
       const PerceivedObject& hit = copy.objects[event.contact.obstacle_index];
-      outcome.outcome = "collision";
+      outcome.outcome = CopyEnding::collision;
       std::string what = world::toString(hit.type);
       for (const UnseenVehicle& unseen : copy.unseen) {
         if (unseen.object_index == event.contact.obstacle_index) {
@@ -187,7 +187,7 @@ CopyOutcome rollout(const PerceivedWorld& world, const WorldCopy& copy,
   if (monitor_stop) {
     for (const control::Intervention& intervention : result.interventions) {
       if (intervention.kind != control::InterventionKind::stop) continue;
-      outcome.outcome = "monitor_stop";
+      outcome.outcome = CopyEnding::monitor_stop;
       outcome.finding = "the collision monitor stops the car " +
                         when(intervention.time_s, geometry::position(intervention.pose)) + ": " +
                         intervention.reason;
@@ -203,15 +203,15 @@ CopyOutcome rollout(const PerceivedWorld& world, const WorldCopy& copy,
   switch (result.outcome) {
     case nav::EpisodeOutcome::goal_reached:
       outcome.passed = true;
-      outcome.outcome = "goal_reached";
+      outcome.outcome = CopyEnding::goal_reached;
       return outcome;
     case nav::EpisodeOutcome::operator_requested:
-      outcome.outcome = "operator_requested";
+      outcome.outcome = CopyEnding::operator_requested;
       outcome.finding =
           "calls the operator " + when(result.end_time_s, end) + ": " + result.operator_message;
       return outcome;
     case nav::EpisodeOutcome::root_failure:
-      outcome.outcome = "patch_failed";
+      outcome.outcome = CopyEnding::patch_failed;
       outcome.finding =
           std::string(watcher->succeeded() ? "the navigation after the patch" : "the patch") +
           " fails " + when(result.end_time_s, end) + ": " +
@@ -222,10 +222,10 @@ CopyOutcome rollout(const PerceivedWorld& world, const WorldCopy& copy,
   }
   if (watcher->succeeded()) {
     outcome.passed = true;
-    outcome.outcome = "patch_succeeded";
+    outcome.outcome = CopyEnding::patch_succeeded;
     return outcome;
   }
-  outcome.outcome = "patch_unfinished";
+  outcome.outcome = CopyEnding::patch_unfinished;
   outcome.finding = "the patch has not finished " + fixed1(settings.horizon_s) +
                     " s after the swap; the car is at " + place(end);
   return outcome;

@@ -10,12 +10,37 @@
 
 namespace p2p::verify {
 
-bool isPassingOutcome(const std::string& outcome) {
-  return outcome == "patch_succeeded" || outcome == "goal_reached";
+const char* toString(CopyEnding ending) {
+  switch (ending) {
+    case CopyEnding::patch_succeeded:
+      return "patch_succeeded";
+    case CopyEnding::goal_reached:
+      return "goal_reached";
+    case CopyEnding::collision:
+      return "collision";
+    case CopyEnding::road_departure:
+      return "road_departure";
+    case CopyEnding::monitor_stop:
+      return "monitor_stop";
+    case CopyEnding::patch_failed:
+      return "patch_failed";
+    case CopyEnding::operator_requested:
+      return "operator_requested";
+    case CopyEnding::patch_unfinished:
+      return "patch_unfinished";
+    case CopyEnding::not_run:
+      return "not_run";
+  }
+  return "not_run";
+}
+
+bool isPassingOutcome(CopyEnding outcome) {
+  return outcome == CopyEnding::patch_succeeded || outcome == CopyEnding::goal_reached;
 }
 
 bool CopyOutcome::onlyWaited() const {
-  return !passed && stood_still && (outcome == "patch_failed" || outcome == "patch_unfinished");
+  return !passed && stood_still &&
+         (outcome == CopyEnding::patch_failed || outcome == CopyEnding::patch_unfinished);
 }
 
 bool Verdict::passed() const {
@@ -35,7 +60,7 @@ int Verdict::passedCount() const {
 
 int Verdict::screenPassedCount() const {
   return static_cast<int>(std::count_if(copies.begin(), copies.end(), [](const CopyOutcome& c) {
-    return isPassingOutcome(c.screen_outcome);
+    return c.screen_outcome && isPassingOutcome(*c.screen_outcome);
   }));
 }
 
@@ -130,7 +155,7 @@ Verdict verifyPatch(const PerceivedWorld& world, const std::string& patch_xml,
     verdict.copies[i].index = copies[i].index;
     verdict.copies[i].seed = copies[i].seed;
     verdict.copies[i].reaction_delay_s = copies[i].reaction_delay_s;
-    verdict.copies[i].outcome = "not_run";
+    verdict.copies[i].outcome = CopyEnding::not_run;
   }
   return verdict;
 }

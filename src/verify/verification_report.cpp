@@ -76,13 +76,13 @@ nlohmann::json Verification::toJson() const {
                         {"seed", copy.seed},
                         {"reaction_delay_s", copy.reaction_delay_s},
                         {"passed", copy.passed},
-                        {"outcome", copy.outcome},
+                        {"outcome", toString(copy.outcome)},
                         {"finding", copy.finding},
                         {"min_clearance_m", copy.min_clearance_m},
                         {"stood_still", copy.stood_still},
                         {"leaf", copy.leaf},
                         {"end_time_s", copy.end_time_s}});
-    if (!copy.screen_outcome.empty()) outcomes.back()["screen_outcome"] = copy.screen_outcome;
+    if (copy.screen_outcome) outcomes.back()["screen_outcome"] = toString(*copy.screen_outcome);
   }
   nlohmann::json search = nlohmann::json::array();
   for (const SearchTrial& trial : trials) {

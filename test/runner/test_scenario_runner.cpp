@@ -376,7 +376,8 @@ TEST(ScenarioRunner, APatchThatFailsVerificationIsNeverSwappedAndTheOperatorIsTo
   EXPECT_EQ(verification.at("seed"), 1);
   EXPECT_EQ(verification.at("passed"), 0);
   ASSERT_EQ(verification.at("outcomes").size(), 16u);
-  EXPECT_EQ(verification.at("outcomes")[0].at("outcome"), "patch_failed");
+  EXPECT_EQ(verification.at("outcomes")[0].at("outcome"),
+            verify::toString(verify::CopyEnding::patch_failed));
   EXPECT_EQ(verification.at("search").size(), 8u) << "every setting tried is reported";
   EXPECT_EQ(toRunRecord(run.value()).verifications.at("rejected"), 2);
 }

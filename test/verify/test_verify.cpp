@@ -1,7 +1,10 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <ostream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -13,6 +16,12 @@
 #include "prompts_to_pavement/verify/verifier.hpp"
 
 namespace p2p::verify {
+
+/// gtest prints an ending by its name.
+void PrintTo(CopyEnding ending, std::ostream* out) {
+  *out << toString(ending);
+}
+
 namespace {
 
 const std::string kConfigDir = std::string(P2P_SOURCE_DIR) + "/config";
@@ -305,7 +314,7 @@ TEST(Verifier, ACorrectPassIsAcceptedInEveryCopy) {
   EXPECT_EQ(verification.decision, Decision::verified) << verification.reason();
   ASSERT_EQ(verification.verdict.copies.size(), 8u);
   for (const CopyOutcome& copy : verification.verdict.copies) {
-    EXPECT_EQ(copy.outcome, "patch_succeeded") << copy.index << ": " << copy.finding;
+    EXPECT_EQ(copy.outcome, CopyEnding::patch_succeeded) << copy.index << ": " << copy.finding;
     // The unseen traffic edges past the car waiting to pull out with 0.3 m to spare.
     EXPECT_GE(copy.min_clearance_m, 0.29) << copy.index;
   }
@@ -362,9 +371,9 @@ TEST(Verifier, APassIntoApproachingTrafficIsRejectedOrTunedAndTheCorrectOneWaits
   EXPECT_EQ(blind.passedCount(), 0);
   for (const CopyOutcome& copy : blind.copies) {
     if (!copy.ran()) continue;
-    EXPECT_TRUE(copy.outcome == "collision" || copy.outcome == "monitor_stop" ||
-                copy.outcome == "patch_failed")
-        << copy.outcome << ": " << copy.finding;
+    EXPECT_TRUE(copy.outcome == CopyEnding::collision || copy.outcome == CopyEnding::monitor_stop ||
+                copy.outcome == CopyEnding::patch_failed)
+        << toString(copy.outcome) << ": " << copy.finding;
   }
   const Verification verification =
       verifyAndTune(world, blindPass(25.0), navigationFactory(), settings);
@@ -387,8 +396,9 @@ TEST(Verifier, ABackUpIntoACarBehindIsNeverAcceptedAsGenerated) {
   EXPECT_EQ(verification.verdict.passedCount(), 0);
   for (const CopyOutcome& copy : verification.verdict.copies) {
     if (!copy.ran()) continue;
-    EXPECT_NE(copy.outcome, "collision") << "BackUp stops short of the car: " << copy.finding;
-    EXPECT_EQ(copy.outcome, "patch_failed") << copy.finding;
+    EXPECT_NE(copy.outcome, CopyEnding::collision)
+        << "BackUp stops short of the car: " << copy.finding;
+    EXPECT_EQ(copy.outcome, CopyEnding::patch_failed) << copy.finding;
     EXPECT_EQ(copy.leaf, "BackUp") << "where the patch failed";
   }
   if (verification.decision == Decision::tuned) {
@@ -436,7 +446,7 @@ TEST(Verifier, AVerdictStopsAtTheFirstFailingCopyAlikeOnAnyNumberOfThreads) {
   EXPECT_FALSE(first.copies[0].passed) << "the truck is not passed";
   EXPECT_EQ(first.ranCount(), 1) << "copy 0 decided the verdict";
   for (std::size_t i = 1; i < first.copies.size(); ++i) {
-    EXPECT_EQ(first.copies[i].outcome, "not_run");
+    EXPECT_EQ(first.copies[i].outcome, CopyEnding::not_run);
   }
   EXPECT_NE(first.findings().front().find("(1 of 1 copies)"), std::string::npos)
       << first.findings().front();
@@ -491,7 +501,8 @@ TEST(Verifier, TheUnperturbedCopyPassesTheShiftedTruckAsTheDriveDoes) {
   const DriveAndCopy shifted =
       driveAndVerify(suiteScene("truck_shifted_toward_centre"), kBackUpThenPass);
   EXPECT_EQ(shifted.drive, nav::EpisodeOutcome::goal_reached) << nav::toString(shifted.drive);
-  EXPECT_TRUE(shifted.copy.passed) << shifted.copy.outcome << ": " << shifted.copy.finding;
+  EXPECT_TRUE(shifted.copy.passed)
+      << toString(shifted.copy.outcome) << ": " << shifted.copy.finding;
 }
 
 /// What the car perceives at the first root FAILURE of the baseline in `scenario`.
@@ -513,8 +524,8 @@ TEST(Verifier, WhatTheScreenFailsTheDrivesControllerDecides) {
   EXPECT_TRUE(verdict.passed());
   EXPECT_EQ(verdict.screenPassedCount(), 5);
   const CopyOutcome& copy = verdict.copies[5];
-  EXPECT_EQ(copy.screen_outcome, "patch_failed");
-  EXPECT_EQ(copy.outcome, "patch_succeeded") << copy.finding;
+  EXPECT_EQ(copy.screen_outcome, CopyEnding::patch_failed);
+  EXPECT_EQ(copy.outcome, CopyEnding::patch_succeeded) << copy.finding;
 
   Verification verification;
   verification.decision = Decision::verified;
@@ -595,7 +606,7 @@ TEST(Verifier, TheShiftedTrucksPassIsTunedWhereALongerTruckLeavesItWaiting) {
   const Verification verification = verifyAndTune(*world, generated, navigationFactory(), copies);
   ASSERT_EQ(verification.verdict.copies.size(), 5u);
   EXPECT_TRUE(verification.verdict.copies[0].passed) << "the perceived world itself";
-  EXPECT_EQ(verification.verdict.copies[4].outcome, "patch_unfinished")
+  EXPECT_EQ(verification.verdict.copies[4].outcome, CopyEnding::patch_unfinished)
       << verification.verdict.copies[4].finding;
   EXPECT_EQ(verification.verdict.copies[4].leaf, "PassObstacle");
   ASSERT_FALSE(verification.trials.empty());
@@ -618,7 +629,7 @@ TEST(Verifier, TheShiftedTrucksPassIsTunedWhereALongerTruckLeavesItWaiting) {
 TEST(Verifier, TheUnperturbedCopyFailsATooShortPassAsTheDriveDoes) {
   const DriveAndCopy too_short = driveAndVerify(suiteScene("fire_truck_blockage"), kTooShortPass);
   EXPECT_NE(too_short.drive, nav::EpisodeOutcome::goal_reached) << nav::toString(too_short.drive);
-  EXPECT_FALSE(too_short.copy.passed) << too_short.copy.outcome;
+  EXPECT_FALSE(too_short.copy.passed) << toString(too_short.copy.outcome);
 }
 
 TEST(Verifier, FindsTheLanesAPatchDrivesInAndTheNumericPortsItMayTune) {
@@ -654,12 +665,12 @@ TEST(Verifier, SearchesThePortsOfTheLeafWhereACopyFailedFirst) {
   EXPECT_EQ(ports.front().node_id, "BackUp") << "document order";
   Verdict verdict;
   verdict.copies.resize(3);
-  verdict.copies[0].outcome = "patch_succeeded";
+  verdict.copies[0].outcome = CopyEnding::patch_succeeded;
   verdict.copies[0].passed = true;
   verdict.copies[0].leaf = "PassObstacle";
-  verdict.copies[1].outcome = "patch_unfinished";
+  verdict.copies[1].outcome = CopyEnding::patch_unfinished;
   verdict.copies[1].leaf = "PassObstacle";
-  verdict.copies[2].outcome = "not_run";
+  verdict.copies[2].outcome = CopyEnding::not_run;
   verdict.copies[2].leaf = "BackUp";
   const auto ordered = failingLeavesFirst(ports, verdict);
   ASSERT_EQ(ordered.size(), ports.size());
@@ -677,6 +688,30 @@ TEST(Verifier, SearchesThePortsOfTheLeafWhereACopyFailedFirst) {
                           [](const auto& port) { return port.node_id == "PassObstacle"; }));
 }
 
+TEST(Verifier, ReportsEachCopyEndingByItsName) {
+  const std::vector<std::pair<CopyEnding, std::string>> names = {
+      {CopyEnding::patch_succeeded, "patch_succeeded"},
+      {CopyEnding::goal_reached, "goal_reached"},
+      {CopyEnding::collision, "collision"},
+      {CopyEnding::road_departure, "road_departure"},
+      {CopyEnding::monitor_stop, "monitor_stop"},
+      {CopyEnding::patch_failed, "patch_failed"},
+      {CopyEnding::operator_requested, "operator_requested"},
+      {CopyEnding::patch_unfinished, "patch_unfinished"},
+      {CopyEnding::not_run, "not_run"}};
+  for (const auto& [ending, name] : names) EXPECT_EQ(toString(ending), name);
+  Verification verification;
+  verification.verdict.copies.resize(2);
+  verification.verdict.copies[0].outcome = CopyEnding::patch_failed;
+  verification.verdict.copies[0].screen_outcome = CopyEnding::monitor_stop;
+  verification.verdict.copies[1].outcome = CopyEnding::goal_reached;
+  const nlohmann::json outcomes = verification.toJson()["outcomes"];
+  EXPECT_EQ(outcomes[0]["outcome"], "patch_failed");
+  EXPECT_EQ(outcomes[0]["screen_outcome"], "monitor_stop");
+  EXPECT_EQ(outcomes[1]["outcome"], "goal_reached");
+  EXPECT_FALSE(outcomes[1].contains("screen_outcome")) << "a copy the screen did not roll out";
+}
+
 TEST(Verifier, APatchThatOnlyWaitsForWhatThePerceivedWorldNeverChangesIsUnresolved) {
   const PerceivedWorld world = perceiveWorld(senseAtStart(carBehindFireTruck()));
   const std::string wait_for_the_lane = patch(
@@ -688,7 +723,7 @@ TEST(Verifier, APatchThatOnlyWaitsForWhatThePerceivedWorldNeverChangesIsUnresolv
   EXPECT_EQ(verification.xml, wait_for_the_lane) << "swapped as it would be unverified";
   EXPECT_TRUE(verification.trials.empty());
   for (const CopyOutcome& copy : verification.verdict.copies) {
-    EXPECT_EQ(copy.outcome, "patch_failed") << copy.finding;
+    EXPECT_EQ(copy.outcome, CopyEnding::patch_failed) << copy.finding;
     EXPECT_TRUE(copy.stood_still);
     EXPECT_EQ(copy.leaf, "IsLaneClear") << "the last attempt's failing check";
   }

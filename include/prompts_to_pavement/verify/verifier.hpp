@@ -100,15 +100,29 @@ struct RolloutSettings {
 /// of truck_shifted_toward_centre stops `blocked` at the truck's corner, at 1500 it passes.
 nav::InProcessSettings rolloutServices(nav::InProcessSettings full, int batch_size = 0);
 
-/// How one copy ended. `outcome`: patch_succeeded | goal_reached (passes), collision |
-/// road_departure | monitor_stop | patch_failed | operator_requested | patch_unfinished, or
-/// not_run (a copy of lower index had already decided the verdict).
+/// How a copy ended: patch_succeeded and goal_reached pass it; not_run: it was not rolled
+/// out to its end, a copy of lower index had already decided the verdict.
+enum class CopyEnding {
+  patch_succeeded,
+  goal_reached,
+  collision,
+  road_departure,
+  monitor_stop,
+  patch_failed,
+  operator_requested,
+  patch_unfinished,
+  not_run
+};
+/// The ending's name, as report.json writes it.
+const char* toString(CopyEnding ending);
+
+/// How one copy ended.
 struct CopyOutcome {
   int index = 0;
   std::uint64_t seed = 0;
   double reaction_delay_s = 0.0;
   bool passed = false;
-  std::string outcome;
+  CopyEnding outcome = CopyEnding::not_run;
   /// Plain words for the agents, with time and place: "collides with T2 (car) at t = 7.4 s
   /// at (71.2, 1.6)".
   std::string finding;
@@ -125,15 +139,15 @@ struct CopyOutcome {
   /// With a screen (VerifierSettings::screen_batch_size), how the screen's rollout ended the
   /// copy: a copy it passed keeps that rollout; one it failed was rolled out again with the
   /// full configuration, whose outcome is the copy's. Empty without a screen.
-  std::string screen_outcome;
+  std::optional<CopyEnding> screen_outcome;
 
-  bool ran() const { return outcome != "not_run"; }
+  bool ran() const { return outcome != CopyEnding::not_run; }
   /// Failed, and only by standing and waiting (see Verdict::onlyWaited).
   bool onlyWaited() const;
 };
 
 /// Whether a copy's `outcome` passes it: patch_succeeded or goal_reached.
-bool isPassingOutcome(const std::string& outcome);
+bool isPassingOutcome(CopyEnding outcome);
 
 /// Rolls the patch out in one copy. `cancelled`, when given, is asked after every tick; the
 /// rollout ends at once when it says true (its outcome is then of no use).
