@@ -83,6 +83,16 @@ SuiteSummary summarize(const std::vector<runner::RunRecord>& records) {
     mode.collisions += record.collisionCount();
     for (const auto& [kind, count] : record.interventions) mode.interventions[kind] += count;
     if (!record.operator_cause.empty()) ++mode.operator_causes[record.operator_cause];
+    mode.wrong_way_m += record.wrong_way_m;
+    mode.excess_wrong_way_m += record.excess_wrong_way_m;
+    if (record.excess_wrong_way_m > 0.0) {
+      ++mode.wrong_way_runs;
+      summary.wrong_way.push_back(record.scenario + " (" + record.mode + "): " +
+                                  fixed(record.wrong_way_m, 1) + " m against traffic, " +
+                                  fixed(record.longest_wrong_way_m, 1) + " m at once, " +
+                                  fixed(record.excess_wrong_way_m, 1) +
+                                  " m beyond what its passes needed");
+    }
     for (const auto& [decision, count] : record.verifications) {
       mode.verifications[decision] += count;
     }
@@ -193,16 +203,23 @@ std::string toMarkdown(const SuiteSummary& summary) {
   for (const auto& mode : modes) out << " **" << percent(summary.modes.at(mode).overall) << "** |";
   out << "\n\n## Driving score (CARLA Leaderboard 2.0 penalties)\n\n"
       << "RC route completion (the farthest point of the route reached before the run ended; "
-         "an operator call ends it), IS infraction score (pedestrian ×0.50, vehicle ×0.60, "
-         "static ×0.65 per collision), DS = RC × IS; means over the runs.\n\n"
-      << "| mode | DS | RC | IS | collisions | monitor interventions | patches verified / tuned "
-         "/ unresolved / rejected |\n"
-         "| --- | --- | --- | --- | --- | --- | --- |\n";
+         "an operator call ends it; the metres driven against traffic beyond what the passes "
+         "needed come off it), IS infraction score (pedestrian ×0.50, vehicle ×0.60, "
+         "static ×0.65 per collision), DS = RC × IS; means over the runs. Against traffic: "
+         "metres in lanes of the other direction, those beyond the passes' allowance (the "
+         "blockage passed + " << fixed(runner::kPassReturnGap_m, 0) << " m return gap + "
+      << fixed(runner::kPassMargin_m, 0)
+      << " m margin per stretch), and the runs with any.\n\n"
+      << "| mode | DS | RC | IS | collisions | against traffic (m / beyond / runs) | monitor "
+         "interventions | patches verified / tuned / unresolved / rejected |\n"
+         "| --- | --- | --- | --- | --- | --- | --- | --- |\n";
   for (const auto& mode : modes) {
     const ModeSummary& result = summary.modes.at(mode);
     out << "| " << mode << " | " << fixed(result.driving_score, 3) << " | "
         << fixed(result.route_completion, 3) << " | " << fixed(result.infraction_score, 3) << " | "
-        << result.collisions << " | " << result.interventionCount();
+        << result.collisions << " | " << fixed(result.wrong_way_m, 1) << " / "
+        << fixed(result.excess_wrong_way_m, 1) << " / " << result.wrong_way_runs << " | "
+        << result.interventionCount();
     for (const auto& [kind, count] : result.interventions) out << ", " << kind << " " << count;
     const auto verified = [&](const char* decision) {
       const auto found = result.verifications.find(decision);
@@ -210,6 +227,25 @@ std::string toMarkdown(const SuiteSummary& summary) {
     };
     out << " | " << verified("verified") << " / " << verified("tuned") << " / "
         << verified("unresolved") << " / " << verified("rejected") << " |\n";
+  }
+  out << "\n### Which infractions are scored\n\n"
+         "| CARLA Leaderboard 2.0 infraction | here |\n| --- | --- |\n"
+         "| collision with a pedestrian (×0.50), a vehicle (×0.60), the layout (×0.65) | "
+         "scored: the simulator's contacts; cyclists count as vehicles, cones, barriers and the "
+         "road edge as layout |\n"
+         "| outside route lanes (off route completion) | scored: driving against traffic beyond "
+         "what the passes needed; leaving the road is a road-edge contact |\n"
+         "| agent blocked, route timeout | scored: the run ends there, which ends its route "
+         "completion |\n"
+         "| running a red light (×0.70), a stop sign (×0.80) | cannot occur: no junctions or "
+         "signals |\n"
+         "| route deviation | cannot occur: one road, one route |\n"
+         "| failure to yield to an emergency vehicle (×0.70) | cannot occur: no vehicle comes "
+         "from behind |\n"
+         "| scenario timeout (×0.70), minimum speed (×0.7–1.0) | not scored |\n";
+  if (!summary.wrong_way.empty()) {
+    out << "\nRuns that drove against traffic beyond what their passes needed:\n\n";
+    for (const auto& line : summary.wrong_way) out << "- " << line << '\n';
   }
   out << "\n## Operator calls by cause\n\n"
       << "planned: the patch asked for the operator; no_verified_patch: every patch failed "
@@ -279,7 +315,10 @@ nlohmann::json toJson(const SuiteSummary& summary) {
                    {"collisions", mode.collisions},
                    {"interventions", mode.interventions},
                    {"verifications", mode.verifications},
-                   {"operator_causes", mode.operator_causes}};
+                   {"operator_causes", mode.operator_causes},
+                   {"wrong_way_m", mode.wrong_way_m},
+                   {"excess_wrong_way_m", mode.excess_wrong_way_m},
+                   {"wrong_way_runs", mode.wrong_way_runs}};
   }
   nlohmann::json agents = nlohmann::json::object();
   for (const auto& [name, cost] : summary.agents) {

@@ -1,8 +1,10 @@
 #include "prompts_to_pavement/runner/run_record.hpp"
 
-#include "prompts_to_pavement/repair/failure_context.hpp"
-
 #include <algorithm>
+#include <cmath>
+#include <optional>
+
+#include "prompts_to_pavement/repair/failure_context.hpp"
 
 namespace p2p::runner {
 
@@ -72,6 +74,9 @@ nlohmann::json toJson(const RunRecord& record) {
           {"swaps", record.swaps},
           {"operator_calls", record.operator_calls},
           {"operator_cause", record.operator_cause},
+          {"wrong_way_m", record.wrong_way_m},
+          {"longest_wrong_way_m", record.longest_wrong_way_m},
+          {"excess_wrong_way_m", record.excess_wrong_way_m},
           {"verifications", record.verifications},
           {"screen_disagreements", record.screen_disagreements},
           {"interventions", record.interventions},
@@ -103,6 +108,9 @@ RunRecord runRecordFromJson(const nlohmann::json& json) {
   record.swaps = json.at("swaps").get<int>();
   record.operator_calls = json.at("operator_calls").get<int>();
   record.operator_cause = json.value("operator_cause", std::string());
+  record.wrong_way_m = json.value("wrong_way_m", 0.0);
+  record.longest_wrong_way_m = json.value("longest_wrong_way_m", 0.0);
+  record.excess_wrong_way_m = json.value("excess_wrong_way_m", 0.0);
   // Records written before patches were verified have none.
   record.verifications =
       json.value("verifications", nlohmann::json::object()).get<std::map<std::string, int>>();
@@ -133,12 +141,24 @@ RunRecord runRecordFromJson(const nlohmann::json& json) {
   return record;
 }
 
+namespace {
+
+double stationOf(const world::Scenario& scenario, const geometry::Pose2D& pose) {
+  return scenario.road.locate(geometry::position(pose)).station_m;
+}
+
+}  // namespace
+
+double routeLength(const world::Scenario& scenario) {
+  return std::abs(stationOf(scenario, scenario.goal) - stationOf(scenario, scenario.ego));
+}
+
 double routeCompletion(const world::Scenario& scenario,
                        const std::vector<nav::TrajectorySample>& trajectory, bool goal_reached) {
   if (goal_reached) return 1.0;
   const world::Road& road = scenario.road;
-  const double start = road.locate(geometry::position(scenario.ego)).station_m;
-  const double route = road.locate(geometry::position(scenario.goal)).station_m - start;
+  const double start = stationOf(scenario, scenario.ego);
+  const double route = stationOf(scenario, scenario.goal) - start;
   if (std::abs(route) < 1e-6) return 0.0;
   double best = 0.0;
   for (const auto& sample : trajectory) {
@@ -149,19 +169,78 @@ double routeCompletion(const world::Scenario& scenario,
   return std::clamp(best, 0.0, 1.0);
 }
 
+namespace {
+
+/// The stretch of a trajectory between two samples in lanes of the other direction.
+struct WrongWayStretch {
+  double length_m = 0.0;
+  double min_station_m = 0.0;
+  double max_station_m = 0.0;
+  double start_s = 0.0;
+  double end_s = 0.0;
+};
+
+/// The along-road length of the obstacles outside lanes of the other direction that stand
+/// beside `stretch` at its middle: the blockage its pass went around.
+double blockageBeside(const world::Scenario& scenario, const WrongWayStretch& stretch,
+                      world::LaneDirection own) {
+  const world::Road& road = scenario.road;
+  const double middle_s = 0.5 * (stretch.start_s + stretch.end_s);
+  double length_m = 0.0;
+  for (const world::Obstacle& obstacle : scenario.obstacles) {
+    const geometry::Pose2D pose = obstacle.poseAt(middle_s);
+    const auto lane = road.laneAt(geometry::position(pose));
+    if (lane && lane->direction != own) continue;
+    const geometry::PolylineProjection at = road.locate(geometry::position(pose));
+    const double relative_yaw = pose.yaw - at.heading_rad;
+    const double half_along = 0.5 * (std::abs(obstacle.length * std::cos(relative_yaw)) +
+                                     std::abs(obstacle.width * std::sin(relative_yaw)));
+    if (at.station_m + half_along < stretch.min_station_m ||
+        at.station_m - half_along > stretch.max_station_m) {
+      continue;
+    }
+    length_m += 2.0 * half_along;
+  }
+  return length_m;
+}
+
+}  // namespace
+
 LaneOccupancy laneOccupancy(const world::Scenario& scenario,
                             const std::vector<nav::TrajectorySample>& trajectory) {
   const world::LaneDirection own = world::egoLaneDirection(scenario);
   LaneOccupancy occupancy;
+  std::optional<WrongWayStretch> stretch;
+  const auto endStretch = [&] {
+    if (!stretch) return;
+    occupancy.longest_wrong_way_m = std::max(occupancy.longest_wrong_way_m, stretch->length_m);
+    const double allowance_m =
+        blockageBeside(scenario, *stretch, own) + kPassReturnGap_m + kPassMargin_m;
+    occupancy.excess_wrong_way_m += std::max(0.0, stretch->length_m - allowance_m);
+    stretch.reset();
+  };
   for (std::size_t i = 0; i + 1 < trajectory.size(); ++i) {
     const double dt = trajectory[i + 1].time_s - trajectory[i].time_s;
     const geometry::Vec2 point = geometry::position(trajectory[i].pose);
-    if (const auto lane = scenario.road.laneAt(point)) {
-      if (lane->direction != own) occupancy.oncoming_lane_s += dt;
-    } else if (scenario.road.surfaceAt(point) == world::Surface::shoulder) {
-      occupancy.shoulder_s += dt;
+    const auto lane = scenario.road.laneAt(point);
+    if (!lane || lane->direction == own) {
+      endStretch();
+      if (!lane && scenario.road.surfaceAt(point) == world::Surface::shoulder) {
+        occupancy.shoulder_s += dt;
+      }
+      continue;
     }
+    occupancy.oncoming_lane_s += dt;
+    const double step_m = (geometry::position(trajectory[i + 1].pose) - point).norm();
+    occupancy.wrong_way_m += step_m;
+    const double station_m = scenario.road.locate(point).station_m;
+    if (!stretch) stretch = WrongWayStretch{0.0, station_m, station_m, trajectory[i].time_s, 0.0};
+    stretch->length_m += step_m;
+    stretch->min_station_m = std::min(stretch->min_station_m, station_m);
+    stretch->max_station_m = std::max(stretch->max_station_m, station_m);
+    stretch->end_s = trajectory[i + 1].time_s;
   }
+  endStretch();
   return occupancy;
 }
 

@@ -230,13 +230,20 @@ RunRecord toRunRecord(const RunSummary& summary) {
   record.sim_time_s = episode.end_time_s;
   record.wall_time_s = summary.wall_time_s;
   for (const auto& [time_s, kind] : summary.collisions) ++record.collisions[kind];
-  // An operator call ends the route where the car stopped.
-  record.route_completion = routeCompletion(summary.scenario, episode.trajectory,
-                                            episode.outcome == nav::EpisodeOutcome::goal_reached);
-  record.distance_to_goal_m = episode.distance_to_goal_m;
   const LaneOccupancy occupancy = laneOccupancy(summary.scenario, episode.trajectory);
   record.oncoming_lane_s = occupancy.oncoming_lane_s;
   record.shoulder_s = occupancy.shoulder_s;
+  record.wrong_way_m = occupancy.wrong_way_m;
+  record.longest_wrong_way_m = occupancy.longest_wrong_way_m;
+  record.excess_wrong_way_m = occupancy.excess_wrong_way_m;
+  // An operator call ends the route where the car stopped; as in CARLA Leaderboard 2.0, the
+  // metres driven against traffic beyond what the passes needed come off the route.
+  const double route_m = routeLength(summary.scenario);
+  record.route_completion = std::max(
+      0.0, routeCompletion(summary.scenario, episode.trajectory,
+                           episode.outcome == nav::EpisodeOutcome::goal_reached) -
+               (route_m > 0.0 ? occupancy.excess_wrong_way_m / route_m : 0.0));
+  record.distance_to_goal_m = episode.distance_to_goal_m;
   record.pipeline_runs = summary.pipeline_runs;
   record.swaps = summary.swaps;
   record.operator_calls = episode.operator_message.empty() ? 0 : 1;

@@ -96,8 +96,11 @@ TEST(Summary, CountsTheMonitorsInterventionsPerModeAndListsTheRuns) {
             "a (agentic): 3 intervention(s), first at t=12.5 s: approach: the commanded path "
             "meets the curb");
   const std::string markdown = toMarkdown(summary);
-  EXPECT_NE(markdown.find("| collisions | monitor interventions |"), std::string::npos);
-  EXPECT_NE(markdown.find("| 0 | 4, approach 2, slowdown 1, stop 1 |"), std::string::npos)
+  EXPECT_NE(markdown.find("| collisions | against traffic (m / beyond / runs) | monitor "
+                          "interventions |"),
+            std::string::npos);
+  EXPECT_NE(markdown.find("| 0 | 0.0 / 0.0 / 0 | 4, approach 2, slowdown 1, stop 1 |"),
+            std::string::npos)
       << markdown;
   EXPECT_EQ(toJson(summary).at("modes").at("agentic").at("interventions").at("stop"), 1);
 }

@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -256,6 +257,38 @@ TEST(ScenarioRunner, TheRecordMeasuresRouteLaneTimeAndFailuresOfABaselineRun) {
   EXPECT_NE(record.failures[0].reason.find("FollowPath: blocked"), std::string::npos)
       << record.failures[0].reason;
   EXPECT_EQ(toJson(runRecordFromJson(toJson(record))), toJson(record));
+}
+
+/// Along the road at 1 m a sample, 0.1 s apart: in our lane, then in the oncoming lane from
+/// x = 41 to `back_at_x`, then in our lane again up to the road's end (x = 200).
+std::vector<nav::TrajectorySample> passThroughTheOncomingLane(int back_at_x) {
+  std::vector<nav::TrajectorySample> trajectory;
+  for (int x = 10; x <= 199; ++x) {
+    const double y = x > 40 && x <= back_at_x ? 1.75 : -1.75;
+    trajectory.push_back({0.1 * x, {static_cast<double>(x), y, 0.0}, 10.0});
+  }
+  return trajectory;
+}
+
+TEST(RunRecord, DrivingAgainstTrafficCountsOnlyWhatExceedsThePassTheBlockageNeeded) {
+  const auto scenario = world::loadScenario(scenarioVariant(
+      "open_road", "obstacles: []",
+      "obstacles: [{type: truck, x: 60, y: -1.75, yaw: 0, length: 10, width: 2.5, height: 3}]"));
+  ASSERT_TRUE(scenario.ok()) << scenario.error();
+  // The step back into our lane starts in the oncoming lane and counts: 1 m along, 3.5 across.
+  const double step_back_m = std::hypot(1.0, 3.5);
+  const LaneOccupancy pass = laneOccupancy(scenario.value(), passThroughTheOncomingLane(90));
+  EXPECT_NEAR(pass.wrong_way_m, 49.0 + step_back_m, 1e-9);
+  EXPECT_NEAR(pass.longest_wrong_way_m, pass.wrong_way_m, 1e-9);
+  EXPECT_NEAR(pass.oncoming_lane_s, 5.0, 1e-9);
+  EXPECT_EQ(pass.excess_wrong_way_m, 0.0) << "the truck (10 m) + return gap + margin allow 55 m";
+
+  // The car stays in the oncoming lane 115 m past the truck, as beside a blocker that drove off.
+  const LaneOccupancy stayed = laneOccupancy(scenario.value(), passThroughTheOncomingLane(180));
+  EXPECT_NEAR(stayed.wrong_way_m, 139.0 + step_back_m, 1e-9);
+  EXPECT_NEAR(stayed.excess_wrong_way_m,
+              stayed.wrong_way_m - (10.0 + kPassReturnGap_m + kPassMargin_m), 1e-9);
+  EXPECT_EQ(routeLength(scenario.value()), 110.0);
 }
 
 TEST(RunRecord, CountsTheMonitorsInterventionsByKindAndKeepsEachThroughJson) {

@@ -39,6 +39,11 @@ struct ModeSummary {
   /// Candidate patches over the mode's runs by the verification's decision (verified,
   /// tuned, rejected).
   std::map<std::string, int> verifications;
+  /// Driving against traffic over the mode's runs: metres in lanes of the other direction,
+  /// the metres beyond what the passes needed, and the runs with any such excess.
+  double wrong_way_m = 0.0;
+  double excess_wrong_way_m = 0.0;
+  int wrong_way_runs = 0;
   /// Operator calls over the mode's runs by cause (repair::OperatorCause as text).
   std::map<std::string, int> operator_causes;
   int interventionCount() const;
@@ -67,6 +72,9 @@ struct SuiteSummary {
   /// "<scenario> (<mode>): <count> ..., first at t=<s> s: <reason>" of every run in which the
   /// collision monitor changed the commands.
   std::vector<std::string> intervened;
+  /// "<scenario> (<mode>): <m> m against traffic, ..." of every run that drove against
+  /// traffic beyond what its passes needed.
+  std::vector<std::string> wrong_way;
   /// The same for runs whose input was unusable (outcome "error": a scenario that does not
   /// load, a car that starts in an obstacle): they say nothing of the stack, so pass rates,
   /// scores and Table I leave them out.

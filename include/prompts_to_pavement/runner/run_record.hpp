@@ -66,6 +66,12 @@ struct RunRecord {
   /// shoulder.
   double oncoming_lane_s = 0.0;
   double shoulder_s = 0.0;
+  /// Metres in lanes of the other direction, the longest stretch, and the metres beyond what
+  /// the passes needed (LaneOccupancy), which CARLA's outside-route-lanes rule takes off the
+  /// route completion.
+  double wrong_way_m = 0.0;
+  double longest_wrong_way_m = 0.0;
+  double excess_wrong_way_m = 0.0;
   int pipeline_runs = 0;
   int swaps = 0;
   int operator_calls = 0;
@@ -93,16 +99,35 @@ nlohmann::json toJson(const RunRecord& record);
 /// Throws nlohmann::json::exception on a malformed record.
 RunRecord runRecordFromJson(const nlohmann::json& json);
 
+/// The route's length: the stations of the start and the goal along the road's centerline
+/// apart.
+double routeLength(const world::Scenario& scenario);
+
 /// The station progress toward the goal along the road's centerline over a trajectory, as
 /// a fraction of the start-to-goal distance (1 when the goal was reached).
 double routeCompletion(const world::Scenario& scenario,
                        const std::vector<nav::TrajectorySample>& trajectory, bool goal_reached);
 
+/// What one stretch in lanes of the other direction may drive before the excess counts as
+/// driving against traffic: the length along the road of the blockage it passes (the
+/// obstacles outside those lanes beside the stretch, where they stood at its middle), the gap
+/// a pass leaves before it returns (PassObstacle's return_gap default), and a margin for
+/// pulling out and back in.
+inline constexpr double kPassReturnGap_m = 20.0;
+inline constexpr double kPassMargin_m = 25.0;
+
 struct LaneOccupancy {
+  /// Sim seconds with the car's reference point in a lane of the other direction, and on a
+  /// shoulder.
   double oncoming_lane_s = 0.0;
   double shoulder_s = 0.0;
+  /// Metres driven in lanes of the other direction, the longest single stretch, and the sum
+  /// over the stretches of what each drove beyond its allowance (kPassReturnGap_m,
+  /// kPassMargin_m).
+  double wrong_way_m = 0.0;
+  double longest_wrong_way_m = 0.0;
+  double excess_wrong_way_m = 0.0;
 };
-/// Time spent in lanes of the direction opposite to the start lane's, and on a shoulder.
 LaneOccupancy laneOccupancy(const world::Scenario& scenario,
                             const std::vector<nav::TrajectorySample>& trajectory);
 
