@@ -21,7 +21,7 @@ add_library(p2p_agents STATIC
 target_include_directories(p2p_agents SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(p2p_agents
   PUBLIC nlohmann_json::nlohmann_json opencv_core
-  PRIVATE CURL::libcurl yaml-cpp opencv_imgproc opencv_imgcodecs PkgConfig::TINYXML2
+  PRIVATE p2p_world CURL::libcurl opencv_imgproc opencv_imgcodecs PkgConfig::TINYXML2
           Threads::Threads)
 
 p2p_add_gtest(test_agents_client
@@ -43,5 +43,5 @@ p2p_add_gtest(test_agents_pipeline
 # name because the library is p2p_agents.
 add_executable(p2p_agents_command src/agents/p2p_agents_main.cpp)
 set_target_properties(p2p_agents_command PROPERTIES OUTPUT_NAME p2p_agents)
-target_link_libraries(p2p_agents_command p2p_agents_bt p2p_nav opencv_imgcodecs)
+target_link_libraries(p2p_agents_command p2p_agents_bt p2p_nav p2p_package opencv_imgcodecs)
 install(TARGETS p2p_agents_command RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

@@ -1,12 +1,13 @@
-// p2p_agents --image FRAME --context FAILURE.json [--config config/agents.yaml]
+// p2p_agents --image FRAME --context FAILURE.json [--config FILE] [--package-root DIR]
 //            [--base-url URL] [--model NAME] [--instruction TEXT] [--out DIR]
 // Runs Descriptor -> Planner -> Generator on one camera frame and failure report against the
 // configured OpenAI-compatible endpoint (by default the offline reference backend; --base-url
 // and --model override the config), prints the report summary and writes
 // DIR/agent_report.json and, when patched, DIR/agent_patch.xml. Exit code 0 with a patch, 3
 // when the pipeline ended fail-safe (no patch), 1 on bad input, 2 on bad arguments.
-// Relative prompt and catalog paths of the config are resolved against the folder above the
-// config's folder (the package root for config/agents.yaml).
+// The config defaults to config/agents.yaml of the package root (package::builtInRoot(), or
+// --package-root), whatever the working folder; relative prompt and catalog paths of the
+// config resolve against the package root, as for p2p_run_scenario.
 
 #include <filesystem>
 #include <fstream>
@@ -19,6 +20,7 @@
 #include "prompts_to_pavement/agents/bt_validator.hpp"
 #include "prompts_to_pavement/agents/pipeline.hpp"
 #include "prompts_to_pavement/nav/register_nodes.hpp"
+#include "prompts_to_pavement/package/package_root.hpp"
 
 namespace {
 
@@ -26,8 +28,12 @@ namespace fs = std::filesystem;
 
 int usage() {
   std::cerr
-      << "usage: p2p_agents --image FRAME --context FAILURE.json [--config config/agents.yaml]"
-         " [--base-url URL] [--model NAME] [--instruction TEXT] [--out DIR]\n";
+      << "usage: p2p_agents --image FRAME --context FAILURE.json [--config FILE]"
+         " [--package-root DIR] [--base-url URL] [--model NAME] [--instruction TEXT]"
+         " [--out DIR]\n"
+         "  --config FILE       default: config/agents.yaml of the package root\n"
+         "  --package-root DIR  where config/, prompts/ and trees/ are (default: the package's\n"
+         "                      source folder, whatever the working folder)\n";
   return 2;
 }
 
@@ -40,16 +46,13 @@ bool readText(const fs::path& path, std::string& text) {
   return true;
 }
 
-fs::path resolve(const fs::path& root, const std::string& path) {
-  return fs::path(path).is_absolute() ? fs::path(path) : root / path;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
   using namespace p2p;
   std::string image_path, context_path, instruction, base_url, model;
-  std::string config_path = "config/agents.yaml";
+  std::string config_path;
+  std::string package_root = package::builtInRoot();
   fs::path out_dir = ".";
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string flag = argv[i];
@@ -59,6 +62,8 @@ int main(int argc, char** argv) {
       context_path = argv[i + 1];
     else if (flag == "--config")
       config_path = argv[i + 1];
+    else if (flag == package::kPackageRootFlag)
+      package_root = package::fromWorkingFolder(argv[i + 1]);
     else if (flag == "--base-url")
       base_url = argv[i + 1];
     else if (flag == "--model")
@@ -72,6 +77,7 @@ int main(int argc, char** argv) {
   }
   if (argc % 2 == 0 || image_path.empty() || context_path.empty()) return usage();
 
+  if (config_path.empty()) config_path = package::underRoot(package_root, "config/agents.yaml");
   auto config = agents::loadAgentsConfig(config_path);
   if (!config.ok()) {
     std::cerr << "p2p_agents: " << config.error().describe() << "\n";
@@ -79,15 +85,14 @@ int main(int argc, char** argv) {
   }
   if (!base_url.empty()) config->endpoint.base_url = base_url;
   if (!model.empty()) config->endpoint.model = model;
-  const fs::path root = fs::absolute(config_path).parent_path().parent_path();
   const auto prompts =
-      agents::PromptLibrary::load(resolve(root, config->pipeline.prompts_dir).string());
+      agents::PromptLibrary::load(package::underRoot(package_root, config->pipeline.prompts_dir));
   if (!prompts.ok()) {
     std::cerr << "p2p_agents: " << prompts.error().describe() << "\n";
     return 1;
   }
   std::string catalog_xml;
-  const fs::path catalog_path = resolve(root, config->pipeline.catalog);
+  const fs::path catalog_path = package::underRoot(package_root, config->pipeline.catalog);
   if (!readText(catalog_path, catalog_xml)) {
     std::cerr << "p2p_agents: cannot read the catalog " << catalog_path
               << " (write it with: rosrun prompts_to_pavement p2p_catalog trees/catalog.xml)\n";

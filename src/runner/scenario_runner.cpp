@@ -19,6 +19,7 @@
 #include "prompts_to_pavement/bt/patch_slot.hpp"
 #include "prompts_to_pavement/nav/grounded_context.hpp"
 #include "prompts_to_pavement/nav/register_nodes.hpp"
+#include "prompts_to_pavement/package/package_root.hpp"
 #include "prompts_to_pavement/runner/endpoint.hpp"
 #include "prompts_to_pavement/runner/top_down_view.hpp"
 #include "prompts_to_pavement/verify/perceived_world.hpp"
@@ -31,9 +32,7 @@ namespace {
 constexpr const char* kSlotTreeId = "AgentPatch";
 constexpr const char* kBaselineTree = "trees/navigate_to_pose_w_replanning_and_recovery.xml";
 
-std::string resolve(const std::string& root, const std::string& path) {
-  return fs::path(path).is_absolute() ? path : (fs::path(root) / path).string();
-}
+using package::underRoot;
 
 /// The failure report the agents see: the fields of msg/BtFailure.
 nlohmann::json failureContext(nav::Episode& episode, const nav::RootFailure& failure) {
@@ -314,8 +313,8 @@ world::Result<RunSummary> runScenario(const std::string& scenario_path,
   if (!scenario) return world::Error{scenario.error()};
 
   nav::EpisodeSettings episode_settings;
-  episode_settings.tree_path = resolve(settings.package_root, kBaselineTree);
-  auto in_process = nav::loadInProcessSettings(resolve(settings.package_root, "config"));
+  episode_settings.tree_path = underRoot(settings.package_root, kBaselineTree);
+  auto in_process = nav::loadInProcessSettings(underRoot(settings.package_root, "config"));
   if (!in_process) return world::Error{in_process.error()};
   episode_settings.services = in_process.value();
   auto created = nav::Episode::create(scenario.value(), episode_settings);
@@ -330,16 +329,16 @@ world::Result<RunSummary> runScenario(const std::string& scenario_path,
   verify::VerifierSettings verifier;
   verifier.enabled = false;
   if (settings.use_agents) {
-    auto config = agents::loadAgentsConfig(resolve(settings.package_root, settings.agents_config));
+    auto config = agents::loadAgentsConfig(underRoot(settings.package_root, settings.agents_config));
     if (!config) return world::Error{config.error().describe()};
     if (settings.verify) config->verification.verify = *settings.verify;
     auto started = Endpoint::ensure(config.value(), log);
     if (!started) return world::Error{started.error()};
     endpoint = std::move(started.value());
     auto prompts =
-        agents::PromptLibrary::load(resolve(settings.package_root, config->pipeline.prompts_dir));
+        agents::PromptLibrary::load(underRoot(settings.package_root, config->pipeline.prompts_dir));
     if (!prompts) return world::Error{prompts.error().describe()};
-    std::ifstream catalog_file(resolve(settings.package_root, config->pipeline.catalog));
+    std::ifstream catalog_file(underRoot(settings.package_root, config->pipeline.catalog));
     if (!catalog_file) return world::Error{"cannot read the catalog " + config->pipeline.catalog};
     const std::string catalog((std::istreambuf_iterator<char>(catalog_file)), {});
     auto made = agents::Pipeline::create(

@@ -15,6 +15,7 @@
 #include "prompts_to_pavement/eval/scene_generator.hpp"
 #include "prompts_to_pavement/eval/suite.hpp"
 #include "prompts_to_pavement/eval/summary.hpp"
+#include "prompts_to_pavement/package/package_root.hpp"
 #include "prompts_to_pavement/world/scenario.hpp"
 
 namespace {
@@ -38,6 +39,9 @@ int usage() {
                "  --out DIR                  results folder (default runs/eval-<UTC time>)\n"
                "  --timeout S                wall seconds per scenario before it is killed (900)\n"
                "  --agents-config FILE       agents configuration for the agentic runs\n"
+               "                             (default: config/agents.yaml of the package root)\n"
+               "  --package-root DIR         where config/, prompts/ and trees/ are (default: the\n"
+               "                             package's source folder, whatever the working folder)\n"
                "  --verify, --no-verify      verify patches before the swap, or not, whatever the\n"
                "                             agents configuration says\n"
                "  --audit-screen             also verify each patch without the screen; a run\n"
@@ -168,7 +172,10 @@ int main(int argc, char** argv) {
         options.timeout_s = std::stod(args[++i]);
       } else if (arg == "--agents-config" && has_value) {
         options.runner_args.push_back("--agents-config");
-        options.runner_args.push_back(fs::absolute(args[++i]).string());
+        options.runner_args.push_back(package::fromWorkingFolder(args[++i]));
+      } else if (arg == package::kPackageRootFlag && has_value) {
+        options.runner_args.push_back(package::kPackageRootFlag);
+        options.runner_args.push_back(package::fromWorkingFolder(args[++i]));
       } else if (arg == "--verify" || arg == "--no-verify" || arg == "--audit-screen") {
         options.runner_args.push_back(arg);
       } else if (arg == "--junit" && has_value) {

@@ -6,6 +6,7 @@
 #include <iostream>
 #include <string>
 
+#include "prompts_to_pavement/package/package_root.hpp"
 #include "prompts_to_pavement/runner/scenario_runner.hpp"
 
 namespace {
@@ -17,13 +18,17 @@ constexpr int kUnusableInput = 2;
 int usage(const char* program) {
   std::cerr << "usage: " << program
             << " <scenario.yaml> [--baseline-only] [--out DIR] [--agents-config FILE]"
-               " [--verify | --no-verify] [--audit-screen] [--record FILE]\n"
+               " [--verify | --no-verify] [--audit-screen] [--record FILE]"
+               " [--package-root DIR]\n"
                "  Runs the scenario with the baseline tree and, on its FAILURE, the agents.\n"
+               "  --agents-config FILE  default: config/agents.yaml of the package root\n"
                "  --verify, --no-verify  verify patches before the swap, or not, whatever the\n"
                "                 agents configuration's verification.verify says\n"
                "  --audit-screen also verify each patch without the screen; the run fails\n"
                "                 where that decides otherwise\n"
                "  --record FILE  writes the run's result as one JSON line (p2p_eval reads it)\n"
+               "  --package-root DIR  where config/, prompts/ and trees/ are (default: the\n"
+               "                 package's source folder, whatever the working folder)\n"
                "  Exit code: 0 the outcome matches the scenario's `expect`, 1 another outcome,\n"
                "  2 unusable input (bad arguments, scenario, configuration or start pose).\n";
   return kUnusableInput;
@@ -33,7 +38,7 @@ int usage(const char* program) {
 
 int main(int argc, char** argv) {
   p2p::runner::RunnerSettings settings;
-  settings.package_root = P2P_PACKAGE_ROOT;
+  settings.package_root = p2p::package::builtInRoot();
   std::string scenario_path;
   std::string record_path;
   for (int i = 1; i < argc; ++i) {
@@ -45,7 +50,9 @@ int main(int argc, char** argv) {
     } else if (arg == "--record" && i + 1 < argc) {
       record_path = argv[++i];
     } else if (arg == "--agents-config" && i + 1 < argc) {
-      settings.agents_config = std::filesystem::absolute(argv[++i]).string();
+      settings.agents_config = p2p::package::fromWorkingFolder(argv[++i]);
+    } else if (arg == p2p::package::kPackageRootFlag && i + 1 < argc) {
+      settings.package_root = p2p::package::fromWorkingFolder(argv[++i]);
     } else if (arg == "--verify" || arg == "--no-verify") {
       settings.verify = arg == "--verify";
     } else if (arg == "--audit-screen") {

@@ -109,11 +109,21 @@ double MapReader::numberWithin(const std::string& key, double default_value, dou
 }
 
 int MapReader::positiveInteger(const std::string& key, int default_value) const {
+  return integer<int>(key, default_value, 1);
+}
+
+std::string integerExpectation(long long low) {
+  if (low == 0) return "expected a non-negative integer";
+  if (low == 1) return "expected a positive integer";
+  return "expected an integer >= " + std::to_string(low);
+}
+
+bool MapReader::boolean(const std::string& key, bool default_value) const {
   if (!has(key)) return default_value;
-  int value = 0;
+  bool value = false;
   const YAML::Node node = node_[key];
-  if (!node.IsScalar() || !YAML::convert<int>::decode(node, value) || value <= 0) {
-    fail(key, "expected a positive integer");
+  if (!node.IsScalar() || !YAML::convert<bool>::decode(node, value)) {
+    fail(key, "expected true or false");
   }
   return value;
 }

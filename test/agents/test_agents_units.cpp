@@ -194,14 +194,11 @@ TEST(Config, VerificationIsOnWithoutTheBlockCanBeSwitchedOffAndRefusesUnknownKey
   ASSERT_TRUE(off.ok()) << off.error().describe();
   EXPECT_FALSE(off->verification.verify);
 
-  std::ofstream(path) << "verification:\n  copys: 4\n";
-  const auto misspelt = loadAgentsConfig(path);
-  ASSERT_FALSE(misspelt.ok());
-  EXPECT_EQ(misspelt.error().message.rfind(path + ": verification.copys: unknown key", 0), 0u)
-      << misspelt.error().message;
-
   std::ofstream(path) << "verification:\n  copies: 0\n";
-  EXPECT_FALSE(loadAgentsConfig(path).ok());
+  const auto no_copies = loadAgentsConfig(path);
+  ASSERT_FALSE(no_copies.ok());
+  EXPECT_EQ(no_copies.error().message,
+            path + ":2: verification.copies: expected a positive integer");
 
   std::ofstream(path) << "verification:\n  screen_batch_size: 0\n  audit_screen: true\n";
   const auto unscreened = loadAgentsConfig(path);
@@ -214,8 +211,57 @@ TEST(Config, VerificationIsOnWithoutTheBlockCanBeSwitchedOffAndRefusesUnknownKey
   ASSERT_FALSE(not_cheaper.ok());
   EXPECT_EQ(not_cheaper.error().message,
             path +
-                ": verification.screen_batch_size (400) must be below rollout_batch_size "
+                ":3: verification.screen_batch_size: 400 must be below rollout_batch_size "
                 "(400): the screen is the cheaper rollout; 0 turns it off");
+}
+
+/// The error of loading `text` as an agents configuration ("" when it loads).
+std::string agentsConfigError(const std::string& text) {
+  const std::string path = ::testing::TempDir() + "/agents_strict.yaml";
+  std::ofstream(path) << text;
+  const auto config = loadAgentsConfig(path);
+  return config.ok() ? "" : config.error().message;
+}
+
+TEST(Config, MisspeltKeysAnywhereNameTheFileLineAndKey) {
+  const std::string path = ::testing::TempDir() + "/agents_strict.yaml";
+  EXPECT_EQ(agentsConfigError("endpoint:\n  model: m\npipline:\n  max_reasks: 1\n"),
+            path +
+                ":3: pipline: unknown key (expected one of: endpoint, pipeline, agents, "
+                "verification, offline)");
+  EXPECT_EQ(agentsConfigError("agents:\n  planner:\n    temperature: 0\n    max_token: 600\n"),
+            path +
+                ":4: agents.planner.max_token: unknown key (expected one of: model, "
+                "temperature, max_tokens, image_detail, image_width)");
+  EXPECT_EQ(agentsConfigError("agents:\n  planer:\n    max_tokens: 600\n"),
+            path + ":2: agents.planer: unknown key (expected one of: descriptor, planner, "
+                   "generator)");
+  EXPECT_EQ(agentsConfigError("verification:\n  verify: true\n  copys: 4\n"),
+            path +
+                ":3: verification.copys: unknown key (expected one of: verify, copies, seed, "
+                "horizon_s, rollout_batch_size, screen_batch_size, audit_screen, "
+                "max_search_candidates, unseen_traffic, threads)");
+}
+
+TEST(Config, BadValuesNameTheFileLineAndKey) {
+  const std::string path = ::testing::TempDir() + "/agents_strict.yaml";
+  EXPECT_EQ(agentsConfigError("endpoint:\n  max_retries: -1\n"),
+            path + ":2: endpoint.max_retries: expected a non-negative integer");
+  EXPECT_EQ(agentsConfigError("pipeline:\n  deadline_ms: 0\n"),
+            path + ":2: pipeline.deadline_ms: expected a positive integer");
+  EXPECT_EQ(agentsConfigError("verification:\n  verify: maybe\n"),
+            path + ":2: verification.verify: expected true or false");
+  EXPECT_EQ(agentsConfigError("offline:\n  port: eighty\n"),
+            path + ":2: offline.port: expected a non-negative integer");
+  EXPECT_EQ(agentsConfigError("endpoint: [1, 2]\n"), path + ":1: endpoint: expected a map");
+  EXPECT_EQ(agentsConfigError("endpoint:\n  model: m\n  model: n\n"),
+            path + ":3: endpoint.model: duplicate key (expected each key once)");
+}
+
+TEST(Config, MissingFileNamesIt) {
+  const auto config = loadAgentsConfig("/nonexistent/agents.yaml");
+  ASSERT_FALSE(config.ok());
+  EXPECT_EQ(config.error().describe(), "config: cannot read agents config /nonexistent/agents.yaml");
 }
 
 TEST(Config, BadImageDetailSaysWhatIsExpected) {
@@ -224,7 +270,7 @@ TEST(Config, BadImageDetailSaysWhatIsExpected) {
   const auto config = loadAgentsConfig(path);
   ASSERT_FALSE(config.ok());
   EXPECT_EQ(config.error().message,
-            path + ": agents.descriptor: image_detail 'ultra', expected low or high");
+            path + ":3: agents.descriptor.image_detail: 'ultra', expected low or high");
 }
 
 TEST(Image, EncodesAResizedJpegDataUrl) {

@@ -4,6 +4,7 @@
 // every failure names the line and the field path, and keys nobody asked for are errors.
 
 #include <initializer_list>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -61,6 +62,13 @@ class MapReader {
   double numberWithin(const std::string& key, double default_value, double low, double high,
                       const std::string& expectation) const;
   int positiveInteger(const std::string& key, int default_value) const;
+  /// An integer of type T that is at least `low`; the message for another value says what
+  /// is expected ("a positive integer" for low 1).
+  template <typename T>
+  T integer(const std::string& key, T default_value,
+            T low = std::numeric_limits<T>::lowest()) const;
+  /// true or false (YAML's spellings of them).
+  bool boolean(const std::string& key, bool default_value) const;
   std::vector<std::string> strings(const std::string& key,
                                    const std::vector<std::string>& default_value) const;
   /// The map under `key`, read with its own allowed keys; nullopt when the key is absent.
@@ -76,6 +84,21 @@ class MapReader {
   std::string field_;
   int line_ = 0;
 };
+
+/// "expected an integer", "expected a positive integer", ... for MapReader::integer.
+std::string integerExpectation(long long low);
+
+template <typename T>
+T MapReader::integer(const std::string& key, T default_value, T low) const {
+  if (!has(key)) return default_value;
+  T value{};
+  const YAML::Node node = node_[key];
+  if (!node.IsScalar() || !YAML::convert<T>::decode(node, value) || value < low) {
+    fail(key, low == std::numeric_limits<T>::lowest() ? "expected an integer"
+                                                       : integerExpectation(low));
+  }
+  return value;
+}
 
 /// The whole file as text; nullopt when it cannot be opened.
 std::optional<std::string> readFile(const std::string& path);
