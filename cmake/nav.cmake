@@ -16,7 +16,8 @@ add_library(p2p_nav STATIC
   src/nav/leaves/lane_leaves.cpp
   src/nav/leaves/pass_obstacle.cpp
   src/nav/road_perception.cpp
-  src/nav/grounded_context.cpp)
+  src/nav/grounded_context.cpp
+  src/nav/navigation_settings.cpp)
 target_link_libraries(p2p_nav PUBLIC p2p_bt p2p_planning p2p_perception)
 
 # Writes trees/catalog.xml: `rosrun prompts_to_pavement p2p_catalog trees/catalog.xml`.
@@ -29,6 +30,8 @@ p2p_add_gtest(test_nav_catalog SOURCES test/nav/test_catalog.cpp LIBS p2p_nav gt
 p2p_add_gtest(test_nav_road_perception SOURCES test/nav/test_road_perception.cpp
   LIBS p2p_nav gtest_main)
 p2p_add_gtest(test_nav_grounded_context SOURCES test/nav/test_grounded_context.cpp
+  LIBS p2p_nav gtest_main)
+p2p_add_gtest(test_nav_navigation_settings SOURCES test/nav/test_navigation_settings.cpp
   LIBS p2p_nav gtest_main)
 
 add_library(p2p_nav_in_process STATIC

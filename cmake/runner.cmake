@@ -25,3 +25,5 @@ if(TARGET test_tool_paths)
     P2P_AGENTS="$<TARGET_FILE:p2p_agents_command>"
     P2P_RUN_SCENARIO="$<TARGET_FILE:p2p_run_scenario>")
 endif()
+
+p2p_add_gtest(test_shipped_yaml SOURCES test/runner/test_shipped_yaml.cpp LIBS p2p_runner gtest_main)

@@ -44,6 +44,7 @@
     <param name="scenario" value="$(arg scenario_file)"/>
     <param name="vehicle" value="$(find prompts_to_pavement)/config/vehicle.yaml"/>
     <param name="perception" value="$(find prompts_to_pavement)/config/perception.yaml"/>
+    <param name="navigation" value="$(find prompts_to_pavement)/config/navigation.yaml"/>
   </node>
 
   <node pkg="prompts_to_pavement" type="controller_server" name="controller_server"
@@ -51,6 +52,7 @@
     <param name="scenario" value="$(arg scenario_file)"/>
     <param name="vehicle" value="$(find prompts_to_pavement)/config/vehicle.yaml"/>
     <param name="perception" value="$(find prompts_to_pavement)/config/perception.yaml"/>
+    <param name="navigation" value="$(find prompts_to_pavement)/config/navigation.yaml"/>
     <param name="mppi" value="$(find prompts_to_pavement)/config/mppi.yaml"/>
   </node>
 
@@ -67,6 +69,7 @@
     <param name="scenario" value="$(arg scenario_file)"/>
     <param name="vehicle" value="$(find prompts_to_pavement)/config/vehicle.yaml"/>
     <param name="perception" value="$(find prompts_to_pavement)/config/perception.yaml"/>
+    <param name="navigation" value="$(find prompts_to_pavement)/config/navigation.yaml"/>
     <param name="tree" value="$(find prompts_to_pavement)/trees/navigate_to_pose_w_replanning_and_recovery.xml"/>
     <param name="auto_goal" value="$(arg auto_goal)"/>
   </node>

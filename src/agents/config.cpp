@@ -15,8 +15,8 @@ ImageDetail readDetail(const MapReader& agent, ImageDetail default_value) {
 }
 
 AgentSettings readAgent(const MapReader& agents, const char* name, AgentSettings agent) {
-  const auto block = agents.section(
-      name, {"model", "temperature", "max_tokens", "image_detail", "image_width"});
+  const auto block =
+      agents.section(name, {"model", "temperature", "max_tokens", "image_detail", "image_width"});
   if (!block) return agent;
   agent.model = block->string("model", agent.model);
   agent.temperature = block->number("temperature", agent.temperature);
@@ -28,9 +28,9 @@ AgentSettings readAgent(const MapReader& agents, const char* name, AgentSettings
 
 EndpointConfig readEndpoint(const MapReader& top) {
   EndpointConfig endpoint;
-  const auto r = top.section("endpoint", {"base_url", "model", "api_key_env", "connect_timeout_ms",
-                                          "total_timeout_ms", "max_retries", "max_retry_after_s",
-                                          "max_response_bytes"});
+  const auto r = top.section(
+      "endpoint", {"base_url", "model", "api_key_env", "connect_timeout_ms", "total_timeout_ms",
+                   "max_retries", "max_retry_after_s", "max_response_bytes"});
   if (!r) return endpoint;
   endpoint.base_url = r->string("base_url", endpoint.base_url);
   endpoint.model = r->string("model", endpoint.model);
@@ -46,10 +46,10 @@ EndpointConfig readEndpoint(const MapReader& top) {
 
 PipelineSettings readPipeline(const MapReader& top) {
   PipelineSettings pipeline;
-  const auto r = top.section(
-      "pipeline", {"max_reasks", "deadline_ms", "max_subgoals", "max_subtree_bytes",
-                   "max_subtree_depth", "max_subtree_nodes", "generator_concurrency",
-                   "prompts_dir", "catalog"});
+  const auto r =
+      top.section("pipeline", {"max_reasks", "deadline_ms", "max_subgoals", "max_subtree_bytes",
+                               "max_subtree_depth", "max_subtree_nodes", "generator_concurrency",
+                               "prompts_dir", "catalog"});
   if (!r) return pipeline;
   pipeline.max_reasks = r->integer("max_reasks", pipeline.max_reasks, 0);
   pipeline.deadline_ms = r->integer("deadline_ms", pipeline.deadline_ms, 1L);
@@ -67,10 +67,10 @@ PipelineSettings readPipeline(const MapReader& top) {
 
 VerificationConfig readVerification(const MapReader& top) {
   VerificationConfig config;
-  const auto r = top.section(
-      "verification", {"verify", "copies", "seed", "horizon_s", "rollout_batch_size",
-                       "screen_batch_size", "audit_screen", "max_search_candidates",
-                       "unseen_traffic", "threads"});
+  const auto r =
+      top.section("verification", {"verify", "copies", "seed", "horizon_s", "rollout_batch_size",
+                                   "screen_batch_size", "audit_screen", "max_search_candidates",
+                                   "unseen_traffic", "threads"});
   if (!r) return config;
   config.verify = r->boolean("verify", config.verify);
   config.copies = r->integer("copies", config.copies, 1);
@@ -94,7 +94,8 @@ VerificationConfig readVerification(const MapReader& top) {
 }
 
 AgentsConfig readConfig(const YAML::Node& document) {
-  const MapReader top(document, "", 1, {"endpoint", "pipeline", "agents", "verification", "offline"});
+  const MapReader top(document, "", 1,
+                      {"endpoint", "pipeline", "agents", "verification", "offline"});
   AgentsConfig config;
   config.endpoint = readEndpoint(top);
   config.pipeline = readPipeline(top);

@@ -29,6 +29,18 @@ const char* toString(EpisodeOutcome outcome) {
   return "unknown";
 }
 
+world::Result<EpisodeSettings> loadEpisodeSettings(const std::string& config_dir) {
+  auto services = loadInProcessSettings(config_dir);
+  if (!services) return world::Error{services.error()};
+  auto navigation = loadNavigationSettings(config_dir + "/navigation.yaml");
+  if (!navigation) return world::Error{navigation.error()};
+  EpisodeSettings settings;
+  settings.tick_rate_hz = navigation->tick_rate_hz;
+  settings.goal_tolerance_m = navigation->goal_tolerance_m;
+  settings.services = services.value();
+  return settings;
+}
+
 /// Remembers the last leaf that returned FAILURE: parents fail after their children, so at
 /// a root FAILURE it is the leaf at the bottom of the failing chain. It names the culprit
 /// when that leaf (a condition, AlwaysFailure, a script) gives no reason of its own.

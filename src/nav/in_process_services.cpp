@@ -293,7 +293,11 @@ world::Result<InProcessSettings> loadInProcessSettings(const std::string& config
   if (!monitor) return world::Error{monitor.error()};
   auto perception = loadPerceptionSettings(config_dir + "/perception.yaml");
   if (!perception) return world::Error{perception.error()};
+  auto navigation = loadNavigationSettings(config_dir + "/navigation.yaml");
+  if (!navigation) return world::Error{navigation.error()};
   InProcessSettings settings;
+  settings.planner = navigation->planner;
+  settings.control_rate_hz = navigation->control_rate_hz;
   settings.vehicle = vehicle.value();
   settings.mppi = mppi.value();
   settings.collision_monitor = monitor.value();

@@ -104,9 +104,8 @@ BtNavigatorSettings BtNavigatorSettings::fromParams(const ::ros::NodeHandle& pri
   BtNavigatorSettings settings;
   settings.tree_path = requiredParam(private_nh, "tree");
   private_nh.param("auto_goal", settings.auto_goal, settings.auto_goal);
-  private_nh.param("tick_rate", settings.tick_rate_hz, settings.tick_rate_hz);
   private_nh.param("patch_timeout", settings.patch_timeout_s, settings.patch_timeout_s);
-  private_nh.param("goal_tolerance", settings.goal_tolerance_m, settings.goal_tolerance_m);
+  settings.navigation = loadNavigationParam(private_nh);
   return settings;
 }
 
@@ -164,8 +163,8 @@ void BtNavigator::spin() {
   if (settings_.auto_goal) startGoal(scenario_.goal);
   // With /lockstep the sim holds each tick's sim time until the tick (its plans, the first
   // command of each follow_path goal, its stops) is done.
-  LockstepCycle cycle(nh_, settings_.tick_rate_hz);
-  ROS_INFO("bt_navigator: ticking at %.0f Hz of sim time%s", settings_.tick_rate_hz,
+  LockstepCycle cycle(nh_, settings_.navigation.tick_rate_hz);
+  ROS_INFO("bt_navigator: ticking at %.0f Hz of sim time%s", settings_.navigation.tick_rate_hz,
            cycle.lockstep() ? " in lockstep with the sim" : "");
   // The first tick after the sim's next step: in lockstep the sim holds its first step until
   // this report, and only a step sends the car's state (to every node subscribed by now).
@@ -372,7 +371,7 @@ void BtNavigator::tick() {
     services_->stop();
     restoreSlotDefaults(/*only_done=*/false);
     const double distance = geometry::planarDistance(services_->pose(), *goal_);
-    if (distance <= settings_.goal_tolerance_m) {
+    if (distance <= settings_.navigation.goal_tolerance_m) {
       setState(NavigatorState::goal_reached, "");
     } else {
       setState(NavigatorState::idle,

@@ -48,11 +48,11 @@ ControllerServer::ControllerServer(::ros::NodeHandle nh, ::ros::NodeHandle priva
                world::egoLaneDirection(scenario_),
                nav::costmapSettings(loadPerceptionParam(private_nh)), tf_buffer_),
       controller_(makeController(private_nh)),
+      control_rate_hz_(loadNavigationParam(private_nh).control_rate_hz),
       server_(
           nh, "follow_path",
           [this](const prompts_to_pavement::FollowPathGoalConstPtr& goal) { onGoal(goal); },
           false) {
-  private_nh.param("control_rate", control_rate_hz_, control_rate_hz_);
   private_nh.param("candidates", candidate_count_, candidate_count_);
   cycle_ = std::make_unique<LockstepCycle>(nh_, control_rate_hz_);
   // The collision monitor passes it on to the car's /cmd_vel.

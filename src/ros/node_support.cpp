@@ -32,6 +32,16 @@ nav::PerceptionSettings loadPerceptionParam(const ::ros::NodeHandle& private_nh)
   return perception.value();
 }
 
+nav::NavigationSettings loadNavigationFile(const std::string& path) {
+  auto navigation = nav::loadNavigationSettings(path);
+  if (!navigation) throw std::runtime_error(navigation.error());
+  return navigation.value();
+}
+
+nav::NavigationSettings loadNavigationParam(const ::ros::NodeHandle& private_nh) {
+  return loadNavigationFile(requiredParam(private_nh, "navigation"));
+}
+
 std::optional<geometry::Pose2D> lookupPose(const tf2_ros::Buffer& buffer, const std::string& frame,
                                            const ::ros::Time& stamp,
                                            const ::ros::Duration& timeout) {

@@ -38,9 +38,8 @@ PlannerServer::PlannerServer(::ros::NodeHandle nh, ::ros::NodeHandle private_nh)
           nh, "compute_path_to_pose",
           [this](const prompts_to_pavement::ComputePathToPoseGoalConstPtr& goal) { onGoal(goal); },
           false) {
-  planning::PlannerSettings settings;
-  private_nh.param("time_budget_ms", settings.time_budget_ms, settings.time_budget_ms);
-  private_nh.param("turning_radius", settings.turning_radius_m, settings.turning_radius_m);
+  // The planner of ~navigation (config/navigation.yaml), as in process.
+  const planning::PlannerSettings settings = loadNavigationParam(private_nh).planner;
   private_nh.param("state_wait_s", state_wait_s_, state_wait_s_);
   planner_ = std::make_unique<planning::Planner>(settings, &scenario_.road);
 

@@ -88,7 +88,9 @@ TriggerSettings TriggerSettings::fromParams(const ::ros::NodeHandle& private_nh)
   private_nh.param<std::string>(
       "tree", settings.tree_path,
       settings.package_root + "/trees/navigate_to_pose_w_replanning_and_recovery.xml");
-  private_nh.param("tick_rate", settings.tick_rate_hz, settings.tick_rate_hz);
+  // The navigator's, as the rollouts' services read them (<package_root>/config).
+  settings.tick_rate_hz =
+      loadNavigationFile(settings.package_root + "/config/navigation.yaml").tick_rate_hz;
   TriggerLimits& limits = settings.limits;
   private_nh.param("max_attempts", limits.max_runs_per_incident, limits.max_runs_per_incident);
   int max_chars = static_cast<int>(limits.max_instruction_chars);

@@ -312,11 +312,10 @@ world::Result<RunSummary> runScenario(const std::string& scenario_path,
   auto scenario = world::loadScenario(scenario_path);
   if (!scenario) return world::Error{scenario.error()};
 
-  nav::EpisodeSettings episode_settings;
+  auto loaded = nav::loadEpisodeSettings(underRoot(settings.package_root, "config"));
+  if (!loaded) return world::Error{loaded.error()};
+  nav::EpisodeSettings episode_settings = loaded.value();
   episode_settings.tree_path = underRoot(settings.package_root, kBaselineTree);
-  auto in_process = nav::loadInProcessSettings(underRoot(settings.package_root, "config"));
-  if (!in_process) return world::Error{in_process.error()};
-  episode_settings.services = in_process.value();
   auto created = nav::Episode::create(scenario.value(), episode_settings);
   if (!created) return world::Error{created.error()};
   nav::Episode& episode = *created.value();
@@ -329,7 +328,8 @@ world::Result<RunSummary> runScenario(const std::string& scenario_path,
   verify::VerifierSettings verifier;
   verifier.enabled = false;
   if (settings.use_agents) {
-    auto config = agents::loadAgentsConfig(underRoot(settings.package_root, settings.agents_config));
+    auto config =
+        agents::loadAgentsConfig(underRoot(settings.package_root, settings.agents_config));
     if (!config) return world::Error{config.error().describe()};
     if (settings.verify) config->verification.verify = *settings.verify;
     auto started = Endpoint::ensure(config.value(), log);

@@ -234,8 +234,9 @@ TEST(Config, MisspeltKeysAnywhereNameTheFileLineAndKey) {
                 ":4: agents.planner.max_token: unknown key (expected one of: model, "
                 "temperature, max_tokens, image_detail, image_width)");
   EXPECT_EQ(agentsConfigError("agents:\n  planer:\n    max_tokens: 600\n"),
-            path + ":2: agents.planer: unknown key (expected one of: descriptor, planner, "
-                   "generator)");
+            path +
+                ":2: agents.planer: unknown key (expected one of: descriptor, planner, "
+                "generator)");
   EXPECT_EQ(agentsConfigError("verification:\n  verify: true\n  copys: 4\n"),
             path +
                 ":3: verification.copys: unknown key (expected one of: verify, copies, seed, "
@@ -261,7 +262,8 @@ TEST(Config, BadValuesNameTheFileLineAndKey) {
 TEST(Config, MissingFileNamesIt) {
   const auto config = loadAgentsConfig("/nonexistent/agents.yaml");
   ASSERT_FALSE(config.ok());
-  EXPECT_EQ(config.error().describe(), "config: cannot read agents config /nonexistent/agents.yaml");
+  EXPECT_EQ(config.error().describe(),
+            "config: cannot read agents config /nonexistent/agents.yaml");
 }
 
 TEST(Config, BadImageDetailSaysWhatIsExpected) {

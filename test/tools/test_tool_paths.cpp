@@ -75,8 +75,8 @@ TEST(ToolPaths, AgentsTakesAConfigTheUserNamesFromTheWorkingFolder) {
   int line = 0;
   writeAgentsCopy(dir, "    max_tokens: 600", "    max_token: 600", line);
   ASSERT_GT(line, 0);
-  const CommandResult result = runIn(
-      dir, std::string(P2P_AGENTS) + " --config agents.yaml --image f.png --context f.json");
+  const CommandResult result =
+      runIn(dir, std::string(P2P_AGENTS) + " --config agents.yaml --image f.png --context f.json");
   EXPECT_EQ(result.output, "p2p_agents: config: agents.yaml:" + std::to_string(line) +
                                ": agents.planner.max_token: unknown key (expected one of: "
                                "model, temperature, max_tokens, image_detail, image_width)\n");
@@ -86,9 +86,9 @@ TEST(ToolPaths, AgentsTakesAConfigTheUserNamesFromTheWorkingFolder) {
 TEST(ToolPaths, RunScenarioRefusesAMisspeltAgentsKeyWithFileLineAndKey) {
   const fs::path dir = freshDir("run_misspelt");
   int line = 0;
-  const fs::path agents =
-      writeAgentsCopy(dir, "  copies: 16                      # copy 0 is the perceived world itself",
-                      "  copys: 16", line);
+  const fs::path agents = writeAgentsCopy(
+      dir, "  copies: 16                      # copy 0 is the perceived world itself",
+      "  copys: 16", line);
   ASSERT_GT(line, 0);
   const CommandResult result =
       runIn(kSourceDir, std::string(P2P_RUN_SCENARIO) +

@@ -35,6 +35,10 @@ struct EpisodeSettings {
   InProcessSettings services;
 };
 
+/// Settings with the tick rate and goal tolerance of `<config_dir>/navigation.yaml` and the
+/// services of loadInProcessSettings(config_dir); the tree path is left to the caller.
+world::Result<EpisodeSettings> loadEpisodeSettings(const std::string& config_dir);
+
 struct TrajectorySample {
   double time_s = 0.0;
   Pose2D pose;

@@ -7,6 +7,7 @@
 
 #include "prompts_to_pavement/control/collision_monitor.hpp"
 #include "prompts_to_pavement/control/mppi_settings.hpp"
+#include "prompts_to_pavement/nav/navigation_settings.hpp"
 #include "prompts_to_pavement/nav/road_perception.hpp"
 #include "prompts_to_pavement/nav/services.hpp"
 #include "prompts_to_pavement/planning/costmap.hpp"
@@ -50,8 +51,9 @@ struct InProcessSettings {
 planning::Costmap roadCostmap(const world::Scenario& scenario, const InProcessSettings& settings);
 
 /// Settings with the car of `<config_dir>/vehicle.yaml`, the controller of
-/// `<config_dir>/mppi.yaml`, the collision monitor of `<config_dir>/collision_monitor.yaml`
-/// and the perception of `<config_dir>/perception.yaml`; errors name the file, line and field.
+/// `<config_dir>/mppi.yaml`, the collision monitor of `<config_dir>/collision_monitor.yaml`,
+/// the perception of `<config_dir>/perception.yaml`, and the planner and control rate of
+/// `<config_dir>/navigation.yaml`; errors name the file, line and field.
 world::Result<InProcessSettings> loadInProcessSettings(const std::string& config_dir);
 
 /// Services over the simulator, the planner and the controller in one process. Nothing runs

@@ -18,6 +18,7 @@
 #include "prompts_to_pavement/bt/factory.hpp"
 #include "prompts_to_pavement/bt/patch_slot.hpp"
 #include "prompts_to_pavement/bt/tree.hpp"
+#include "prompts_to_pavement/nav/navigation_settings.hpp"
 #include "prompts_to_pavement/result.hpp"
 #include "prompts_to_pavement/ros/ros_services.hpp"
 #include "prompts_to_pavement/world/scenario.hpp"
@@ -27,9 +28,9 @@ namespace p2p::ros {
 struct BtNavigatorSettings {
   std::string tree_path;          ///< ~tree (required)
   bool auto_goal = false;         ///< ~auto_goal: drive to the scenario goal at start
-  double tick_rate_hz = 10.0;     ///< ~tick_rate (sim time)
   double patch_timeout_s = 60.0;  ///< ~patch_timeout: sim seconds to wait for a subtree
-  double goal_tolerance_m = 1.0;  ///< ~goal_tolerance
+  /// ~navigation (config/navigation.yaml): the tick rate and goal tolerance, as in process.
+  nav::NavigationSettings navigation;
 
   static BtNavigatorSettings fromParams(const ::ros::NodeHandle& private_nh);
 };

@@ -20,11 +20,11 @@
 
 namespace p2p::ros {
 
-/// The MPPI path follower as a ROS node. Action `follow_path`: runs the controller at
-/// `~control_rate` Hz of sim time (a lockstep participant: with /lockstep the sim waits for
-/// each cycle), publishes /cmd_vel_raw (TwistStamped with the sim time of the state it
-/// used; the collision monitor's input, never the car's /cmd_vel directly), the optimal
-/// trajectory on
+/// The MPPI path follower as a ROS node. Action `follow_path`: runs the controller at the
+/// control rate of the `~navigation` file, in sim time (a lockstep participant: with
+/// /lockstep the sim waits for each cycle), publishes /cmd_vel_raw (TwistStamped with the sim
+/// time of the state it used; the collision monitor's input, never the car's /cmd_vel
+/// directly), the optimal trajectory on
 /// /local_plan and sampled trajectories on /mppi/candidates, sends the distance to the path's
 /// end and the speed as feedback, and ends with FollowPath.action's result codes (goal
 /// reached, blocked, no progress, cancelled, invalid path). /speed_limit (std_msgs/Float64,
@@ -55,7 +55,7 @@ class ControllerServer {
   world::Scenario scenario_;
   ScanCostmap costmap_;
   std::unique_ptr<control::Controller> controller_;
-  double control_rate_hz_ = 20.0;
+  double control_rate_hz_;  ///< of ~navigation (config/navigation.yaml), as in process
   int candidate_count_ = 20;
   std::unique_ptr<LockstepCycle> cycle_;  ///< used on the action thread only
   /// The next goal replaces one preempted while driving (set and read on the action thread).

@@ -10,6 +10,7 @@
 #include <tf2_ros/buffer.h>
 
 #include "prompts_to_pavement/geometry/pose2d.hpp"
+#include "prompts_to_pavement/nav/navigation_settings.hpp"
 #include "prompts_to_pavement/nav/road_perception.hpp"
 #include "prompts_to_pavement/world/scenario.hpp"
 #include "prompts_to_pavement/world/vehicle.hpp"
@@ -26,6 +27,10 @@ world::Scenario loadScenarioParam(const ::ros::NodeHandle& private_nh);
 world::VehicleParams loadVehicleParam(const ::ros::NodeHandle& private_nh);
 /// The perception settings of the file in `~perception` (config/perception.yaml).
 nav::PerceptionSettings loadPerceptionParam(const ::ros::NodeHandle& private_nh);
+/// The navigation settings both stacks share, of the file at `path` (config/navigation.yaml).
+nav::NavigationSettings loadNavigationFile(const std::string& path);
+/// loadNavigationFile() of the file in `~navigation`.
+nav::NavigationSettings loadNavigationParam(const ::ros::NodeHandle& private_nh);
 
 /// The pose of `frame` in the map frame at `stamp` (the latest one when stamp is zero), or
 /// nullopt with a throttled warning when tf cannot answer within `timeout`.

@@ -42,7 +42,7 @@ struct TriggerSettings {
   /// ~tree: the navigator's tree, which verification rolls out with each candidate patch in
   /// its slot (default <package_root>/trees/navigate_to_pose_w_replanning_and_recovery.xml)
   std::string tree_path;
-  double tick_rate_hz = 10.0;  ///< ~tick_rate: the navigator's, for the rollouts
+  double tick_rate_hz = 0.0;  ///< the navigator's, of <package_root>/config/navigation.yaml
   TriggerLimits limits;
 
   static TriggerSettings fromParams(const ::ros::NodeHandle& private_nh);

@@ -94,8 +94,8 @@ T MapReader::integer(const std::string& key, T default_value, T low) const {
   T value{};
   const YAML::Node node = node_[key];
   if (!node.IsScalar() || !YAML::convert<T>::decode(node, value) || value < low) {
-    fail(key, low == std::numeric_limits<T>::lowest() ? "expected an integer"
-                                                       : integerExpectation(low));
+    fail(key,
+         low == std::numeric_limits<T>::lowest() ? "expected an integer" : integerExpectation(low));
   }
   return value;
 }
