@@ -117,6 +117,7 @@ BtNavigator::BtNavigator(::ros::NodeHandle nh, ::ros::NodeHandle private_nh)
   RosServicesSettings services_settings;
   services_settings.lockstep = lockstepEnabled();
   services_settings.perception = loadPerceptionParam(private_nh);
+  services_settings.drive_check_period_s = 1.0 / settings_.navigation.tick_rate_hz;
   services_ = std::make_shared<RosServices>(nh_, scenario_, loadVehicleParam(private_nh),
                                             services_settings);
   factory_.setClock(std::make_shared<nav::ServicesClock>(*services_));
