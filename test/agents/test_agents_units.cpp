@@ -250,6 +250,10 @@ TEST(Config, BadValuesNameTheFileLineAndKey) {
             path + ":2: endpoint.max_retries: expected a non-negative integer");
   EXPECT_EQ(agentsConfigError("pipeline:\n  deadline_ms: 0\n"),
             path + ":2: pipeline.deadline_ms: expected a positive integer");
+  EXPECT_EQ(agentsConfigError("verification:\n  seed: -1\n"),
+            path + ":2: verification.seed: expected a non-negative integer");
+  EXPECT_EQ(agentsConfigError("agents:\n  generator:\n    max_tokens: 1.5\n"),
+            path + ":3: agents.generator.max_tokens: expected an integer");
   EXPECT_EQ(agentsConfigError("verification:\n  verify: maybe\n"),
             path + ":2: verification.verify: expected true or false");
   EXPECT_EQ(agentsConfigError("offline:\n  port: eighty\n"),

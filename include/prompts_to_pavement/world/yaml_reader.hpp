@@ -7,6 +7,7 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include <yaml-cpp/yaml.h>
@@ -94,8 +95,8 @@ T MapReader::integer(const std::string& key, T default_value, T low) const {
   T value{};
   const YAML::Node node = node_[key];
   if (!node.IsScalar() || !YAML::convert<T>::decode(node, value) || value < low) {
-    fail(key,
-         low == std::numeric_limits<T>::lowest() ? "expected an integer" : integerExpectation(low));
+    const bool any_integer = std::is_signed_v<T> && low == std::numeric_limits<T>::lowest();
+    fail(key, any_integer ? "expected an integer" : integerExpectation(low));
   }
   return value;
 }
