@@ -99,7 +99,9 @@ TriggerSettings TriggerSettings::fromParams(const ::ros::NodeHandle& private_nh)
   private_nh.param<std::string>(
       "tree", settings.tree_path,
       settings.package_root + "/trees/navigate_to_pose_w_replanning_and_recovery.xml");
-  private_nh.param("tick_rate", settings.tick_rate_hz, settings.tick_rate_hz);
+  // The navigator's, as the rollouts' services read them (<package_root>/config).
+  settings.tick_rate_hz =
+      loadNavigationFile(settings.package_root + "/config/navigation.yaml").tick_rate_hz;
   TriggerLimits& limits = settings.limits;
   repair::BudgetSettings& budget = settings.budget;
   private_nh.param("max_attempts", budget.max_pipeline_runs, budget.max_pipeline_runs);

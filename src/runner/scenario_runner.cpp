@@ -18,6 +18,7 @@
 #include "prompts_to_pavement/agents/pipeline.hpp"
 #include "prompts_to_pavement/bt/patch_slot.hpp"
 #include "prompts_to_pavement/nav/register_nodes.hpp"
+#include "prompts_to_pavement/package/package_root.hpp"
 #include "prompts_to_pavement/repair/failure_context.hpp"
 #include "prompts_to_pavement/repair/incident_budget.hpp"
 #include "prompts_to_pavement/repair/repair_loop.hpp"
@@ -34,9 +35,7 @@ namespace {
 constexpr const char* kSlotTreeId = "AgentPatch";
 constexpr const char* kBaselineTree = "trees/navigate_to_pose_w_replanning_and_recovery.xml";
 
-std::string resolve(const std::string& root, const std::string& path) {
-  return fs::path(path).is_absolute() ? path : (fs::path(root) / path).string();
-}
+using package::underRoot;
 
 std::string defaultRunDir(const std::string& scenario_name) {
   const std::time_t now = std::time(nullptr);
@@ -281,7 +280,7 @@ struct Agents {
 
 world::Result<Agents> startAgents(const RunnerSettings& settings, nav::Episode& episode,
                                   const nav::EpisodeSettings& episode_settings, std::ostream& log) {
-  auto config = agents::loadAgentsConfig(resolve(settings.package_root, settings.agents_config));
+  auto config = agents::loadAgentsConfig(underRoot(settings.package_root, settings.agents_config));
   if (!config) return world::Error{config.error().describe()};
   if (settings.verify) config->verification.verify = *settings.verify;
   Agents started;
@@ -289,9 +288,9 @@ world::Result<Agents> startAgents(const RunnerSettings& settings, nav::Episode& 
   if (!endpoint) return world::Error{endpoint.error()};
   started.endpoint = std::move(endpoint.value());
   auto prompts =
-      agents::PromptLibrary::load(resolve(settings.package_root, config->pipeline.prompts_dir));
+      agents::PromptLibrary::load(underRoot(settings.package_root, config->pipeline.prompts_dir));
   if (!prompts) return world::Error{prompts.error().describe()};
-  std::ifstream catalog_file(resolve(settings.package_root, config->pipeline.catalog));
+  std::ifstream catalog_file(underRoot(settings.package_root, config->pipeline.catalog));
   if (!catalog_file) return world::Error{"cannot read the catalog " + config->pipeline.catalog};
   const std::string catalog((std::istreambuf_iterator<char>(catalog_file)), {});
   auto pipeline = agents::Pipeline::create(
@@ -516,11 +515,10 @@ world::Result<RunSummary> runScenario(const std::string& scenario_path,
   auto scenario = world::loadScenario(scenario_path);
   if (!scenario) return world::Error{scenario.error()};
 
-  nav::EpisodeSettings episode_settings;
-  episode_settings.tree_path = resolve(settings.package_root, kBaselineTree);
-  auto in_process = nav::loadInProcessSettings(resolve(settings.package_root, "config"));
-  if (!in_process) return world::Error{in_process.error()};
-  episode_settings.services = in_process.value();
+  auto loaded = nav::loadEpisodeSettings(underRoot(settings.package_root, "config"));
+  if (!loaded) return world::Error{loaded.error()};
+  nav::EpisodeSettings episode_settings = loaded.value();
+  episode_settings.tree_path = underRoot(settings.package_root, kBaselineTree);
   auto created = nav::Episode::create(scenario.value(), episode_settings);
   if (!created) return world::Error{created.error()};
   nav::Episode& episode = *created.value();

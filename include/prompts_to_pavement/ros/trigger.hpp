@@ -42,7 +42,7 @@ struct TriggerSettings {
   /// ~tree: the navigator's tree, which verification rolls out with each candidate patch in
   /// its slot (default <package_root>/trees/navigate_to_pose_w_replanning_and_recovery.xml)
   std::string tree_path;
-  double tick_rate_hz = 10.0;  ///< ~tick_rate: the navigator's, for the rollouts
+  double tick_rate_hz = 0.0;  ///< the navigator's, of <package_root>/config/navigation.yaml
   TriggerLimits limits;
   /// ~max_attempts: pipeline runs per incident; ~incident_radius: how far from an incident's
   /// first failure a failure still belongs to it.
