@@ -12,6 +12,11 @@ target_link_libraries(p2p_bt_demo p2p_bt)
 target_compile_definitions(p2p_bt_demo PRIVATE P2P_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 install(TARGETS p2p_bt_demo RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
+# The reader of the .btlog files (BehaviorTree.CPP's FileLogger2 format).
+add_executable(p2p_btlog src/bt/tools/btlog_main.cpp)
+target_link_libraries(p2p_btlog p2p_bt)
+install(TARGETS p2p_btlog RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
 file(GLOB P2P_BT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/bt/*.cpp)
 p2p_add_gtest(test_bt SOURCES ${P2P_BT_TEST_SOURCES} LIBS p2p_bt gtest_main)
 

@@ -35,6 +35,8 @@ class NodeAccess {
     node.conditions_ = std::move(conditions);
   }
   static NodeConfig& config(TreeNode& node) { return node.config_; }
+  /// Null when the node's XML sets no pre/post condition.
+  static const NodeConditions* conditions(const TreeNode& node) { return node.conditions_.get(); }
   /// The second pass of `Tree::haltTree()`: `halt()` whatever the status, then IDLE.
   static void haltAgain(TreeNode& node) {
     node.halt();
