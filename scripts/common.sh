@@ -17,7 +17,7 @@ P2P_APT_PACKAGES=(
   ros-move-base-msgs libmove-base-msgs-dev python3-move-base-msgs
   libompl-dev libopencv-dev libeigen3-dev nlohmann-json3-dev libcurl4-openssl-dev
   libtinyxml2-dev libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev
-  libcpp-httplib-dev clang libclang-rt-14-dev
+  libcpp-httplib-dev clang libclang-rt-14-dev libzmq3-dev cppzmq-dev
 )
 
 p2p_log() { printf '\033[1m[p2p]\033[0m %s\n' "$*"; }
