@@ -16,6 +16,7 @@
 
 #include "prompts_to_pavement/agents/bt_validator.hpp"
 #include "prompts_to_pavement/agents/pipeline.hpp"
+#include "prompts_to_pavement/bt/btlog.hpp"
 #include "prompts_to_pavement/bt/patch_slot.hpp"
 #include "prompts_to_pavement/nav/register_nodes.hpp"
 #include "prompts_to_pavement/repair/failure_context.hpp"
@@ -294,7 +295,10 @@ class ScenarioRun final : public repair::RepairListener {
         summary_(std::move(summary)),
         timeline_(log),
         slot_(episode.tree(), kSlotTreeId),
-        budget_(settings.budget) {}
+        budget_(settings.budget),
+        btlogs_(episode.tree(), run_dir_) {
+    startBtlog("baseline", 0.0);
+  }
 
   RunSummary execute() {
     std::ostringstream goal;
@@ -384,6 +388,7 @@ class ScenarioRun final : public repair::RepairListener {
       return nav::FailureResponse::end_episode;
     }
     ++summary_.swaps;
+    startBtlog("patch", running.services().now());
     writeText(run_dir_ / ("patched_tree_" + std::to_string(summary_.swaps) + ".xml"),
               running.tree().toXml());
     summary_.swap_time_s = running.services().now();
@@ -420,11 +425,18 @@ class ScenarioRun final : public repair::RepairListener {
     const std::optional<double> done_at = slot_.done();
     if (!done_at) return;
     const bt::Result<bool> restored = slot_.restoreDefault();
+    if (restored) startBtlog("default", *done_at);
     timeline_.add(*done_at, restored ? std::string(kSlotTreeId) +
                                            " done: its part succeeded; the slot is back to its "
                                            "default"
                                      : "the default of " + std::string(kSlotTreeId) +
                                            " does not load again: " + restored.errorText());
+  }
+
+  /// The next .btlog of the run folder (tree_<n>_<kind>.btlog), for the tree as it is now.
+  void startBtlog(const char* kind, double time_s) {
+    const auto started = btlogs_.startVersion(kind);
+    if (!started) timeline_.add(time_s, "no .btlog for this tree version: " + started.error());
   }
 
   /// The monitor's interventions join the timeline at the next event, so it stays in order:
@@ -472,6 +484,7 @@ class ScenarioRun final : public repair::RepairListener {
   Timeline timeline_;
   bt::PatchSlot slot_;
   repair::IncidentBudget budget_;
+  bt::BtlogSeries btlogs_;  ///< one .btlog per version of the tree
   nlohmann::json reports_ = nlohmann::json::array();
   std::vector<TopDownEvent> events_;
   std::size_t interventions_shown_ = 0;

@@ -2,11 +2,13 @@
 #include <cctype>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "prompts_to_pavement/bt/btlog.hpp"
 #include "prompts_to_pavement/runner/scenario_runner.hpp"
 // After the runner: httplib's headers must not precede Eigen's.
 #include "../agents/fake_server.hpp"
@@ -122,6 +124,86 @@ TEST(ScenarioRunner, FireTruckIsPassedAfterOneValidatedSwapAndTheGoalIsReached) 
   const auto reports = nlohmann::json::parse(std::ifstream(dir / "report.json"));
   ASSERT_EQ(reports.size(), 1u);
   EXPECT_EQ(reports[0].at("outcome"), "patched");
+}
+
+/// The status changes of node `uid` in `log`.
+std::vector<bt::BtlogTransition> transitionsOf(const bt::Btlog& log, std::uint16_t uid) {
+  std::vector<bt::BtlogTransition> found;
+  for (const bt::BtlogTransition& transition : log.transitions) {
+    if (transition.uid == uid) found.push_back(transition);
+  }
+  return found;
+}
+
+/// The sim time of `log`'s first transition of `uid` to `status`, counted from `start_s`.
+std::optional<double> firstTime(const bt::Btlog& log, std::uint16_t uid, bt::NodeStatus status,
+                                double start_s) {
+  for (const bt::BtlogTransition& transition : transitionsOf(log, uid)) {
+    if (transition.status == status) return start_s + static_cast<double>(transition.time_us) / 1e6;
+  }
+  return std::nullopt;
+}
+
+// One .btlog per version of the tree: the baseline, the patch from its swap, the default
+// back in the slot once the patch has done its part (the runner notes that at the run's
+// end). Each reads back with the run's events.
+TEST(ScenarioRunner, FireTruckRunFolderHoldsABtlogPerTreeVersionWithTheRunsTransitions) {
+  std::ostringstream log;
+  const auto run =
+      runScenario(scenarioPath("fire_truck_blockage"), settingsFor("fire_truck_btlog", true), log);
+  ASSERT_TRUE(run.ok()) << run.error();
+  const RunSummary& summary = run.value();
+  ASSERT_EQ(summary.failures.size(), 1u) << log.str();
+  ASSERT_EQ(summary.swaps, 1) << log.str();
+  const auto retired = std::find_if(
+      summary.timeline.begin(), summary.timeline.end(),
+      [](const TimelineEvent& event) { return event.text.rfind("AgentPatch done:", 0) == 0; });
+  ASSERT_NE(retired, summary.timeline.end()) << log.str();
+
+  const fs::path dir(summary.run_dir);
+  EXPECT_FALSE(fs::exists(dir / "tree_4_patch.btlog"));
+  const auto baseline = bt::readBtlog(dir / "tree_1_baseline.btlog");
+  const auto patch = bt::readBtlog(dir / "tree_2_patch.btlog");
+  const auto restored = bt::readBtlog(dir / "tree_3_default.btlog");
+  ASSERT_TRUE(baseline.ok()) << baseline.error();
+  ASSERT_TRUE(patch.ok()) << patch.error();
+  ASSERT_TRUE(restored.ok()) << restored.error();
+
+  // uid 1 is the root, uid 2 the AgentPatch slot (the baseline's first child).
+  for (const bt::Btlog* tree_log : {&baseline.value(), &patch.value(), &restored.value()}) {
+    EXPECT_EQ(tree_log->main_tree_id, "NavigateToPose");
+    EXPECT_EQ(tree_log->nodes[0].path, "NavigateToPose/PatchThenNavigate");
+    EXPECT_EQ(tree_log->nodes[1].tag, "SubTree");
+  }
+  EXPECT_EQ(baseline->nodes.size(), 19u);
+  EXPECT_EQ(restored->nodes.size(), 19u);
+  EXPECT_GT(patch->nodes.size(), 19u);
+
+  // The baseline's root starts at the first tick and fails once, at the run's failure.
+  const std::vector<bt::BtlogTransition> root = transitionsOf(baseline.value(), 1);
+  ASSERT_EQ(root.size(), 3u);
+  EXPECT_EQ(root[0].status, bt::NodeStatus::RUNNING);
+  EXPECT_EQ(root[1].status, bt::NodeStatus::FAILURE);
+  EXPECT_EQ(root[2], (bt::BtlogTransition{root[1].time_us, 1, bt::NodeStatus::IDLE}));
+  EXPECT_NEAR(static_cast<double>(root[1].time_us) / 1e6, summary.failures[0].time_s, 1e-6);
+
+  // The patch's file starts at the swap; its slot succeeds when the runner retires it.
+  ASSERT_TRUE(summary.swap_time_s.has_value());
+  const auto slot_done = firstTime(patch.value(), 2, bt::NodeStatus::SUCCESS, *summary.swap_time_s);
+  ASSERT_TRUE(slot_done.has_value());
+  EXPECT_NEAR(*slot_done, retired->sim_time_s, 1e-6);
+  EXPECT_FALSE(firstTime(patch.value(), 1, bt::NodeStatus::FAILURE, 0.0).has_value());
+
+  // The baseline drives on to the goal with the patch still in the slot: the root's last
+  // change is its SUCCESS at the end, reset.
+  const std::vector<bt::BtlogTransition> last_root = transitionsOf(patch.value(), 1);
+  ASSERT_GE(last_root.size(), 2u);
+  EXPECT_EQ(last_root[last_root.size() - 2].status, bt::NodeStatus::SUCCESS);
+  EXPECT_EQ(last_root.back().status, bt::NodeStatus::IDLE);
+  EXPECT_NEAR(*summary.swap_time_s + static_cast<double>(last_root.back().time_us) / 1e6,
+              summary.episode.end_time_s, 1e-6);
+  // The runner puts the default back after the run: that version never ticked.
+  EXPECT_TRUE(restored->transitions.empty());
 }
 
 // On the 45-degree bend the monitor steps in (t = 67.9 s) after the patch's part has ended
