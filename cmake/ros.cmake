@@ -37,7 +37,8 @@ p2p_add_ros_node(controller_server SOURCES src/ros/controller_server.cpp LIBS p2
 p2p_add_ros_node(collision_monitor SOURCES src/ros/collision_monitor_node.cpp LIBS p2p_control)
 p2p_add_ros_node(bt_navigator
   SOURCES src/ros/ros_services.cpp src/ros/bt_navigator.cpp
-  LIBS p2p_nav p2p_ros_trigger_policy nlohmann_json::nlohmann_json PkgConfig::TINYXML2)
+  LIBS p2p_nav p2p_monitor p2p_ros_trigger_policy nlohmann_json::nlohmann_json
+       PkgConfig::TINYXML2)
 p2p_add_ros_node(trigger SOURCES src/ros/trigger.cpp
   LIBS p2p_repair p2p_agents_bt p2p_ros_trigger_policy)
 p2p_add_ros_node(offline_agents SOURCES src/ros/offline_agents_node.cpp LIBS p2p_offline)
@@ -67,6 +68,9 @@ if(CATKIN_ENABLE_TESTING)
                              LIBS PkgConfig::CPP_HTTPLIB nlohmann_json::nlohmann_json)
   add_rostest(test/ros/offline_endpoints.test DEPENDENCIES test_offline_endpoints offline_agents_node)
   # planner_server alone, fed scans and clears by the test.
+  # A Groot2 client of ours against the navigator's monitor in the fire-truck stack.
+  p2p_add_rostest_executable(test_groot_monitor LIBS p2p_monitor)
+  add_rostest(test/ros/groot_monitor.test DEPENDENCIES test_groot_monitor bt_navigator_node)
   p2p_add_rostest_executable(test_planner_state LIBS p2p_world)
   add_rostest(test/ros/planner_state.test DEPENDENCIES test_planner_state planner_server_node)
   foreach(test fire_truck_blockage open_road replan_pull_over closed_endpoint untrusted_inputs

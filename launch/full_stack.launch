@@ -26,6 +26,12 @@
   <arg name="offline_port" default="0"
        doc="the offline backend's port; 0: a free one, so that stacks run side by side"/>
   <arg name="record" default="false" doc="rosbag the key topics to ~/.ros/p2p_*.bag"/>
+  <arg name="btlog_dir" default=""
+       doc="a folder for the navigator's .btlog files (one per tree version, Groot2 replays
+            them; p2p_btlog reads them); empty: none"/>
+  <arg name="groot" default="false" doc="serve the running tree to Groot2 (docs/monitoring.md)"/>
+  <arg name="groot_port" default="1667" doc="Groot2's request port"/>
+  <arg name="groot_publisher_port" default="1668" doc="the port of the status publications"/>
 
   <include file="$(find prompts_to_pavement)/launch/sim.launch">
     <arg name="scenario_file" value="$(arg scenario_file)"/>
@@ -69,6 +75,10 @@
     <param name="perception" value="$(find prompts_to_pavement)/config/perception.yaml"/>
     <param name="tree" value="$(find prompts_to_pavement)/trees/navigate_to_pose_w_replanning_and_recovery.xml"/>
     <param name="auto_goal" value="$(arg auto_goal)"/>
+    <param name="btlog_dir" value="$(arg btlog_dir)"/>
+    <param name="groot" value="$(arg groot)"/>
+    <param name="groot_port" value="$(arg groot_port)"/>
+    <param name="groot_publisher_port" value="$(arg groot_publisher_port)"/>
   </node>
 
   <node pkg="prompts_to_pavement" type="trigger" name="trigger" output="screen">

@@ -1,6 +1,7 @@
 #include "prompts_to_pavement/ros/bt_navigator.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <iomanip>
 #include <sstream>
 #include <stdexcept>
@@ -107,6 +108,12 @@ BtNavigatorSettings BtNavigatorSettings::fromParams(const ::ros::NodeHandle& pri
   private_nh.param("tick_rate", settings.tick_rate_hz, settings.tick_rate_hz);
   private_nh.param("patch_timeout", settings.patch_timeout_s, settings.patch_timeout_s);
   private_nh.param("goal_tolerance", settings.goal_tolerance_m, settings.goal_tolerance_m);
+  private_nh.param("btlog_dir", settings.btlog_dir, settings.btlog_dir);
+  private_nh.param("groot", settings.groot, settings.groot);
+  private_nh.param("groot_port", settings.groot_server.request_port,
+                   settings.groot_server.request_port);
+  private_nh.param("groot_publisher_port", settings.groot_server.publisher_port,
+                   settings.groot_server.publisher_port);
   return settings;
 }
 
@@ -139,7 +146,24 @@ BtNavigator::BtNavigator(::ros::NodeHandle nh, ::ros::NodeHandle private_nh)
   intervention_sub_ =
       nh_.subscribe("collision_monitor/intervention", 5, &BtNavigator::onIntervention, this);
   load_srv_ = private_nh.advertiseService("load_subtree", &BtNavigator::onLoadSubtree, this);
-  publishTree();
+  // What the launch asks for and cannot have is a configuration error, as a bad tree is.
+  if (!settings_.btlog_dir.empty()) {
+    std::error_code error;
+    std::filesystem::create_directories(settings_.btlog_dir, error);
+    if (error) {
+      throw std::runtime_error("bt_navigator: cannot create ~btlog_dir " + settings_.btlog_dir +
+                               ": " + error.message());
+    }
+    btlogs_ = std::make_unique<bt::BtlogSeries>(tree_, settings_.btlog_dir);
+  }
+  if (settings_.groot) {
+    auto server = monitor::GrootServer::start(tree_, tree_mutex_, settings_.groot_server);
+    if (!server) throw std::runtime_error("bt_navigator: no Groot2 monitor: " + server.error());
+    groot_ = std::move(server).value();
+    ROS_INFO("bt_navigator: Groot2 monitor on ports %d (requests) and %d (publisher)",
+             groot_->requestPort(), groot_->publisherPort());
+  }
+  treeChanged("baseline");
 
   spinner_ = std::make_unique<::ros::AsyncSpinner>(2);
   spinner_->start();
@@ -238,7 +262,7 @@ void BtNavigator::restoreSlotDefaults(bool only_done) {
     if (id == kDefaultSlot) instruction_.reset();
     restored_any = true;
   }
-  if (restored_any) publishTree();
+  if (restored_any) treeChanged("default");
 }
 
 std::optional<std::string> BtNavigator::finishedInstruction() const {
@@ -451,7 +475,7 @@ bool BtNavigator::onLoadSubtree(prompts_to_pavement::LoadSubtree::Request& reque
     instruction_ = for_instruction ? std::optional<std::string>(request.instruction) : std::nullopt;
   }
   ++swap_count_;
-  publishTree();
+  treeChanged("patch");
   services_->clearPlan();
   if (goal_ && state_ != NavigatorState::goal_reached) {
     services_->clearOperatorRequest();
@@ -505,10 +529,24 @@ void BtNavigator::publishStatus() {
   marker_pub_.publish(markers);
 }
 
-void BtNavigator::publishTree() {
+void BtNavigator::treeChanged(const char* kind) {
   std_msgs::String xml;
   xml.data = tree_.toXml();
   tree_pub_.publish(xml);
+  if (btlogs_) {
+    const auto started = btlogs_->startVersion(kind);
+    if (started) {
+      ROS_INFO("bt_navigator: logging the %s tree to %s", kind, started->c_str());
+    } else {
+      ROS_ERROR("bt_navigator: no .btlog for the %s tree: %s", kind, started.error().c_str());
+    }
+  }
+  if (groot_) {
+    if (const auto served = groot_->treeChanged(); !served) {
+      ROS_ERROR("bt_navigator: Groot2 cannot be shown the %s tree: %s", kind,
+                served.error().c_str());
+    }
+  }
 }
 
 }  // namespace p2p::ros

@@ -15,9 +15,11 @@
 
 #include "prompts_to_pavement/CollisionMonitorIntervention.h"
 #include "prompts_to_pavement/LoadSubtree.h"
+#include "prompts_to_pavement/bt/btlog.hpp"
 #include "prompts_to_pavement/bt/factory.hpp"
 #include "prompts_to_pavement/bt/patch_slot.hpp"
 #include "prompts_to_pavement/bt/tree.hpp"
+#include "prompts_to_pavement/monitor/groot_server.hpp"
 #include "prompts_to_pavement/result.hpp"
 #include "prompts_to_pavement/ros/ros_services.hpp"
 #include "prompts_to_pavement/world/scenario.hpp"
@@ -30,6 +32,11 @@ struct BtNavigatorSettings {
   double tick_rate_hz = 10.0;     ///< ~tick_rate (sim time)
   double patch_timeout_s = 60.0;  ///< ~patch_timeout: sim seconds to wait for a subtree
   double goal_tolerance_m = 1.0;  ///< ~goal_tolerance
+  /// ~btlog_dir: a folder for one .btlog per tree version (tree_1_baseline.btlog,
+  /// tree_2_patch.btlog, ...); empty: none are written.
+  std::string btlog_dir;
+  bool groot = false;                         ///< ~groot: serve the Groot2 monitor protocol
+  monitor::GrootServerSettings groot_server;  ///< ~groot_port, ~groot_publisher_port
 
   static BtNavigatorSettings fromParams(const ::ros::NodeHandle& private_nh);
 };
@@ -66,7 +73,9 @@ const char* toString(NavigatorState state);
 /// demand. Publishes /bt/status (its second line counts the collision monitor's
 /// interventions from /collision_monitor/intervention, once there is one),
 /// /bt/status_marker and the latched XML now running on /bt/tree; /plan is cleared
-/// whenever the navigator stops driving and when a patch takes over.
+/// whenever the navigator stops driving and when a patch takes over. Each version of the
+/// tree (the baseline, each swap, each return to a slot's default) gets its own .btlog
+/// in ~btlog_dir, and with ~groot the Groot2 monitor serves it under a new tree id.
 class BtNavigator {
  public:
   BtNavigator(::ros::NodeHandle nh, ::ros::NodeHandle private_nh);
@@ -99,7 +108,9 @@ class BtNavigator {
   void handleRootFailure();
   void publishFailure(const std::string& failed_node_path, const std::string& reason);
   void publishStatus();
-  void publishTree();
+  /// The tree has a new version (`kind`: baseline, patch, default): publishes it on
+  /// /bt/tree, starts its .btlog and serves it to Groot2 (caller holds tree_mutex_).
+  void treeChanged(const char* kind);
   void setState(NavigatorState state, const std::string& note);
 
   ::ros::NodeHandle nh_;
@@ -117,6 +128,8 @@ class BtNavigator {
   double patch_deadline_s_ = 0.0;
   int swap_count_ = 0;
   std::map<std::string, std::unique_ptr<bt::PatchSlot>> slots_;  ///< each slot ever patched
+  std::unique_ptr<bt::BtlogSeries> btlogs_;                      ///< with ~btlog_dir
+  std::unique_ptr<monitor::GrootServer> groot_;                  ///< with ~groot
   /// The operator instruction the patch in the AgentPatch slot was made for.
   std::optional<std::string> instruction_;
 
