@@ -171,7 +171,6 @@ TEST_F(GrootServerTest, PublishesTheStatusWhenItChanges) {
       EXPECT_EQ(publication->header.request.type, 'S');
       EXPECT_EQ(publication->header.tree_id, server_->treeId());
       received = groot::decodeStatus(publication->body.front()).value() == after_tick;
-      if (received) break;
     }
   }
   EXPECT_TRUE(received);

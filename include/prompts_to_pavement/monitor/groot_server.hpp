@@ -47,6 +47,7 @@ class GrootServer {
   /// blackboards. Call from the thread that ticks the tree (or before ticking starts).
   static bt::Expected<std::unique_ptr<GrootServer>> start(bt::Tree& tree, std::mutex& tree_mutex,
                                                           const GrootServerSettings& settings);
+  /// Stops serving and detaches from the tree: destroy it as `start` is called.
   ~GrootServer();
   GrootServer(const GrootServer&) = delete;
   GrootServer& operator=(const GrootServer&) = delete;
