@@ -22,7 +22,8 @@ struct CommandResult {
 };
 
 CommandResult runIn(const fs::path& dir, const std::string& command) {
-  const fs::path output = dir / "command_output.txt";
+  // Never in `dir`, which may be the checkout.
+  const fs::path output = fs::path(::testing::TempDir()) / "p2p_command_output.txt";
   const int status = std::system(
       ("cd '" + dir.string() + "' && " + command + " > '" + output.string() + "' 2>&1").c_str());
   CommandResult result;
