@@ -41,7 +41,7 @@ p2p_add_gtest(test_agents_pipeline
 
 # `p2p_agents` validates against the navigation leaves; the executable target has its own
 # name because the library is p2p_agents.
-add_executable(p2p_agents_command src/agents/p2p_agents_main.cpp)
+add_executable(p2p_agents_command src/tools/agents_main.cpp)
 set_target_properties(p2p_agents_command PROPERTIES OUTPUT_NAME p2p_agents)
 target_link_libraries(p2p_agents_command p2p_agents_bt p2p_nav p2p_package opencv_imgcodecs)
 install(TARGETS p2p_agents_command RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

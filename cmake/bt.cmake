@@ -7,13 +7,13 @@ file(GLOB P2P_BT_SOURCES CONFIGURE_DEPENDS
 add_library(p2p_bt ${P2P_BT_SOURCES})
 target_link_libraries(p2p_bt PRIVATE PkgConfig::TINYXML2)
 
-add_executable(p2p_bt_demo src/bt/tools/bt_demo.cpp)
+add_executable(p2p_bt_demo src/tools/bt_demo_main.cpp)
 target_link_libraries(p2p_bt_demo p2p_bt)
 target_compile_definitions(p2p_bt_demo PRIVATE P2P_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 install(TARGETS p2p_bt_demo RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 # The reader of the .btlog files (BehaviorTree.CPP's FileLogger2 format).
-add_executable(p2p_btlog src/bt/tools/btlog_main.cpp)
+add_executable(p2p_btlog src/tools/btlog_main.cpp)
 target_link_libraries(p2p_btlog p2p_bt)
 install(TARGETS p2p_btlog RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
@@ -27,7 +27,7 @@ p2p_add_benchmark(bench_bt SOURCES bench/bt/bench_bt.cpp LIBS p2p_bt)
 add_library(p2p_bt_conformance STATIC src/bt/conformance/trace_harness.cpp)
 target_link_libraries(p2p_bt_conformance PUBLIC p2p_bt PRIVATE PkgConfig::TINYXML2)
 
-add_executable(p2p_bt_trace src/bt/tools/bt_trace_main.cpp)
+add_executable(p2p_bt_trace src/tools/bt_trace_main.cpp)
 target_link_libraries(p2p_bt_trace p2p_bt_conformance)
 install(TARGETS p2p_bt_trace RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 

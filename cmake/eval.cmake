@@ -25,11 +25,14 @@ endif()
 
 # The CI subset of the scenario suite in both modes, through p2p_eval, as one xunit file that
 # catkin_test_results counts: a scenario whose outcome differs from its `expect` fails it.
+# The log then shows what changed against the committed results (test/eval/ci_subset_results,
+# written by `p2p_eval test/eval/ci_subset.txt --out test/eval/ci_subset_results`), so that a
+# change of behaviour shows in review.
 # catkin's run_tests.py takes the command as one string, as for its gtests.
 if(CATKIN_ENABLE_TESTING)
   set(P2P_EVAL_CI_XUNIT ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/eval-ci_subset.xml)
   catkin_run_tests_target(eval ci_subset eval-ci_subset.xml
-    COMMAND "$<TARGET_FILE:p2p_eval_main> ${CMAKE_CURRENT_SOURCE_DIR}/test/eval/ci_subset.txt --jobs 2 --out ${CMAKE_BINARY_DIR}/eval_ci_subset --junit ${P2P_EVAL_CI_XUNIT}"
+    COMMAND "$<TARGET_FILE:p2p_eval_main> ${CMAKE_CURRENT_SOURCE_DIR}/test/eval/ci_subset.txt --jobs 2 --out ${CMAKE_BINARY_DIR}/eval_ci_subset --junit ${P2P_EVAL_CI_XUNIT} --compare ${CMAKE_CURRENT_SOURCE_DIR}/test/eval/ci_subset_results"
     DEPENDENCIES p2p_eval_main p2p_run_scenario)
 
   # The screen audit: the whole suite's agentic runs, each patch also verified without the

@@ -21,7 +21,7 @@ add_library(p2p_nav STATIC
 target_link_libraries(p2p_nav PUBLIC p2p_bt p2p_planning p2p_perception)
 
 # Writes trees/catalog.xml: `rosrun prompts_to_pavement p2p_catalog trees/catalog.xml`.
-add_executable(p2p_catalog src/nav/tools/catalog_main.cpp)
+add_executable(p2p_catalog src/tools/catalog_main.cpp)
 target_link_libraries(p2p_catalog p2p_nav)
 install(TARGETS p2p_catalog RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 

@@ -10,7 +10,7 @@ target_link_libraries(p2p_offline
   PRIVATE opencv_imgproc opencv_imgcodecs)
 
 # The backend without ROS; the ROS node of the same backend is `offline_agents`.
-add_executable(p2p_offline_agents src/offline/offline_agents_main.cpp)
+add_executable(p2p_offline_agents src/tools/offline_agents_main.cpp)
 target_link_libraries(p2p_offline_agents p2p_offline)
 install(TARGETS p2p_offline_agents RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 

@@ -31,17 +31,17 @@ add_dependencies(p2p_ros ${PROJECT_NAME}_generate_messages_cpp)
 add_library(p2p_ros_trigger_policy src/ros/trigger_policy.cpp)
 target_link_libraries(p2p_ros_trigger_policy PUBLIC p2p_repair)
 
-p2p_add_ros_node(sim SOURCES src/ros/sim_node.cpp)
+p2p_add_ros_node(sim SOURCES src/ros/sim.cpp)
 p2p_add_ros_node(planner_server SOURCES src/ros/planner_server.cpp)
 p2p_add_ros_node(controller_server SOURCES src/ros/controller_server.cpp LIBS p2p_control)
-p2p_add_ros_node(collision_monitor SOURCES src/ros/collision_monitor_node.cpp LIBS p2p_control)
+p2p_add_ros_node(collision_monitor SOURCES src/ros/collision_monitor.cpp LIBS p2p_control)
 p2p_add_ros_node(bt_navigator
   SOURCES src/ros/ros_services.cpp src/ros/bt_navigator.cpp
   LIBS p2p_nav p2p_monitor p2p_ros_trigger_policy nlohmann_json::nlohmann_json
        PkgConfig::TINYXML2)
 p2p_add_ros_node(trigger SOURCES src/ros/trigger.cpp
   LIBS p2p_repair p2p_agents_bt p2p_ros_trigger_policy)
-p2p_add_ros_node(offline_agents SOURCES src/ros/offline_agents_node.cpp LIBS p2p_offline)
+p2p_add_ros_node(offline_agents SOURCES src/ros/offline_agents.cpp LIBS p2p_offline)
 
 p2p_add_gtest(test_ros_convert SOURCES test/ros/test_convert.cpp LIBS p2p_ros gtest_main)
 p2p_add_gtest(test_ros_trigger_policy SOURCES test/ros/test_trigger_policy.cpp

@@ -10,7 +10,7 @@ add_library(p2p_sim STATIC
 target_include_directories(p2p_sim SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(p2p_sim PUBLIC p2p_world opencv_core opencv_imgproc)
 
-add_executable(p2p_render_frame src/sim/tools/render_frame_main.cpp)
+add_executable(p2p_render_frame src/tools/render_frame_main.cpp)
 target_link_libraries(p2p_render_frame p2p_sim opencv_imgcodecs)
 
 p2p_add_gtest(test_sim_model SOURCES test/sim/test_bicycle_model.cpp test/sim/test_lidar.cpp

@@ -87,11 +87,10 @@ SuiteSummary summarize(const std::vector<runner::RunRecord>& records) {
     mode.excess_wrong_way_m += record.excess_wrong_way_m;
     if (record.excess_wrong_way_m > 0.0) {
       ++mode.wrong_way_runs;
-      summary.wrong_way.push_back(record.scenario + " (" + record.mode + "): " +
-                                  fixed(record.wrong_way_m, 1) + " m against traffic, " +
-                                  fixed(record.longest_wrong_way_m, 1) + " m at once, " +
-                                  fixed(record.excess_wrong_way_m, 1) +
-                                  " m beyond what its passes needed");
+      summary.wrong_way.push_back(
+          record.scenario + " (" + record.mode + "): " + fixed(record.wrong_way_m, 1) +
+          " m against traffic, " + fixed(record.longest_wrong_way_m, 1) + " m at once, " +
+          fixed(record.excess_wrong_way_m, 1) + " m beyond what its passes needed");
     }
     for (const auto& [decision, count] : record.verifications) {
       mode.verifications[decision] += count;
@@ -207,8 +206,8 @@ std::string toMarkdown(const SuiteSummary& summary) {
          "needed come off it), IS infraction score (pedestrian ×0.50, vehicle ×0.60, "
          "static ×0.65 per collision), DS = RC × IS; means over the runs. Against traffic: "
          "metres in lanes of the other direction, those beyond the passes' allowance (the "
-         "blockage passed + " << fixed(runner::kPassReturnGap_m, 0) << " m return gap + "
-      << fixed(runner::kPassMargin_m, 0)
+         "blockage passed + "
+      << fixed(runner::kPassReturnGap_m, 0) << " m return gap + " << fixed(runner::kPassMargin_m, 0)
       << " m margin per stretch), and the runs with any.\n\n"
       << "| mode | DS | RC | IS | collisions | against traffic (m / beyond / runs) | monitor "
          "interventions | patches verified / tuned / unresolved / rejected |\n"
@@ -261,12 +260,19 @@ std::string toMarkdown(const SuiteSummary& summary) {
     }
     out << "| " << mode << " | " << calls << " | " << (causes.empty() ? "—" : causes) << " |\n";
   }
+  // A token count the server did not report is estimated, and its header says so.
+  const auto total = summary.agents.find("total");
+  const std::string tc = total != summary.agents.end() && total->second.token_source == "estimated"
+                             ? "TC (estimated)"
+                             : "TC";
   out << "\n## Generation efficiency (the paper's Table I)\n\n"
       << "Per scene where the agent pipeline ran (" << summary.pipeline_scenes
       << " scenes): generation time GT in seconds and token count TC (prompt + completion) of "
-         "each agent, summed over the scene's pipeline runs.\n\n"
-      << "| agent | GT mean | GT p50 | GT p95 | TC mean | TC p50 | TC p95 | tokens | paper GT "
-         "| paper TC |\n| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+         "each agent, summed over the scene's pipeline runs; `tokens` says whether the server "
+         "reported them (usage) or they were estimated.\n\n"
+      << "| agent | GT mean | GT p50 | GT p95 | " << tc << " mean | " << tc << " p50 | " << tc
+      << " p95 | tokens | paper GT | paper TC |\n"
+         "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
   for (const char* agent : {"descriptor", "planner", "generator", "total"}) {
     const auto found = summary.agents.find(agent);
     if (found == summary.agents.end()) continue;

@@ -7,7 +7,7 @@
 int main(int argc, char** argv) {
   ros::init(argc, argv, "bt_navigator");
   try {
-    p2p::ros::BtNavigator navigator(ros::NodeHandle(), ros::NodeHandle("~"));
+    p2p::ros_nodes::BtNavigator navigator(ros::NodeHandle(), ros::NodeHandle("~"));
     navigator.spin();
   } catch (const std::exception& error) {
     ROS_FATAL("%s", error.what());

@@ -7,7 +7,7 @@
 int main(int argc, char** argv) {
   ros::init(argc, argv, "planner_server");
   try {
-    p2p::ros::PlannerServer server(ros::NodeHandle(), ros::NodeHandle("~"));
+    p2p::ros_nodes::PlannerServer server(ros::NodeHandle(), ros::NodeHandle("~"));
     ros::spin();
   } catch (const std::exception& error) {
     ROS_FATAL("%s", error.what());

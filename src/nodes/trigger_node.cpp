@@ -7,7 +7,7 @@
 int main(int argc, char** argv) {
   ros::init(argc, argv, "trigger");
   try {
-    p2p::ros::Trigger trigger(ros::NodeHandle(), ros::NodeHandle("~"));
+    p2p::ros_nodes::Trigger trigger(ros::NodeHandle(), ros::NodeHandle("~"));
     ros::spin();
   } catch (const std::exception& error) {
     ROS_FATAL("%s", error.what());

@@ -20,7 +20,7 @@
 #include "prompts_to_pavement/ros/node_support.hpp"
 #include "prompts_to_pavement/ros/trigger_policy.hpp"
 
-namespace p2p::ros {
+namespace p2p::ros_nodes {
 
 namespace {
 
@@ -101,7 +101,7 @@ const char* toString(NavigatorState state) {
   return "UNKNOWN";
 }
 
-BtNavigatorSettings BtNavigatorSettings::fromParams(const ::ros::NodeHandle& private_nh) {
+BtNavigatorSettings BtNavigatorSettings::fromParams(const ros::NodeHandle& private_nh) {
   BtNavigatorSettings settings;
   settings.tree_path = requiredParam(private_nh, "tree");
   private_nh.param("auto_goal", settings.auto_goal, settings.auto_goal);
@@ -116,7 +116,7 @@ BtNavigatorSettings BtNavigatorSettings::fromParams(const ::ros::NodeHandle& pri
   return settings;
 }
 
-BtNavigator::BtNavigator(::ros::NodeHandle nh, ::ros::NodeHandle private_nh)
+BtNavigator::BtNavigator(ros::NodeHandle nh, ros::NodeHandle private_nh)
     : nh_(nh),
       settings_(BtNavigatorSettings::fromParams(private_nh)),
       scenario_(loadScenarioParam(private_nh)),
@@ -165,7 +165,7 @@ BtNavigator::BtNavigator(::ros::NodeHandle nh, ::ros::NodeHandle private_nh)
   }
   treeChanged("baseline");
 
-  spinner_ = std::make_unique<::ros::AsyncSpinner>(2);
+  spinner_ = std::make_unique<ros::AsyncSpinner>(2);
   spinner_->start();
   move_base_.start();
   ROS_INFO("bt_navigator: tree %s loaded (%zu nodes)", settings_.tree_path.c_str(),
@@ -184,7 +184,7 @@ void BtNavigator::spin() {
         "bt_navigator: compute_path_to_pose / follow_path servers are not up; "
         "start planner_server and controller_server");
   }
-  while (::ros::ok() && ::ros::Time::now().isZero()) ::ros::WallDuration(0.05).sleep();
+  while (ros::ok() && ros::Time::now().isZero()) ros::WallDuration(0.05).sleep();
   if (settings_.auto_goal) startGoal(scenario_.goal);
   // With /lockstep the sim holds each tick's sim time until the tick (its plans, the first
   // command of each follow_path goal, its stops) is done.
@@ -193,9 +193,9 @@ void BtNavigator::spin() {
            cycle.lockstep() ? " in lockstep with the sim" : "");
   // The first tick after the sim's next step: in lockstep the sim holds its first step until
   // this report, and only a step sends the car's state (to every node subscribed by now).
-  cycle.start(::ros::Time::now() + ::ros::Duration(0, 1));
+  cycle.start(ros::Time::now() + ros::Duration(0, 1));
   while (cycle.wait()) {
-    if (cycle.lockstep()) services_->awaitState(::ros::Time::now());
+    if (cycle.lockstep()) services_->awaitState(ros::Time::now());
     serveMoveBase();
     tick();
     publishStatus();
@@ -214,7 +214,7 @@ p2p::Result<geometry::Pose2D, std::string> BtNavigator::goalFrom(
   try {
     // The latest transform: a goal is where the frame is now (a goal ahead of base_link is
     // ahead of the car as it stands).
-    map_from_frame = services_->tfBuffer().lookupTransform(kMapFrame, frame, ::ros::Time(0));
+    map_from_frame = services_->tfBuffer().lookupTransform(kMapFrame, frame, ros::Time(0));
   } catch (const tf2::TransformException& error) {
     return "goal frame '" + frame + "' has no transform to '" + kMapFrame +
            "' (tf: " + error.what() + ")";
@@ -243,7 +243,7 @@ std::uint64_t BtNavigator::startGoal(const geometry::Pose2D& goal) {
   services_->setGoal(goal);
   services_->clearOperatorRequest();
   setState(NavigatorState::navigating, "");
-  goal_pub_.publish(toPoseStamped(goal, ::ros::Time::now()));
+  goal_pub_.publish(toPoseStamped(goal, ros::Time::now()));
   ROS_INFO("bt_navigator: new goal (%.2f, %.2f, %.2f)", goal.x, goal.y, goal.yaw);
   return ++goal_seq_;
 }
@@ -325,7 +325,7 @@ void BtNavigator::serveMoveBase() {
       break;
   }
   move_base_msgs::MoveBaseFeedback feedback;
-  feedback.base_position = toPoseStamped(services_->pose(), ::ros::Time::now());
+  feedback.base_position = toPoseStamped(services_->pose(), ros::Time::now());
   move_base_.publishFeedback(feedback);
 }
 
@@ -433,7 +433,7 @@ void BtNavigator::handleRootFailure() {
 
 void BtNavigator::publishFailure(const std::string& failed_node_path, const std::string& reason) {
   prompts_to_pavement::BtFailure failure;
-  failure.header.stamp = ::ros::Time::now();
+  failure.header.stamp = ros::Time::now();
   failure.header.frame_id = kMapFrame;
   failure.tree_id = tree_.mainTreeId();
   failure.failed_node_path = failed_node_path;
@@ -514,7 +514,7 @@ void BtNavigator::publishStatus() {
 
   const geometry::Pose2D car = services_->pose();
   visualization_msgs::Marker marker;
-  marker.header.stamp = ::ros::Time::now();
+  marker.header.stamp = ros::Time::now();
   marker.header.frame_id = kMapFrame;
   marker.ns = "bt_status";
   marker.type = visualization_msgs::Marker::TEXT_VIEW_FACING;
@@ -549,4 +549,4 @@ void BtNavigator::treeChanged(const char* kind) {
   }
 }
 
-}  // namespace p2p::ros
+}  // namespace p2p::ros_nodes

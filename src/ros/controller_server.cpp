@@ -12,7 +12,7 @@
 #include "prompts_to_pavement/ros/convert.hpp"
 #include "prompts_to_pavement/ros/node_support.hpp"
 
-namespace p2p::ros {
+namespace p2p::ros_nodes {
 
 namespace {
 
@@ -29,7 +29,7 @@ constexpr double kMovingObstaclesMaxAge_s = 1.0;
 /// Wall seconds a cycle in lockstep waits for the state of its sim time to arrive.
 constexpr double kStateWait_s = 0.5;
 
-std::unique_ptr<control::Controller> makeController(const ::ros::NodeHandle& private_nh) {
+std::unique_ptr<control::Controller> makeController(const ros::NodeHandle& private_nh) {
   auto settings = control::loadMppiSettings(requiredParam(private_nh, "mppi"));
   if (!settings) throw std::runtime_error(settings.error());
   settings->vehicle = loadVehicleParam(private_nh);
@@ -40,7 +40,7 @@ std::unique_ptr<control::Controller> makeController(const ::ros::NodeHandle& pri
 
 }  // namespace
 
-ControllerServer::ControllerServer(::ros::NodeHandle nh, ::ros::NodeHandle private_nh)
+ControllerServer::ControllerServer(ros::NodeHandle nh, ros::NodeHandle private_nh)
     : nh_(nh),
       tf_listener_(tf_buffer_),
       scenario_(loadScenarioParam(private_nh)),
@@ -85,8 +85,7 @@ void ControllerServer::onMovingObstacles(
   moving_obstacles_ = msg;
 }
 
-void ControllerServer::publishCommand(const sim::VelocityCommand& command,
-                                      const ::ros::Time& stamp) {
+void ControllerServer::publishCommand(const sim::VelocityCommand& command, const ros::Time& stamp) {
   // Lockstep waits only for what can arrive: a command sent before the collision monitor
   // is connected is lost.
   if (cmd_pub_.getNumSubscribers() > 0) cycle_->commanded(stamp);
@@ -94,7 +93,7 @@ void ControllerServer::publishCommand(const sim::VelocityCommand& command,
 }
 
 void ControllerServer::publishStop() {
-  publishCommand({}, ::ros::Time::now());
+  publishCommand({}, ros::Time::now());
 }
 
 void ControllerServer::finish(std::uint8_t code, const std::string& message, bool succeeded) {
@@ -134,8 +133,8 @@ void ControllerServer::onGoal(const prompts_to_pavement::FollowPathGoalConstPtr&
   // A preempt ends the wait for the next cycle: a replaced path is handed over at once, so in
   // lockstep the new goal's first command is for the state the navigator sent it from.
   const auto preempted = [this] { return server_.isPreemptRequested(); };
-  cycle_->start(::ros::Time::now());
-  while (::ros::ok()) {
+  cycle_->start(ros::Time::now());
+  while (ros::ok()) {
     if (server_.isPreemptRequested()) {
       if (server_.isNewGoalAvailable()) {
         // A new path while driving is a replan: hand over to it without stopping the car.
@@ -146,7 +145,7 @@ void ControllerServer::onGoal(const prompts_to_pavement::FollowPathGoalConstPtr&
       }
       return;
     }
-    const ::ros::Time now = ::ros::Time::now();
+    const ros::Time now = ros::Time::now();
     if (cycle_->lockstep()) {
       awaitWall(
           [&] {
@@ -155,7 +154,7 @@ void ControllerServer::onGoal(const prompts_to_pavement::FollowPathGoalConstPtr&
           },
           kStateWait_s);
     }
-    const auto pose = lookupPose(tf_buffer_, kBaseFrame, ::ros::Time(0));
+    const auto pose = lookupPose(tf_buffer_, kBaseFrame, ros::Time(0));
     if (!pose) {
       publishStop();
       cycle_->done();
@@ -212,7 +211,7 @@ void ControllerServer::onGoal(const prompts_to_pavement::FollowPathGoalConstPtr&
 }
 
 void ControllerServer::publishTrajectories() {
-  const ::ros::Time now = ::ros::Time::now();
+  const ros::Time now = ros::Time::now();
   if (local_plan_pub_.getNumSubscribers() > 0) {
     planning::Path local;
     local.poses = controller_->optimalTrajectory();
@@ -229,4 +228,4 @@ void ControllerServer::publishTrajectories() {
   }
 }
 
-}  // namespace p2p::ros
+}  // namespace p2p::ros_nodes

@@ -10,7 +10,7 @@
 #include "prompts_to_pavement/sim/renderer.hpp"
 #include "prompts_to_pavement/world/goal_rules.hpp"
 
-namespace p2p::ros {
+namespace p2p::ros_nodes {
 
 double yawOf(const geometry_msgs::Quaternion& q) {
   return std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
@@ -85,7 +85,7 @@ p2p::Result<Pose2D, std::string> goalFromMsg(const geometry_msgs::PoseStamped& g
   return pose;
 }
 
-geometry_msgs::PoseStamped toPoseStamped(const Pose2D& pose, const ::ros::Time& stamp,
+geometry_msgs::PoseStamped toPoseStamped(const Pose2D& pose, const ros::Time& stamp,
                                          const std::string& frame) {
   geometry_msgs::PoseStamped msg;
   msg.header.stamp = stamp;
@@ -106,7 +106,7 @@ Pose2D fromPose2DMsg(const geometry_msgs::Pose2D& pose) {
   return {pose.x, pose.y, pose.theta};
 }
 
-geometry_msgs::TransformStamped toTransform(const Pose2D& pose, const ::ros::Time& stamp,
+geometry_msgs::TransformStamped toTransform(const Pose2D& pose, const ros::Time& stamp,
                                             const std::string& parent, const std::string& child) {
   geometry_msgs::TransformStamped msg;
   msg.header.stamp = stamp;
@@ -122,7 +122,7 @@ Pose2D fromTransform(const geometry_msgs::Transform& transform) {
   return {transform.translation.x, transform.translation.y, yawOf(transform.rotation)};
 }
 
-nav_msgs::Path toPathMsg(const planning::Path& path, const ::ros::Time& stamp,
+nav_msgs::Path toPathMsg(const planning::Path& path, const ros::Time& stamp,
                          const std::string& frame) {
   nav_msgs::Path msg;
   msg.header.stamp = stamp;
@@ -151,7 +151,7 @@ sim::VelocityCommand fromTwist(const geometry_msgs::Twist& twist) {
 }
 
 geometry_msgs::TwistStamped toTwistStamped(const sim::VelocityCommand& command,
-                                           const ::ros::Time& stamp) {
+                                           const ros::Time& stamp) {
   geometry_msgs::TwistStamped msg;
   msg.header.stamp = stamp;
   msg.header.frame_id = kBaseFrame;
@@ -159,7 +159,7 @@ geometry_msgs::TwistStamped toTwistStamped(const sim::VelocityCommand& command,
   return msg;
 }
 
-sensor_msgs::LaserScan toLaserScanMsg(const sim::LidarScan& scan, const ::ros::Time& stamp,
+sensor_msgs::LaserScan toLaserScanMsg(const sim::LidarScan& scan, const ros::Time& stamp,
                                       const std::string& frame) {
   sensor_msgs::LaserScan msg;
   msg.header.stamp = stamp;
@@ -221,7 +221,7 @@ std::int8_t toOccupancyValue(std::uint8_t cost) {
 namespace {
 
 nav_msgs::OccupancyGrid gridHeader(double origin_x, double origin_y, double resolution, int width,
-                                   int height, const ::ros::Time& stamp, const std::string& frame) {
+                                   int height, const ros::Time& stamp, const std::string& frame) {
   nav_msgs::OccupancyGrid msg;
   msg.header.stamp = stamp;
   msg.header.frame_id = frame;
@@ -236,8 +236,8 @@ nav_msgs::OccupancyGrid gridHeader(double origin_x, double origin_y, double reso
 
 }  // namespace
 
-nav_msgs::OccupancyGrid toOccupancyGridMsg(const world::OccupancyGrid& grid,
-                                           const ::ros::Time& stamp, const std::string& frame) {
+nav_msgs::OccupancyGrid toOccupancyGridMsg(const world::OccupancyGrid& grid, const ros::Time& stamp,
+                                           const std::string& frame) {
   auto msg = gridHeader(grid.origin().x(), grid.origin().y(), grid.resolution(), grid.width(),
                         grid.height(), stamp, frame);
   const auto& cells = grid.data();
@@ -245,8 +245,8 @@ nav_msgs::OccupancyGrid toOccupancyGridMsg(const world::OccupancyGrid& grid,
   return msg;
 }
 
-nav_msgs::OccupancyGrid toOccupancyGridMsg(const planning::Costmap& costmap,
-                                           const ::ros::Time& stamp, const std::string& frame) {
+nav_msgs::OccupancyGrid toOccupancyGridMsg(const planning::Costmap& costmap, const ros::Time& stamp,
+                                           const std::string& frame) {
   const auto& g = costmap.geometry();
   auto msg = gridHeader(g.origin_x, g.origin_y, g.resolution, g.width, g.height, stamp, frame);
   for (int iy = 0; iy < g.height; ++iy) {
@@ -273,7 +273,7 @@ std_msgs::ColorRGBA colorOf(world::ObstacleType type) {
 }  // namespace
 
 visualization_msgs::MarkerArray toObstacleMarkers(const std::vector<world::Obstacle>& obstacles,
-                                                  double t_s, const ::ros::Time& stamp,
+                                                  double t_s, const ros::Time& stamp,
                                                   const std::string& frame) {
   visualization_msgs::MarkerArray array;
   visualization_msgs::Marker clear;
@@ -301,7 +301,7 @@ visualization_msgs::MarkerArray toObstacleMarkers(const std::vector<world::Obsta
 }
 
 prompts_to_pavement::MovingObstacles toMovingObstaclesMsg(
-    const std::vector<control::MovingObstacle>& obstacles, const ::ros::Time& stamp) {
+    const std::vector<control::MovingObstacle>& obstacles, const ros::Time& stamp) {
   prompts_to_pavement::MovingObstacles msg;
   msg.header.stamp = stamp;
   msg.header.frame_id = kMapFrame;
@@ -321,7 +321,7 @@ prompts_to_pavement::MovingObstacles toMovingObstaclesMsg(
 }
 
 std::vector<control::MovingObstacle> fromMovingObstaclesMsg(
-    const prompts_to_pavement::MovingObstacles& msg, const ::ros::Time& time, double max_age_s) {
+    const prompts_to_pavement::MovingObstacles& msg, const ros::Time& time, double max_age_s) {
   std::vector<control::MovingObstacle> obstacles;
   const double age_s = (time - msg.header.stamp).toSec();
   if (age_s > max_age_s) return obstacles;
@@ -339,7 +339,7 @@ std::vector<control::MovingObstacle> fromMovingObstaclesMsg(
 }
 
 visualization_msgs::MarkerArray toTrackMarkers(const std::vector<perception::Track>& tracks,
-                                               const ::ros::Time& stamp, const std::string& frame) {
+                                               const ros::Time& stamp, const std::string& frame) {
   constexpr double kBoxHeight_m = 1.5;
   constexpr double kMinBoxSide_m = 0.3;
   visualization_msgs::MarkerArray array;
@@ -400,8 +400,8 @@ visualization_msgs::MarkerArray toTrackMarkers(const std::vector<perception::Tra
   return array;
 }
 
-geometry_msgs::PolygonStamped toPolygonMsg(const geometry::OrientedBox& box,
-                                           const ::ros::Time& stamp, const std::string& frame) {
+geometry_msgs::PolygonStamped toPolygonMsg(const geometry::OrientedBox& box, const ros::Time& stamp,
+                                           const std::string& frame) {
   geometry_msgs::PolygonStamped msg;
   msg.header.stamp = stamp;
   msg.header.frame_id = frame;
@@ -415,8 +415,8 @@ geometry_msgs::PolygonStamped toPolygonMsg(const geometry::OrientedBox& box,
 }
 
 visualization_msgs::Marker toLineStripMarker(const std::vector<Pose2D>& poses, int id,
-                                             const std::string& ns, const ::ros::Time& stamp,
-                                             float r, float g, float b, float a, double width_m,
+                                             const std::string& ns, const ros::Time& stamp, float r,
+                                             float g, float b, float a, double width_m,
                                              const std::string& frame) {
   visualization_msgs::Marker marker;
   marker.header.stamp = stamp;
@@ -440,4 +440,4 @@ visualization_msgs::Marker toLineStripMarker(const std::vector<Pose2D>& poses, i
   return marker;
 }
 
-}  // namespace p2p::ros
+}  // namespace p2p::ros_nodes

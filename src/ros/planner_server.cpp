@@ -6,7 +6,7 @@
 #include "prompts_to_pavement/ros/lockstep.hpp"
 #include "prompts_to_pavement/ros/node_support.hpp"
 
-namespace p2p::ros {
+namespace p2p::ros_nodes {
 
 namespace {
 
@@ -27,7 +27,7 @@ std::uint8_t errorCodeOf(planning::PlanFailureKind kind) {
 
 }  // namespace
 
-PlannerServer::PlannerServer(::ros::NodeHandle nh, ::ros::NodeHandle private_nh)
+PlannerServer::PlannerServer(ros::NodeHandle nh, ros::NodeHandle private_nh)
     : nh_(nh),
       tf_listener_(tf_buffer_),
       scenario_(loadScenarioParam(private_nh)),
@@ -44,7 +44,7 @@ PlannerServer::PlannerServer(::ros::NodeHandle nh, ::ros::NodeHandle private_nh)
   planner_ = std::make_unique<planning::Planner>(settings, &scenario_.road);
 
   costmap_pub_ = private_nh.advertise<nav_msgs::OccupancyGrid>("costmap", 1, /*latch=*/true);
-  costmap_timer_ = nh_.createTimer(::ros::Duration(1.0), &PlannerServer::publishCostmap, this);
+  costmap_timer_ = nh_.createTimer(ros::Duration(1.0), &PlannerServer::publishCostmap, this);
   server_.start();
   ROS_INFO("planner_server: road of '%s', planning budget %.0f ms", scenario_.name.c_str(),
            settings.time_budget_ms);
@@ -56,7 +56,7 @@ void PlannerServer::onGoal(const prompts_to_pavement::ComputePathToPoseGoalConst
   if (goal->use_start) {
     start = fromPoseMsg(goal->start.pose);
   } else {
-    start = lookupPose(tf_buffer_, kBaseFrame, ::ros::Time(0), ::ros::Duration(1.0));
+    start = lookupPose(tf_buffer_, kBaseFrame, ros::Time(0), ros::Duration(1.0));
   }
   if (!start) {
     result.error_code = 1;
@@ -92,15 +92,15 @@ void PlannerServer::onGoal(const prompts_to_pavement::ComputePathToPoseGoalConst
     server_.setAborted(result, result.error_msg);
     return;
   }
-  result.path = toPathMsg(plan.path(), ::ros::Time::now());
+  result.path = toPathMsg(plan.path(), ros::Time::now());
   server_.setSucceeded(result);
 }
 
-void PlannerServer::publishCostmap(const ::ros::TimerEvent&) {
+void PlannerServer::publishCostmap(const ros::TimerEvent&) {
   if (costmap_pub_.getNumSubscribers() == 0) return;
   costmap_pub_.publish(costmap_.withCostmap([](const planning::Costmap& costmap) {
-    return toOccupancyGridMsg(costmap, ::ros::Time::now());
+    return toOccupancyGridMsg(costmap, ros::Time::now());
   }));
 }
 
-}  // namespace p2p::ros
+}  // namespace p2p::ros_nodes

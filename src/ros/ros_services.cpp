@@ -14,7 +14,7 @@
 #include "prompts_to_pavement/ros/node_support.hpp"
 #include "prompts_to_pavement/ros/trigger_policy.hpp"
 
-namespace p2p::ros {
+namespace p2p::ros_nodes {
 
 using geometry::Vec2;
 using nav::MotionStatus;
@@ -69,7 +69,7 @@ nav::MotionState motionStateOf(const actionlib::SimpleClientGoalState& state,
 
 }  // namespace
 
-RosServices::RosServices(::ros::NodeHandle nh, const world::Scenario& scenario,
+RosServices::RosServices(ros::NodeHandle nh, const world::Scenario& scenario,
                          const world::VehicleParams& vehicle, const RosServicesSettings& settings)
     : nh_(nh),
       settings_(settings),
@@ -100,11 +100,10 @@ RosServices::RosServices(::ros::NodeHandle nh, const world::Scenario& scenario,
 RosServices::~RosServices() = default;
 
 bool RosServices::waitForServers() {
-  const ::ros::WallTime deadline =
-      ::ros::WallTime::now() + ::ros::WallDuration(settings_.server_wait_s);
-  while (::ros::ok() && ::ros::WallTime::now() < deadline) {
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(settings_.server_wait_s);
+  while (ros::ok() && ros::WallTime::now() < deadline) {
     if (serversConnected()) return true;
-    ::ros::WallDuration(0.1).sleep();
+    ros::WallDuration(0.1).sleep();
   }
   return false;
 }
@@ -133,8 +132,8 @@ void RosServices::onScan(const geometry::Pose2D& sensor, const std::vector<Vec2>
     tracks = perception_.tracks();
     moving = perception_.movingObstacles(stamp_s);
   }
-  tracks_pub_.publish(toTrackMarkers(tracks, ::ros::Time(stamp_s)));
-  moving_pub_.publish(toMovingObstaclesMsg(moving, ::ros::Time(stamp_s)));
+  tracks_pub_.publish(toTrackMarkers(tracks, ros::Time(stamp_s)));
+  moving_pub_.publish(toMovingObstaclesMsg(moving, ros::Time(stamp_s)));
 }
 
 void RosServices::onOdom(const nav_msgs::Odometry& odom) {
@@ -143,7 +142,7 @@ void RosServices::onOdom(const nav_msgs::Odometry& odom) {
   odom_stamp_ = odom.header.stamp;
 }
 
-void RosServices::awaitState(const ::ros::Time& stamp) const {
+void RosServices::awaitState(const ros::Time& stamp) const {
   awaitWall(
       [&] {
         std::lock_guard<std::mutex> lock(mutex_);
@@ -152,7 +151,7 @@ void RosServices::awaitState(const ::ros::Time& stamp) const {
       0.5);
 }
 
-::ros::Time RosServices::lastCommandStamp() const {
+ros::Time RosServices::lastCommandStamp() const {
   std::lock_guard<std::mutex> lock(mutex_);
   return last_command_stamp_;
 }
@@ -166,7 +165,7 @@ nav::PlanResult RosServices::plan(const nav::Pose2D& goal, const std::string& pl
   const nav::PlanResult unavailable{
       {}, nav::PlanError::no_path_within_budget, serverUnavailableReason("planner_server")};
   if (!plan_client_.isServerConnected()) return unavailable;
-  const ::ros::Time now = ::ros::Time::now();
+  const ros::Time now = ros::Time::now();
   prompts_to_pavement::ComputePathToPoseGoal request;
   request.goal = toPoseStamped(goal, now);
   request.use_start = true;
@@ -179,32 +178,32 @@ nav::PlanResult RosServices::plan(const nav::Pose2D& goal, const std::string& pl
   plan_client_.sendGoal(request);
   // Polled in wall time: in lockstep sim time stands still until the answer is in, and a
   // planner that goes away meanwhile is noticed at once.
-  const ::ros::Time deadline = ::ros::Time::now() + ::ros::Duration(settings_.plan_timeout_s);
+  const ros::Time deadline = ros::Time::now() + ros::Duration(settings_.plan_timeout_s);
   // Each copy waits twice as long as the one before, so a plan that is only slow ends.
   double resend_after_s = settings_.plan_resend_wall_s;
-  ::ros::WallTime resend_at = ::ros::WallTime::now() + ::ros::WallDuration(resend_after_s);
+  ros::WallTime resend_at = ros::WallTime::now() + ros::WallDuration(resend_after_s);
   while (!plan_client_.getState().isDone()) {
-    if (::ros::WallTime::now() > resend_at) {
+    if (ros::WallTime::now() > resend_at) {
       ROS_WARN(
           "bt_navigator: compute_path_to_pose sent no answer within %.1f s of wall time; "
           "asking again",
           resend_after_s);
       plan_client_.sendGoal(request);
       resend_after_s *= 2.0;
-      resend_at = ::ros::WallTime::now() + ::ros::WallDuration(resend_after_s);
+      resend_at = ros::WallTime::now() + ros::WallDuration(resend_after_s);
     }
     if (!plan_client_.isServerConnected()) {
       plan_client_.cancelGoal();
       return unavailable;
     }
-    if (!::ros::ok() || ::ros::Time::now() > deadline) {
+    if (!ros::ok() || ros::Time::now() > deadline) {
       plan_client_.cancelGoal();
       return {{},
               nav::PlanError::no_path_within_budget,
               "compute_path_to_pose did not answer within " +
                   std::to_string(settings_.plan_timeout_s) + " s"};
     }
-    ::ros::WallDuration(0.001).sleep();
+    ros::WallDuration(0.001).sleep();
   }
   const auto result = plan_client_.getResult();
   if (!result) {
@@ -219,7 +218,7 @@ nav::PlanResult RosServices::plan(const nav::Pose2D& goal, const std::string& pl
 
 void RosServices::clearPlan() {
   nav_msgs::Path empty;
-  empty.header.stamp = ::ros::Time::now();
+  empty.header.stamp = ros::Time::now();
   empty.header.frame_id = kMapFrame;
   plan_pub_.publish(empty);
 }
@@ -310,7 +309,7 @@ nav::MotionId RosServices::follow(const nav::Path& path, const std::string& cont
       return id;
     }
     prompts_to_pavement::FollowPathGoal goal;
-    goal.path = toPathMsg(path, ::ros::Time::now());
+    goal.path = toPathMsg(path, ros::Time::now());
     sendFollowGoal(goal);
   }
   awaitGoalStart();
@@ -355,7 +354,7 @@ nav::MotionId RosServices::drive(const nav::DriveRequest& request) {
       return id;
     }
     prompts_to_pavement::FollowPathGoal goal;
-    goal.path = toPathMsg(motions_[id].drive->path(), ::ros::Time::now());
+    goal.path = toPathMsg(motions_[id].drive->path(), ros::Time::now());
     goal.max_speed = static_cast<float>(std::abs(request.speed_m_s));
     sendFollowGoal(goal);
   }
@@ -402,7 +401,7 @@ void RosServices::stop() {
 }
 
 void RosServices::publishZeroCommand() const {
-  const ::ros::Time now = ::ros::Time::now();
+  const ros::Time now = ros::Time::now();
   // Callers hold mutex_, which guards the stamp. Lockstep waits only for what can arrive:
   // a stop sent before the collision monitor is connected is lost.
   if (cmd_pub_.getNumSubscribers() > 0) last_command_stamp_ = now;
@@ -411,7 +410,7 @@ void RosServices::publishZeroCommand() const {
 
 void RosServices::clearCostmap() {
   std_msgs::Header clear;
-  clear.stamp = ::ros::Time::now();
+  clear.stamp = ros::Time::now();
   costmap_.clearUpTo(clear.stamp);
   {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -499,7 +498,7 @@ std::optional<double> RosServices::laneSeenFree(const std::string& lane, double 
 }
 
 nav::Pose2D RosServices::pose() const {
-  const auto pose = lookupPose(tf_buffer_, kBaseFrame, ::ros::Time(0));
+  const auto pose = lookupPose(tf_buffer_, kBaseFrame, ros::Time(0));
   return pose.value_or(nav::Pose2D{});
 }
 
@@ -531,7 +530,7 @@ std::optional<nav::OperatorRequest> RosServices::operatorRequest() const {
 }
 
 double RosServices::now() const {
-  return ::ros::Time::now().toSec();
+  return ros::Time::now().toSec();
 }
 
-}  // namespace p2p::ros
+}  // namespace p2p::ros_nodes

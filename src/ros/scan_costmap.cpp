@@ -4,9 +4,9 @@
 #include "prompts_to_pavement/ros/convert.hpp"
 #include "prompts_to_pavement/ros/node_support.hpp"
 
-namespace p2p::ros {
+namespace p2p::ros_nodes {
 
-ScanCostmap::ScanCostmap(::ros::NodeHandle nh, const world::Road& road,
+ScanCostmap::ScanCostmap(ros::NodeHandle nh, const world::Road& road,
                          const world::VehicleParams& vehicle, double resolution_m,
                          world::LaneDirection own_direction,
                          const planning::CostmapSettings& settings,
@@ -25,7 +25,7 @@ void ScanCostmap::onScan(const sensor_msgs::LaserScan::ConstPtr& scan) {
   // one simulation step older.
   auto sensor = tf_buffer_.canTransform(kMapFrame, scan->header.frame_id, scan->header.stamp)
                     ? lookupPose(tf_buffer_, scan->header.frame_id, scan->header.stamp)
-                    : lookupPose(tf_buffer_, scan->header.frame_id, ::ros::Time(0));
+                    : lookupPose(tf_buffer_, scan->header.frame_id, ros::Time(0));
   if (!sensor) return;
   const auto ends = scanBeamEndpoints(*scan, *sensor);
   std::lock_guard<std::mutex> lock(mutex_);
@@ -57,10 +57,10 @@ void ScanCostmap::onLanePolicy(const std_msgs::String& policy) {
 
 void ScanCostmap::onClear(const std_msgs::Header& clear) {
   // A clear sent by hand (`rostopic pub`) may have no stamp: it is for now.
-  clearUpTo(clear.stamp.isZero() ? ::ros::Time::now() : clear.stamp);
+  clearUpTo(clear.stamp.isZero() ? ros::Time::now() : clear.stamp);
 }
 
-void ScanCostmap::clearUpTo(const ::ros::Time& stamp) {
+void ScanCostmap::clearUpTo(const ros::Time& stamp) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (has_clear_ && stamp <= newest_clear_stamp_) return;
   costmap_.clearObstacles();
@@ -68,7 +68,7 @@ void ScanCostmap::clearUpTo(const ::ros::Time& stamp) {
   has_clear_ = true;
 }
 
-bool ScanCostmap::hasScansUpTo(const ::ros::Time& state_stamp) const {
+bool ScanCostmap::hasScansUpTo(const ros::Time& state_stamp) const {
   // Stamps pass through floating-point seconds on their way; a scan due within this of
   // another instant is due at it.
   constexpr double kStampTolerance_s = 1e-4;
@@ -81,4 +81,4 @@ bool ScanCostmap::hasScansUpTo(const ::ros::Time& state_stamp) const {
                               : since_newest_s <= kStampTolerance_s;
 }
 
-}  // namespace p2p::ros
+}  // namespace p2p::ros_nodes

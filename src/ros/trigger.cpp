@@ -15,23 +15,23 @@
 #include "prompts_to_pavement/ros/node_support.hpp"
 #include "prompts_to_pavement/verify/perceived_world.hpp"
 
-namespace p2p::ros {
+namespace p2p::ros_nodes {
 
 namespace {
 
 /// The URL in the parameter `name`, once it is set; throws after `wait_s` wall seconds.
 std::string waitForUrlParam(const std::string& name, double wait_s) {
-  const ::ros::WallTime deadline = ::ros::WallTime::now() + ::ros::WallDuration(wait_s);
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(wait_s);
   ROS_INFO("trigger: waiting for the agents' endpoint on the parameter %s", name.c_str());
   std::string url;
-  while (!::ros::param::get(name, url) || url.empty()) {
-    if (!::ros::ok()) throw std::runtime_error("trigger: shut down before " + name + " was set");
-    if (::ros::WallTime::now() > deadline) {
+  while (!ros::param::get(name, url) || url.empty()) {
+    if (!ros::ok()) throw std::runtime_error("trigger: shut down before " + name + " was set");
+    if (ros::WallTime::now() > deadline) {
       throw std::runtime_error("trigger: the parameter " + name + " was not set within " +
                                std::to_string(wait_s) +
                                " s (is offline_agents running? set ~base_url otherwise)");
     }
-    ::ros::WallDuration(0.1).sleep();
+    ros::WallDuration(0.1).sleep();
   }
   return url;
 }
@@ -60,7 +60,7 @@ repair::FailureContext failureContext(const prompts_to_pavement::BtFailure& fail
 /// The trigger's log and /agents/report, for the repair loop's progress.
 class TriggerListener final : public repair::RepairListener {
  public:
-  explicit TriggerListener(const ::ros::Publisher& report_pub) : report_pub_(report_pub) {}
+  explicit TriggerListener(const ros::Publisher& report_pub) : report_pub_(report_pub) {}
   void progress(const std::string& line) override { ROS_INFO("trigger: %s", line.c_str()); }
   void attemptFinished(const repair::RepairAttempt& attempt) override {
     std_msgs::String message;
@@ -69,12 +69,12 @@ class TriggerListener final : public repair::RepairListener {
   }
 
  private:
-  const ::ros::Publisher& report_pub_;
+  const ros::Publisher& report_pub_;
 };
 
 }  // namespace
 
-TriggerSettings TriggerSettings::fromParams(const ::ros::NodeHandle& private_nh) {
+TriggerSettings TriggerSettings::fromParams(const ros::NodeHandle& private_nh) {
   TriggerSettings settings;
   settings.package_root = requiredParam(private_nh, "package_root");
   private_nh.param<std::string>("agents_config", settings.agents_config,
@@ -121,10 +121,10 @@ TriggerSettings TriggerSettings::fromParams(const ::ros::NodeHandle& private_nh)
   return settings;
 }
 
-Trigger::Trigger(::ros::NodeHandle nh, ::ros::NodeHandle private_nh)
+Trigger::Trigger(ros::NodeHandle nh, ros::NodeHandle private_nh)
     : nh_(nh),
       settings_(TriggerSettings::fromParams(private_nh)),
-      navigator_name_(::ros::names::resolve(settings_.navigator)),
+      navigator_name_(ros::names::resolve(settings_.navigator)),
       tf_listener_(tf_buffer_),
       gate_(settings_.limits, settings_.budget),
       step_reporter_(nh) {
@@ -141,7 +141,7 @@ Trigger::Trigger(::ros::NodeHandle nh, ::ros::NodeHandle private_nh)
     config->endpoint.base_url = settings_.base_url;
   } else if (!settings_.base_url_param.empty()) {
     config->endpoint.base_url =
-        waitForUrlParam(::ros::names::resolve(settings_.base_url_param), settings_.base_url_wait_s);
+        waitForUrlParam(ros::names::resolve(settings_.base_url_param), settings_.base_url_wait_s);
   }
   if (!settings_.model.empty()) config->endpoint.model = settings_.model;
   if (settings_.verify) config->verification.verify = *settings_.verify;
@@ -205,7 +205,7 @@ void Trigger::onImage(const sensor_msgs::Image& image) {
 }
 
 void Trigger::onScan(const sensor_msgs::LaserScan::ConstPtr& scan) {
-  const auto sensor = lookupPose(tf_buffer_, scan->header.frame_id, ::ros::Time(0));
+  const auto sensor = lookupPose(tf_buffer_, scan->header.frame_id, ros::Time(0));
   if (!sensor) return;
   std::lock_guard<std::mutex> lock(mutex_);
   perception_->setScanHits({sensor->x, sensor->y}, scanHitPoints(*scan, *sensor),
@@ -219,7 +219,7 @@ void Trigger::onOdom(const nav_msgs::Odometry& odom) {
 }
 
 std::optional<verify::PerceivedWorld> Trigger::perceivedWorld() {
-  const auto pose = lookupPose(tf_buffer_, "base_link", ::ros::Time(0));
+  const auto pose = lookupPose(tf_buffer_, "base_link", ros::Time(0));
   if (!pose) return std::nullopt;
   std::lock_guard<std::mutex> lock(mutex_);
   return verify::perceiveWorld(verify::senseScene(
@@ -233,11 +233,11 @@ bool Trigger::fromNavigator(const std::string& publisher, const char* topic) con
   return false;
 }
 
-void Trigger::onFailure(const ::ros::MessageEvent<const prompts_to_pavement::BtFailure>& event) {
+void Trigger::onFailure(const ros::MessageEvent<const prompts_to_pavement::BtFailure>& event) {
   if (!fromNavigator(event.getPublisherName(), "/bt/failure")) return;
   const prompts_to_pavement::BtFailure& failure = *event.getConstMessage();
-  if (const auto refusal = failureSizeRefusal(::ros::serialization::serializationLength(failure),
-                                              settings_.limits)) {
+  if (const auto refusal =
+          failureSizeRefusal(ros::serialization::serializationLength(failure), settings_.limits)) {
     ROS_WARN_THROTTLE(5.0, "trigger: /bt/failure refused: %s", refusal->c_str());
     return;
   }
@@ -252,7 +252,7 @@ void Trigger::onFailure(const ::ros::MessageEvent<const prompts_to_pavement::BtF
   std::lock_guard<std::mutex> lock(mutex_);
   nlohmann::json context = failureContext(failure, *perception_).toJson();
   last_failure_ = context;
-  admit(gate_.offerFailure(incident, ::ros::Time::now().toSec()),
+  admit(gate_.offerFailure(incident, ros::Time::now().toSec()),
         {std::move(context), "", /*from_failure=*/true});
 }
 
@@ -264,11 +264,11 @@ void Trigger::onReplan(const std_msgs::String& instruction) {
   ROS_INFO("trigger: operator instruction '%s'", instruction.data.c_str());
   std::lock_guard<std::mutex> lock(mutex_);
   nlohmann::json context = last_failure_.value_or(repair::instructionOnlyContext());
-  admit(gate_.offerInstruction(::ros::Time::now().toSec()),
+  admit(gate_.offerInstruction(ros::Time::now().toSec()),
         {std::move(context), instruction.data, /*from_failure=*/false});
 }
 
-void Trigger::onStatus(const ::ros::MessageEvent<const std_msgs::String>& event) {
+void Trigger::onStatus(const ros::MessageEvent<const std_msgs::String>& event) {
   if (event.getPublisherName() != navigator_name_) return;
   if (event.getConstMessage()->data.rfind(kGoalReachedStatus, 0) != 0) return;
   std::lock_guard<std::mutex> lock(mutex_);
@@ -276,7 +276,7 @@ void Trigger::onStatus(const ::ros::MessageEvent<const std_msgs::String>& event)
   last_failure_.reset();
 }
 
-void Trigger::onGoal(const ::ros::MessageEvent<const geometry_msgs::PoseStamped>& event) {
+void Trigger::onGoal(const ros::MessageEvent<const geometry_msgs::PoseStamped>& event) {
   if (!fromNavigator(event.getPublisherName(), "/bt/goal")) return;
   std::lock_guard<std::mutex> lock(mutex_);
   goal_ = fromPoseMsg(event.getConstMessage()->pose);
@@ -367,7 +367,7 @@ void Trigger::load(const std::string& xml, const Request& request) {
   load.request.slot = agents::kAgentPatchTreeId;
   load.request.xml = xml;
   load.request.instruction = request.instruction;
-  if (!load_client_.waitForExistence(::ros::Duration(5.0)) || !load_client_.call(load)) {
+  if (!load_client_.waitForExistence(ros::Duration(5.0)) || !load_client_.call(load)) {
     ROS_ERROR("trigger: %s is not reachable", load_client_.getService().c_str());
     return;
   }
@@ -387,4 +387,4 @@ void Trigger::requestOperator(const std::string& message) {
   operator_pub_.publish(msg);
 }
 
-}  // namespace p2p::ros
+}  // namespace p2p::ros_nodes

@@ -2,7 +2,7 @@
 
 #include <utility>
 
-namespace p2p::ros {
+namespace p2p::ros_nodes {
 
 namespace {
 
@@ -123,4 +123,4 @@ void IncidentGate::reset() {
   operator_asked_ = false;
 }
 
-}  // namespace p2p::ros
+}  // namespace p2p::ros_nodes

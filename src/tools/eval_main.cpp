@@ -49,6 +49,8 @@ int usage() {
                "  --audit-screen             also verify each patch without the screen; a run\n"
                "                             fails where that decides otherwise\n"
                "  --junit FILE               also write a JUnit XML report\n"
+               "  --compare DIR              then print what changed against DIR's results,\n"
+               "                             run for run (as p2p_eval diff DIR OUT)\n"
                "exit code: 0 every run matched its expect, 1 some did not, 2 unusable input (bad\n"
                "options, or a scenario that does not load or starts the car in an obstacle);\n"
                "diff: 0 no run that passed before fails now, 1 some does, 2 unreadable folders\n";
@@ -92,7 +94,7 @@ void printOverview(const eval::SuiteSummary& summary, const std::vector<std::str
 }
 
 int finish(const std::vector<runner::RunRecord>& records, const std::string& out_dir,
-           const std::string& junit_path) {
+           const std::string& junit_path, const std::string& compare_dir) {
   const auto written = eval::writeSuiteOutputs(records, out_dir);
   if (!written) {
     std::cerr << "p2p_eval: " << written.error() << '\n';
@@ -112,6 +114,15 @@ int finish(const std::vector<runner::RunRecord>& records, const std::string& out
   }
   const eval::SuiteSummary summary = eval::summarize(records);
   printOverview(summary, paths);
+  if (!compare_dir.empty()) {
+    const auto before = eval::readResults((fs::path(compare_dir) / "results.jsonl").string());
+    if (!before) {
+      std::cerr << "p2p_eval: " << before.error() << '\n';
+      return kUnusableInput;
+    }
+    std::cout << "against " << compare_dir << ":\n"
+              << eval::formatDiff(eval::diffResults(before.value(), records));
+  }
   if (!summary.unusable.empty()) return kUnusableInput;
   return summary.not_passed.empty() ? kAllPassed : kSomeNotPassed;
 }
@@ -135,7 +146,7 @@ int merge(const std::vector<std::string>& args) {
     return kUnusableInput;
   }
   std::cout << "merged " << records->size() << " runs from " << dirs.size() << " folders\n";
-  return finish(records.value(), out_dir.empty() ? defaultOutDir() : out_dir, "");
+  return finish(records.value(), out_dir.empty() ? defaultOutDir() : out_dir, "", "");
 }
 
 int diff(const std::vector<std::string>& args) {
@@ -171,6 +182,7 @@ int main(int argc, char** argv) {
   std::uint64_t seed = 1;
   std::string family;
   std::string junit_path;
+  std::string compare_dir;
   bool run = true;
   try {
     for (std::size_t i = 0; i < args.size(); ++i) {
@@ -200,6 +212,8 @@ int main(int argc, char** argv) {
         options.runner_args.push_back(arg);
       } else if (arg == "--junit" && has_value) {
         junit_path = args[++i];
+      } else if (arg == "--compare" && has_value) {
+        compare_dir = args[++i];
       } else if (arg == "--generate" && has_value) {
         generate = std::stoi(args[++i]);
       } else if (arg == "--seed" && has_value) {
@@ -271,5 +285,5 @@ int main(int argc, char** argv) {
             << " workers; run folders under " << fs::absolute(options.out_dir).string() << "/runs"
             << std::endl;
   const auto records = eval::runJobs(jobs.value(), options, std::cout);
-  return finish(records, options.out_dir, junit_path);
+  return finish(records, options.out_dir, junit_path, compare_dir);
 }

@@ -129,6 +129,9 @@ TEST(Summary, TableOneCoversOnlyScenesWhereThePipelineRanAndMarksEstimates) {
   const std::string markdown = toMarkdown(summary);
   EXPECT_NE(markdown.find("| total | 7.000 | 7.000 |"), std::string::npos) << markdown;
   EXPECT_NE(markdown.find("| estimated | 21.36 | 45111 |"), std::string::npos) << markdown;
+  EXPECT_NE(markdown.find("| TC (estimated) mean | TC (estimated) p50 | TC (estimated) p95 |"),
+            std::string::npos)
+      << markdown;
   const auto json = toJson(summary);
   EXPECT_EQ(json.at("table_1").at("pipeline_scenes"), 2);
   EXPECT_DOUBLE_EQ(json.at("table_1").at("paper").at("total_time_s").get<double>(), 21.36);

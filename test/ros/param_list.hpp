@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-namespace p2p::ros::test {
+namespace p2p::ros_nodes::test {
 
 inline std::vector<std::string> splitList(const std::string& text) {
   std::vector<std::string> items;
@@ -17,4 +17,4 @@ inline std::vector<std::string> splitList(const std::string& text) {
   return items;
 }
 
-}  // namespace p2p::ros::test
+}  // namespace p2p::ros_nodes::test

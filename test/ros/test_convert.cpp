@@ -9,7 +9,7 @@
 #include "prompts_to_pavement/geometry/angles.hpp"
 #include "prompts_to_pavement/ros/convert.hpp"
 
-namespace p2p::ros {
+namespace p2p::ros_nodes {
 namespace {
 
 geometry_msgs::PoseStamped goalMsg(const std::string& frame, double x, double y,
@@ -98,10 +98,10 @@ TEST(TransformPose, PutsAGoalGivenInTheCarsFrameIntoTheMap) {
   map_from_car.transform.translation.y = -1.75;
   map_from_car.transform.rotation = quaternionFromYaw(0.5 * geometry::kPi);
   geometry_msgs::PoseStamped ahead = goalMsg("base_link", 20.0, 0.0, quaternionFromYaw(0.25));
-  ahead.header.stamp = ::ros::Time(12.5);
+  ahead.header.stamp = ros::Time(12.5);
   const geometry_msgs::PoseStamped in_map = transformPose(map_from_car, ahead);
   EXPECT_EQ(in_map.header.frame_id, "map");
-  EXPECT_EQ(in_map.header.stamp, ::ros::Time(12.5));
+  EXPECT_EQ(in_map.header.stamp, ros::Time(12.5));
   EXPECT_NEAR(in_map.pose.position.x, 100.0, 1e-9);
   EXPECT_NEAR(in_map.pose.position.y, 18.25, 1e-9);
   EXPECT_NEAR(yawOf(in_map.pose.orientation), 0.5 * geometry::kPi + 0.25, 1e-9);
@@ -115,7 +115,7 @@ TEST(TrackMarkers, ABoxAVelocityArrowAndALabelPerTrackAfterADeleteAll) {
   track.length_m = 4.5;
   track.width_m = 0.1;
   track.heading_rad = 0.0;
-  const auto markers = toTrackMarkers({track}, ::ros::Time(12.5));
+  const auto markers = toTrackMarkers({track}, ros::Time(12.5));
   ASSERT_EQ(markers.markers.size(), 4u);
   EXPECT_EQ(markers.markers[0].action, visualization_msgs::Marker::DELETEALL);
   const auto& box = markers.markers[1];
@@ -141,11 +141,11 @@ TEST(MovingObstaclesMsg, ArePredictedFromTheirStampToTheTimeOfUseAndDroppedWhenS
   car.length_m = 4.5;
   car.width_m = 1.8;
   car.yaw_rad = M_PI;
-  const auto msg = toMovingObstaclesMsg({car}, ::ros::Time(20.0));
+  const auto msg = toMovingObstaclesMsg({car}, ros::Time(20.0));
   EXPECT_EQ(msg.header.frame_id, "map");
   ASSERT_EQ(msg.obstacles.size(), 1u);
 
-  const auto later = fromMovingObstaclesMsg(msg, ::ros::Time(20.4), 1.0);
+  const auto later = fromMovingObstaclesMsg(msg, ros::Time(20.4), 1.0);
   ASSERT_EQ(later.size(), 1u);
   EXPECT_EQ(later[0].track_id, 7);
   EXPECT_NEAR(later[0].position.x(), 76.0, 1e-9);
@@ -154,7 +154,7 @@ TEST(MovingObstaclesMsg, ArePredictedFromTheirStampToTheTimeOfUseAndDroppedWhenS
   EXPECT_EQ(later[0].length_m, 4.5);
   EXPECT_EQ(later[0].width_m, 1.8);
   EXPECT_EQ(later[0].yaw_rad, M_PI);
-  EXPECT_TRUE(fromMovingObstaclesMsg(msg, ::ros::Time(21.5), 1.0).empty());
+  EXPECT_TRUE(fromMovingObstaclesMsg(msg, ros::Time(21.5), 1.0).empty());
 }
 
 TEST(LaserScanMsg, CarriesTheStampTheBeamsAndTheTimeToTheNextScan) {
@@ -165,8 +165,8 @@ TEST(LaserScanMsg, CarriesTheStampTheBeamsAndTheTimeToTheNextScan) {
   scan.range_max_m = 250.0;
   scan.period_s = 0.1;
   scan.ranges = {4.0F, std::numeric_limits<float>::infinity(), 7.5F};
-  const auto msg = toLaserScanMsg(scan, ::ros::Time(13.2));
-  EXPECT_EQ(msg.header.stamp, ::ros::Time(13.2));
+  const auto msg = toLaserScanMsg(scan, ros::Time(13.2));
+  EXPECT_EQ(msg.header.stamp, ros::Time(13.2));
   EXPECT_EQ(msg.header.frame_id, kLaserFrame);
   EXPECT_FLOAT_EQ(msg.scan_time, 0.1F) << "the planner knows from it which scan is due next";
   EXPECT_FLOAT_EQ(msg.angle_max, 0.0F);
@@ -176,4 +176,4 @@ TEST(LaserScanMsg, CarriesTheStampTheBeamsAndTheTimeToTheNextScan) {
 }
 
 }  // namespace
-}  // namespace p2p::ros
+}  // namespace p2p::ros_nodes

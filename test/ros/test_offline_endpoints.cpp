@@ -16,7 +16,7 @@
 
 namespace {
 
-using p2p::ros::test::splitList;
+using p2p::ros_nodes::test::splitList;
 
 TEST(OfflineEndpoints, EachBindsItsOwnPortAndServesThere) {
   ros::NodeHandle private_nh("~");

@@ -118,7 +118,7 @@ std::string killNode(const std::string& name) {
   return "";
 }
 
-using p2p::ros::test::splitList;
+using p2p::ros_nodes::test::splitList;
 
 /// One goal of a test: a position (and a heading, or a frame) as the user sends it.
 struct TestGoal {
@@ -279,266 +279,359 @@ class StackOutcome : public ::testing::Test {
   Observed seen_;
 };
 
-TEST_F(StackOutcome, EndsAsTheScenarioExpects) {
+/// What a .test file expects, from the test node's private parameters (listed above).
+struct Expectations {
+  std::string expect;
+  bool check_bt_failure = false;
+  bool expect_bt_failure = false;
+  std::vector<std::string> kill_nodes;
+  bool exact_swaps = false;
+  int expect_swaps = 0;
+  int max_swaps = 1;
+  int replan_repeats = 1;
+  int max_runs = -1;
+  int min_runs = 0;
+  std::string instruction;
+  double replan_at_speed = 3.0;
+  int fake_failures = 0;
+  int oversize_chars = 0;
+  bool reset_sim = false;
+  double min_moving_speed = 0.0;
+  std::vector<std::string> expect_verification;
+  std::vector<TestGoal> refused_goals;
+  std::vector<TestGoal> extra_goals;
+  bool move_base_goal = false;
+  std::string expect_move_base;
+  std::string expect_move_base_text;
+  double min_speed_at_patch_end = -1.0;
+  double limit_s = 0.0;
+  /// Where a pulled-over car's centre must end: right of the start lane's edge by more than
+  /// half the car's width (stopped_on_shoulder only).
+  double shoulder_line_y = -1e9;
+
+  /// Adds a gtest failure for a parameter it cannot use.
+  static Expectations read(const ros::NodeHandle& private_nh,
+                           const p2p::world::Scenario& scenario) {
+    Expectations want;
+    want.expect = private_nh.param<std::string>("expect", "goal_reached");
+    want.check_bt_failure = private_nh.hasParam("expect_bt_failure");
+    want.expect_bt_failure = private_nh.param("expect_bt_failure", false);
+    want.kill_nodes = splitList(private_nh.param<std::string>("kill_nodes", ""));
+    want.exact_swaps = private_nh.hasParam("expect_swaps");
+    want.expect_swaps = private_nh.param("expect_swaps", 0);
+    want.max_swaps = private_nh.param("max_swaps", 1);
+    want.replan_repeats = private_nh.param("replan_repeats", 1);
+    want.max_runs = private_nh.param("max_pipeline_runs", -1);
+    want.min_runs = private_nh.param("min_pipeline_runs", 0);
+    want.instruction = private_nh.param<std::string>("replan_instruction", "");
+    want.replan_at_speed = private_nh.param("replan_at_speed", 3.0);
+    want.fake_failures = private_nh.param("fake_failures", 0);
+    want.oversize_chars = private_nh.param("oversize_instruction_chars", 0);
+    want.reset_sim = private_nh.param("reset_sim", false);
+    want.min_moving_speed = private_nh.param("min_moving_speed", 0.0);
+    want.expect_verification = splitList(private_nh.param<std::string>("expect_verification", ""));
+    want.refused_goals =
+        parseGoals(private_nh.param<std::string>("refused_goals", ""), /*third_is_yaw=*/true);
+    want.extra_goals =
+        parseGoals(private_nh.param<std::string>("extra_goals", ""), /*third_is_yaw=*/false);
+    want.move_base_goal = private_nh.param("move_base_goal", false);
+    want.expect_move_base = private_nh.param<std::string>("expect_move_base", "");
+    want.expect_move_base_text = private_nh.param<std::string>("expect_move_base_text", "");
+    want.min_speed_at_patch_end = private_nh.param("min_speed_at_patch_end", -1.0);
+    want.limit_s = private_nh.param("time_limit", scenario.time_limit_s);
+    if (want.expect == "stopped_on_shoulder") {
+      std::string vehicle_path;
+      if (!private_nh.getParam("vehicle", vehicle_path)) {
+        ADD_FAILURE() << "~vehicle is required with expect stopped_on_shoulder";
+        return want;
+      }
+      const auto vehicle = p2p::world::loadVehicleParams(vehicle_path);
+      const auto lane = scenario.road.laneAt({scenario.ego.x, scenario.ego.y});
+      if (!vehicle.ok() || !lane) {
+        ADD_FAILURE() << "no vehicle or no start lane: "
+                      << (vehicle.ok() ? "the car starts in no lane" : vehicle.error());
+        return want;
+      }
+      want.shoulder_line_y = lane->lane->rightEdge() + 0.5 * vehicle->width_m;
+    }
+    return want;
+  }
+};
+
+using MoveBaseClient = actionlib::SimpleActionClient<move_base_msgs::MoveBaseAction>;
+
+/// How the drive ended: whether it met the expectation, and what happened on the way.
+struct DriveEnding {
+  bool finished = false;
+  bool was_reset = false;
+  std::vector<std::string> kill_errors;
+  double start_s = 0.0;
+};
+
+class StackOutcomeRun : public StackOutcome {
+ protected:
+  /// Drives until the expectation is met, the run ends otherwise or the time limit passes,
+  /// acting at the moment the car first drives faster than ~replan_at_speed.
+  DriveEnding drive(const Expectations& want, const p2p::world::Scenario& scenario,
+                    MoveBaseClient& move_base) {
+    DriveEnding ending;
+    while (ros::ok() && ros::Time::now().isZero()) ros::WallDuration(0.05).sleep();
+    if (want.move_base_goal) {
+      if (!move_base.waitForServer(ros::Duration(30.0))) {
+        ADD_FAILURE() << "no move_base action server within 30 s";
+        return ending;
+      }
+      move_base.sendGoal(moveBaseGoal({scenario.goal.x, scenario.goal.y, scenario.goal.yaw}));
+    }
+    ending.start_s = ros::Time::now().toSec();
+    bool instructed = false;
+    bool reset_now = false;
+    while (ros::ok() && ros::Time::now().toSec() - ending.start_s < want.limit_s) {
+      {
+        std::lock_guard<std::mutex> lock(seen_.mutex);
+        if (!instructed && seen_.odom && seen_.odom->twist.twist.linear.x > want.replan_at_speed) {
+          std_msgs::String msg;
+          msg.data = want.instruction;
+          for (int i = 0; !want.instruction.empty() && i < want.replan_repeats; ++i) {
+            replan_pub_.publish(msg);
+          }
+          if (want.oversize_chars > 0) {
+            msg.data = std::string(static_cast<std::size_t>(want.oversize_chars), 'x');
+            replan_pub_.publish(msg);
+          }
+          prompts_to_pavement::BtFailure fake;
+          fake.header.stamp = ros::Time::now();
+          fake.failed_node_path = "NavigateToPose/FollowPath";
+          fake.reason = "blocked: an obstacle on the path";
+          fake.goal.x = scenario.goal.x;
+          fake.goal.y = scenario.goal.y;
+          fake.pose.x = seen_.odom->pose.pose.position.x;
+          fake.pose.y = seen_.odom->pose.pose.position.y;
+          for (int i = 0; i < want.fake_failures; ++i) failure_pub_.publish(fake);
+          for (const std::string& node : want.kill_nodes) {
+            ending.kill_errors.push_back(killNode(node));
+          }
+          instructed = true;
+          reset_now = want.reset_sim;
+        }
+        const bool stopped = seen_.odom && std::abs(seen_.odom->twist.twist.linear.x) < 0.05;
+        if (want.expect == "goal_reached" && seen_.status.rfind("GOAL REACHED", 0) == 0) {
+          ending.finished = true;
+        }
+        if (want.expect == "operator" && seen_.operator_request && stopped) ending.finished = true;
+        if (want.expect == "stopped_on_shoulder" && instructed && seen_.swaps >= 1 && stopped &&
+            seen_.status.rfind("STOPPED", 0) == 0 && seen_.odom &&
+            seen_.odom->pose.pose.position.y < want.shoulder_line_y) {
+          ending.finished = true;
+        }
+      }
+      if (ending.finished) break;
+      if (reset_now) {
+        // Outside the lock: the clock's callback shares the spinner with ours.
+        reset_now = false;
+        std_srvs::Empty reset;
+        ending.was_reset = ros::service::call("sim/reset", reset);
+      }
+      {
+        // An operator request or a reached goal ends every other expectation early (and
+        // fails it below).
+        std::lock_guard<std::mutex> lock(seen_.mutex);
+        if (want.expect != "operator" && seen_.operator_request) break;
+        if (want.expect != "goal_reached" && seen_.status.rfind("GOAL REACHED", 0) == 0) break;
+      }
+      ros::WallDuration(0.05).sleep();
+    }
+    // Let late messages (a swap, a collision) arrive before judging.
+    ros::WallDuration(1.0).sleep();
+    if (ending.finished) {
+      // The navigator publishes these before its status says so, on other connections; they
+      // may arrive a little later on a loaded machine.
+      waitUntil([&] { return seen_.plan_poses == 0; }, 5.0);
+      if (want.expect == "goal_reached")
+        waitUntil([&] { return seen_.patch == kDefaultPatch; }, 5.0);
+    }
+    if (ending.finished && want.expect == "stopped_on_shoulder") {
+      // A clean stop stays one: no failure, no operator, no motion a while later.
+      ros::Duration(5.0).sleep();
+      std::lock_guard<std::mutex> lock(seen_.mutex);
+      EXPECT_EQ(seen_.status.rfind("STOPPED (operator instruction done: ", 0), 0u)
+          << seen_.status;
+      EXPECT_LT(std::abs(seen_.odom->twist.twist.linear.x), 0.05);
+      EXPECT_LT(seen_.odom->pose.pose.position.y, want.shoulder_line_y);
+    }
+    if (want.reset_sim) {
+      EXPECT_TRUE(ending.was_reset) << "/sim/reset was not called or failed";
+    }
+    if (want.move_base_goal && ending.finished) {
+      // The navigator ends the action goal in its next tick after the status it publishes.
+      if (!move_base.waitForResult(ros::Duration(5.0))) {
+        ADD_FAILURE() << "the move_base goal never ended";
+        return ending;
+      }
+      EXPECT_EQ(move_base.getState().toString(), want.expect_move_base)
+          << move_base.getState().getText();
+      EXPECT_EQ(move_base.getState().getText().rfind(want.expect_move_base_text, 0), 0u)
+          << move_base.getState().getText();
+    }
+    {
+      std::lock_guard<std::mutex> lock(seen_.mutex);
+      EXPECT_FALSE(seen_.clock_went_back.has_value())
+          << "/clock went back from " << seen_.clock_went_back->first << " s to "
+          << seen_.clock_went_back->second << " s";
+    }
+
+    return ending;
+  }
+
+  /// How the run ended: the expectation met, no collision, swaps, pipeline runs, the
+  /// verification's decisions, the operator. Keeps the counts later goals must not change.
+  void checkEnding(const Expectations& want, const p2p::world::Scenario& scenario,
+                   const DriveEnding& ending) {
+    {
+      std::lock_guard<std::mutex> lock(seen_.mutex);
+      ASSERT_TRUE(seen_.odom.has_value());
+      const auto& position = seen_.odom->pose.pose.position;
+      ROS_INFO("ended after %.1f s of sim time with the car at (%.2f, %.2f); last status: %s",
+               ros::Time::now().toSec() - ending.start_s, position.x, position.y,
+               seen_.status.c_str());
+      EXPECT_TRUE(ending.finished)
+          << "did not end as '" << want.expect << "' within " << want.limit_s
+          << " s of sim time; last status: " << seen_.status << "; car at (" << position.x << ", "
+          << position.y << ")";
+      EXPECT_EQ(seen_.collisions, 0);
+      EXPECT_GE(seen_.fastest_moving_m_s, want.min_moving_speed) << "fastest on /moving_obstacles";
+      if (want.expect == "goal_reached") {
+        EXPECT_LE(std::hypot(position.x - scenario.goal.x, position.y - scenario.goal.y), 1.0);
+      }
+      if (want.check_bt_failure && want.expect_bt_failure) {
+        EXPECT_GE(seen_.bt_failures, 1);
+      } else if (want.check_bt_failure) {
+        EXPECT_EQ(seen_.bt_failures, 0);
+      }
+      EXPECT_EQ(ending.kill_errors.size(), want.kill_nodes.size()) << "the car never drove";
+      for (const std::string& error : ending.kill_errors) EXPECT_EQ(error, "");
+      if (want.exact_swaps) {
+        EXPECT_EQ(seen_.swaps, want.expect_swaps);
+      } else {
+        EXPECT_GE(seen_.swaps, 1);
+        EXPECT_LE(seen_.swaps, want.max_swaps);
+      }
+      EXPECT_GE(seen_.reports, want.min_runs);
+      if (want.max_runs >= 0) {
+        EXPECT_LE(seen_.reports, want.max_runs);
+      }
+      if (!want.expect_verification.empty()) {
+        EXPECT_GE(seen_.verification_decisions.size(), 1u) << "no /agents/report";
+        for (const std::string& decision : seen_.verification_decisions) {
+          EXPECT_NE(
+              std::find(want.expect_verification.begin(), want.expect_verification.end(), decision),
+              want.expect_verification.end())
+              << "verification decision '" << decision << "'";
+        }
+        // The trigger starts holding the clock a few steps after the failure, by wall time.
+        EXPECT_LE(seen_.longest_pipeline_clock_s, 2.0)
+            << "sim time ran on while the agents and the verification worked";
+      }
+      EXPECT_EQ(seen_.operator_request.has_value(), want.expect == "operator");
+      if (ending.finished) {
+        EXPECT_EQ(seen_.plan_poses, 0u) << "a plan is still drawn once driving ended";
+      }
+      if (ending.finished && want.expect == "goal_reached") {
+        EXPECT_EQ(seen_.patch, kDefaultPatch) << "a patch stayed in the slot after its goal";
+      }
+      if (want.min_speed_at_patch_end >= 0.0) {
+        ASSERT_TRUE(seen_.speed_at_patch_end.has_value()) << "no patch left the slot";
+        EXPECT_GE(*seen_.speed_at_patch_end, want.min_speed_at_patch_end);
+      }
+      reports_before_ = seen_.reports;
+      swaps_before_ = seen_.swaps;
+      failures_before_ = seen_.bt_failures;
+    }
+  }
+
+  /// Once the run ended as expected: refused goals keep the car's state, later goals on an
+  /// empty road are reached with no agents and the default patch.
+  void checkLaterGoals(const Expectations& want, MoveBaseClient& move_base) {
+    ASSERT_TRUE(move_base.waitForServer(ros::Duration(30.0)));
+    // Goals the lane rules make unreachable: refused with the reason, the car keeps its state.
+    for (const TestGoal& refused : want.refused_goals) {
+      std::string status_before;
+      {
+        std::lock_guard<std::mutex> lock(seen_.mutex);
+        status_before = seen_.status.substr(0, seen_.status.find(' '));
+      }
+      move_base.sendGoal(moveBaseGoal(refused));
+      ASSERT_TRUE(move_base.waitForResult(ros::Duration(30.0)));
+      EXPECT_EQ(move_base.getState(), actionlib::SimpleClientGoalState::ABORTED)
+          << "(" << refused.x << ", " << refused.y << ", yaw " << refused.yaw << ")";
+      const std::string reason = move_base.getState().getText();
+      EXPECT_TRUE(reason.find("lane rules") != std::string::npos ||
+                  reason.find("faces backwards") != std::string::npos)
+          << reason;
+      std::lock_guard<std::mutex> lock(seen_.mutex);
+      EXPECT_EQ(seen_.status.rfind(status_before, 0), 0u) << seen_.status;
+    }
+
+    // Later goals on an empty road: no patch left in the slot, no agents.
+    for (const TestGoal& extra : want.extra_goals) {
+      // The map target (x, y, heading along +x), sent as given or expressed in base_link as
+      // the car stands, so that the navigator must transform it through tf.
+      const double x = extra.x;
+      const double y = extra.y;
+      TestGoal sent = extra;
+      if (extra.frame == "base_link") {
+        std::lock_guard<std::mutex> lock(seen_.mutex);
+        const auto& car = seen_.odom->pose.pose;
+        const double yaw = 2.0 * std::atan2(car.orientation.z, car.orientation.w);
+        const double dx = x - car.position.x;
+        const double dy = y - car.position.y;
+        sent.x = dx * std::cos(yaw) + dy * std::sin(yaw);
+        sent.y = -dx * std::sin(yaw) + dy * std::cos(yaw);
+        sent.yaw = -yaw;
+      } else {
+        ASSERT_EQ(extra.frame, "map") << "only map and base_link goals are checked here";
+      }
+      std::atomic<int> feedbacks{0};
+      move_base.sendGoal(moveBaseGoal(sent), {}, {}, [&feedbacks](const auto&) { ++feedbacks; });
+      ASSERT_TRUE(move_base.waitForResult(ros::Duration(want.limit_s)))
+          << "no move_base result for (" << x << ", " << y << ") within " << want.limit_s << " s";
+      EXPECT_EQ(move_base.getState(), actionlib::SimpleClientGoalState::SUCCEEDED)
+          << move_base.getState().getText();
+      EXPECT_GT(feedbacks, 0);
+      std::lock_guard<std::mutex> goal_lock(seen_.mutex);
+      EXPECT_EQ(seen_.patch, kDefaultPatch);
+      const auto& at = seen_.odom->pose.pose.position;
+      EXPECT_LE(std::hypot(at.x - x, at.y - y), 1.0) << "car at (" << at.x << ", " << at.y << ")";
+    }
+    std::lock_guard<std::mutex> end_lock(seen_.mutex);
+    EXPECT_EQ(seen_.reports, reports_before_);
+    EXPECT_EQ(seen_.swaps, swaps_before_);
+    EXPECT_EQ(seen_.bt_failures, failures_before_);
+    EXPECT_EQ(seen_.collisions, 0);
+    EXPECT_FALSE(seen_.operator_request.has_value());
+  }
+
+  /// The counts at the run's end, which later goals must leave as they are.
+  int reports_before_ = 0;
+  int swaps_before_ = 0;
+  int failures_before_ = 0;
+};
+
+TEST_F(StackOutcomeRun, EndsAsTheScenarioExpects) {
   ros::NodeHandle private_nh("~");
   std::string scenario_path;
   ASSERT_TRUE(private_nh.getParam("scenario", scenario_path));
   const auto scenario = p2p::world::loadScenario(scenario_path);
   ASSERT_TRUE(scenario.ok()) << scenario.error();
-  const std::string expect = private_nh.param<std::string>("expect", "goal_reached");
-  const bool check_bt_failure = private_nh.hasParam("expect_bt_failure");
-  const bool expect_bt_failure = private_nh.param("expect_bt_failure", false);
-  const auto kill_nodes = splitList(private_nh.param<std::string>("kill_nodes", ""));
-  std::vector<std::string> kill_errors;
-  const bool exact_swaps = private_nh.hasParam("expect_swaps");
-  const int expect_swaps = private_nh.param("expect_swaps", 0);
-  const int max_swaps = private_nh.param("max_swaps", 1);
-  const int replan_repeats = private_nh.param("replan_repeats", 1);
-  const int max_runs = private_nh.param("max_pipeline_runs", -1);
-  const int min_runs = private_nh.param("min_pipeline_runs", 0);
-  const std::string instruction = private_nh.param<std::string>("replan_instruction", "");
-  const double replan_at_speed = private_nh.param("replan_at_speed", 3.0);
-  const int fake_failures = private_nh.param("fake_failures", 0);
-  const int oversize_chars = private_nh.param("oversize_instruction_chars", 0);
-  const bool reset_sim = private_nh.param("reset_sim", false);
-  const double min_moving_speed = private_nh.param("min_moving_speed", 0.0);
-  const auto expect_verification =
-      splitList(private_nh.param<std::string>("expect_verification", ""));
-  const auto refused_goals =
-      parseGoals(private_nh.param<std::string>("refused_goals", ""), /*third_is_yaw=*/true);
-  const auto extra_goals =
-      parseGoals(private_nh.param<std::string>("extra_goals", ""), /*third_is_yaw=*/false);
-  const bool move_base_goal = private_nh.param("move_base_goal", false);
-  const std::string expect_move_base = private_nh.param<std::string>("expect_move_base", "");
-  const std::string expect_move_base_text =
-      private_nh.param<std::string>("expect_move_base_text", "");
-  const double min_speed_at_patch_end = private_nh.param("min_speed_at_patch_end", -1.0);
-  bool was_reset = false;
-  // Where a pulled-over car's centre must end: right of the start lane's edge by more than
-  // half the car's width.
-  double shoulder_line_y = -1e9;
-  if (expect == "stopped_on_shoulder") {
-    std::string vehicle_path;
-    ASSERT_TRUE(private_nh.getParam("vehicle", vehicle_path));
-    const auto vehicle = p2p::world::loadVehicleParams(vehicle_path);
-    ASSERT_TRUE(vehicle.ok()) << vehicle.error();
-    const auto lane = scenario->road.laneAt({scenario->ego.x, scenario->ego.y});
-    ASSERT_TRUE(lane.has_value());
-    shoulder_line_y = lane->lane->rightEdge() + 0.5 * vehicle->width_m;
-  }
-
-  while (ros::ok() && ros::Time::now().isZero()) ros::WallDuration(0.05).sleep();
-  actionlib::SimpleActionClient<move_base_msgs::MoveBaseAction> move_base("move_base", true);
-  if (move_base_goal) {
-    ASSERT_TRUE(move_base.waitForServer(ros::Duration(30.0)));
-    move_base.sendGoal(moveBaseGoal({scenario->goal.x, scenario->goal.y, scenario->goal.yaw}));
-  }
-  const double start_s = ros::Time::now().toSec();
-  const double limit_s = private_nh.param("time_limit", scenario->time_limit_s);
-  bool instructed = false;
-  bool reset_now = false;
-  bool finished = false;
-  while (ros::ok() && ros::Time::now().toSec() - start_s < limit_s) {
-    {
-      std::lock_guard<std::mutex> lock(seen_.mutex);
-      if (!instructed && seen_.odom && seen_.odom->twist.twist.linear.x > replan_at_speed) {
-        std_msgs::String msg;
-        msg.data = instruction;
-        for (int i = 0; !instruction.empty() && i < replan_repeats; ++i) replan_pub_.publish(msg);
-        if (oversize_chars > 0) {
-          msg.data = std::string(static_cast<std::size_t>(oversize_chars), 'x');
-          replan_pub_.publish(msg);
-        }
-        prompts_to_pavement::BtFailure fake;
-        fake.header.stamp = ros::Time::now();
-        fake.failed_node_path = "NavigateToPose/FollowPath";
-        fake.reason = "blocked: an obstacle on the path";
-        fake.goal.x = scenario->goal.x;
-        fake.goal.y = scenario->goal.y;
-        fake.pose.x = seen_.odom->pose.pose.position.x;
-        fake.pose.y = seen_.odom->pose.pose.position.y;
-        for (int i = 0; i < fake_failures; ++i) failure_pub_.publish(fake);
-        for (const std::string& node : kill_nodes) kill_errors.push_back(killNode(node));
-        instructed = true;
-        reset_now = reset_sim;
-      }
-      const bool stopped = seen_.odom && std::abs(seen_.odom->twist.twist.linear.x) < 0.05;
-      if (expect == "goal_reached" && seen_.status.rfind("GOAL REACHED", 0) == 0) finished = true;
-      if (expect == "operator" && seen_.operator_request && stopped) finished = true;
-      if (expect == "stopped_on_shoulder" && instructed && seen_.swaps >= 1 && stopped &&
-          seen_.status.rfind("STOPPED", 0) == 0 && seen_.odom &&
-          seen_.odom->pose.pose.position.y < shoulder_line_y) {
-        finished = true;
-      }
-    }
-    if (finished) break;
-    if (reset_now) {
-      // Outside the lock: the clock's callback shares the spinner with ours.
-      reset_now = false;
-      std_srvs::Empty reset;
-      was_reset = ros::service::call("sim/reset", reset);
-    }
-    {
-      // An operator request or a reached goal ends every other expectation early (and
-      // fails it below).
-      std::lock_guard<std::mutex> lock(seen_.mutex);
-      if (expect != "operator" && seen_.operator_request) break;
-      if (expect != "goal_reached" && seen_.status.rfind("GOAL REACHED", 0) == 0) break;
-    }
-    ros::WallDuration(0.05).sleep();
-  }
-  // Let late messages (a swap, a collision) arrive before judging.
-  ros::WallDuration(1.0).sleep();
-  if (finished) {
-    // The navigator publishes these before its status says so, on other connections; they
-    // may arrive a little later on a loaded machine.
-    waitUntil([&] { return seen_.plan_poses == 0; }, 5.0);
-    if (expect == "goal_reached") waitUntil([&] { return seen_.patch == kDefaultPatch; }, 5.0);
-  }
-  if (finished && expect == "stopped_on_shoulder") {
-    // A clean stop stays one: no failure, no operator, no motion a while later.
-    ros::Duration(5.0).sleep();
-    std::lock_guard<std::mutex> lock(seen_.mutex);
-    EXPECT_EQ(seen_.status.rfind("STOPPED (operator instruction done: ", 0), 0u) << seen_.status;
-    EXPECT_LT(std::abs(seen_.odom->twist.twist.linear.x), 0.05);
-    EXPECT_LT(seen_.odom->pose.pose.position.y, shoulder_line_y);
-  }
-  if (reset_sim) {
-    EXPECT_TRUE(was_reset) << "/sim/reset was not called or failed";
-  }
-  if (move_base_goal && finished) {
-    // The navigator ends the action goal in its next tick after the status it publishes.
-    ASSERT_TRUE(move_base.waitForResult(ros::Duration(5.0))) << "the move_base goal never ended";
-    EXPECT_EQ(move_base.getState().toString(), expect_move_base) << move_base.getState().getText();
-    EXPECT_EQ(move_base.getState().getText().rfind(expect_move_base_text, 0), 0u)
-        << move_base.getState().getText();
-  }
-  {
-    std::lock_guard<std::mutex> lock(seen_.mutex);
-    EXPECT_FALSE(seen_.clock_went_back.has_value())
-        << "/clock went back from " << seen_.clock_went_back->first << " s to "
-        << seen_.clock_went_back->second << " s";
-  }
-
-  int reports_before = 0;
-  int swaps_before = 0;
-  int failures_before = 0;
-  {
-    std::lock_guard<std::mutex> lock(seen_.mutex);
-    ASSERT_TRUE(seen_.odom.has_value());
-    const auto& position = seen_.odom->pose.pose.position;
-    ROS_INFO("ended after %.1f s of sim time with the car at (%.2f, %.2f); last status: %s",
-             ros::Time::now().toSec() - start_s, position.x, position.y, seen_.status.c_str());
-    EXPECT_TRUE(finished) << "did not end as '" << expect << "' within " << limit_s
-                          << " s of sim time; last status: " << seen_.status << "; car at ("
-                          << position.x << ", " << position.y << ")";
-    EXPECT_EQ(seen_.collisions, 0);
-    EXPECT_GE(seen_.fastest_moving_m_s, min_moving_speed) << "fastest on /moving_obstacles";
-    if (expect == "goal_reached") {
-      EXPECT_LE(std::hypot(position.x - scenario->goal.x, position.y - scenario->goal.y), 1.0);
-    }
-    if (check_bt_failure && expect_bt_failure) {
-      EXPECT_GE(seen_.bt_failures, 1);
-    } else if (check_bt_failure) {
-      EXPECT_EQ(seen_.bt_failures, 0);
-    }
-    EXPECT_EQ(kill_errors.size(), kill_nodes.size()) << "the car never drove";
-    for (const std::string& error : kill_errors) EXPECT_EQ(error, "");
-    if (exact_swaps) {
-      EXPECT_EQ(seen_.swaps, expect_swaps);
-    } else {
-      EXPECT_GE(seen_.swaps, 1);
-      EXPECT_LE(seen_.swaps, max_swaps);
-    }
-    EXPECT_GE(seen_.reports, min_runs);
-    if (max_runs >= 0) {
-      EXPECT_LE(seen_.reports, max_runs);
-    }
-    if (!expect_verification.empty()) {
-      EXPECT_GE(seen_.verification_decisions.size(), 1u) << "no /agents/report";
-      for (const std::string& decision : seen_.verification_decisions) {
-        EXPECT_NE(std::find(expect_verification.begin(), expect_verification.end(), decision),
-                  expect_verification.end())
-            << "verification decision '" << decision << "'";
-      }
-      // The trigger starts holding the clock a few steps after the failure, by wall time.
-      EXPECT_LE(seen_.longest_pipeline_clock_s, 2.0)
-          << "sim time ran on while the agents and the verification worked";
-    }
-    EXPECT_EQ(seen_.operator_request.has_value(), expect == "operator");
-    if (finished) {
-      EXPECT_EQ(seen_.plan_poses, 0u) << "a plan is still drawn once driving ended";
-    }
-    if (finished && expect == "goal_reached") {
-      EXPECT_EQ(seen_.patch, kDefaultPatch) << "a patch stayed in the slot after its goal";
-    }
-    if (min_speed_at_patch_end >= 0.0) {
-      ASSERT_TRUE(seen_.speed_at_patch_end.has_value()) << "no patch left the slot";
-      EXPECT_GE(*seen_.speed_at_patch_end, min_speed_at_patch_end);
-    }
-    reports_before = seen_.reports;
-    swaps_before = seen_.swaps;
-    failures_before = seen_.bt_failures;
-  }
-  if ((extra_goals.empty() && refused_goals.empty()) || !finished) return;
-
-  ASSERT_TRUE(move_base.waitForServer(ros::Duration(30.0)));
-  // Goals the lane rules make unreachable: refused with the reason, the car keeps its state.
-  for (const TestGoal& refused : refused_goals) {
-    std::string status_before;
-    {
-      std::lock_guard<std::mutex> lock(seen_.mutex);
-      status_before = seen_.status.substr(0, seen_.status.find(' '));
-    }
-    move_base.sendGoal(moveBaseGoal(refused));
-    ASSERT_TRUE(move_base.waitForResult(ros::Duration(30.0)));
-    EXPECT_EQ(move_base.getState(), actionlib::SimpleClientGoalState::ABORTED)
-        << "(" << refused.x << ", " << refused.y << ", yaw " << refused.yaw << ")";
-    const std::string reason = move_base.getState().getText();
-    EXPECT_TRUE(reason.find("lane rules") != std::string::npos ||
-                reason.find("faces backwards") != std::string::npos)
-        << reason;
-    std::lock_guard<std::mutex> lock(seen_.mutex);
-    EXPECT_EQ(seen_.status.rfind(status_before, 0), 0u) << seen_.status;
-  }
-
-  // Later goals on an empty road: no patch left in the slot, no agents.
-  for (const TestGoal& extra : extra_goals) {
-    // The map target (x, y, heading along +x), sent as given or expressed in base_link as
-    // the car stands, so that the navigator must transform it through tf.
-    const double x = extra.x;
-    const double y = extra.y;
-    TestGoal sent = extra;
-    if (extra.frame == "base_link") {
-      std::lock_guard<std::mutex> lock(seen_.mutex);
-      const auto& car = seen_.odom->pose.pose;
-      const double yaw = 2.0 * std::atan2(car.orientation.z, car.orientation.w);
-      const double dx = x - car.position.x;
-      const double dy = y - car.position.y;
-      sent.x = dx * std::cos(yaw) + dy * std::sin(yaw);
-      sent.y = -dx * std::sin(yaw) + dy * std::cos(yaw);
-      sent.yaw = -yaw;
-    } else {
-      ASSERT_EQ(extra.frame, "map") << "only map and base_link goals are checked here";
-    }
-    std::atomic<int> feedbacks{0};
-    move_base.sendGoal(moveBaseGoal(sent), {}, {}, [&feedbacks](const auto&) { ++feedbacks; });
-    ASSERT_TRUE(move_base.waitForResult(ros::Duration(limit_s)))
-        << "no move_base result for (" << x << ", " << y << ") within " << limit_s << " s";
-    EXPECT_EQ(move_base.getState(), actionlib::SimpleClientGoalState::SUCCEEDED)
-        << move_base.getState().getText();
-    EXPECT_GT(feedbacks, 0);
-    std::lock_guard<std::mutex> goal_lock(seen_.mutex);
-    EXPECT_EQ(seen_.patch, kDefaultPatch);
-    const auto& at = seen_.odom->pose.pose.position;
-    EXPECT_LE(std::hypot(at.x - x, at.y - y), 1.0) << "car at (" << at.x << ", " << at.y << ")";
-  }
-  std::lock_guard<std::mutex> end_lock(seen_.mutex);
-  EXPECT_EQ(seen_.reports, reports_before);
-  EXPECT_EQ(seen_.swaps, swaps_before);
-  EXPECT_EQ(seen_.bt_failures, failures_before);
-  EXPECT_EQ(seen_.collisions, 0);
-  EXPECT_FALSE(seen_.operator_request.has_value());
+  const Expectations want = Expectations::read(private_nh, scenario.value());
+  ASSERT_FALSE(HasFailure());
+  MoveBaseClient move_base("move_base", true);
+  const DriveEnding ending = drive(want, scenario.value(), move_base);
+  if (HasFatalFailure()) return;
+  checkEnding(want, scenario.value(), ending);
+  if (HasFatalFailure()) return;
+  if ((want.extra_goals.empty() && want.refused_goals.empty()) || !ending.finished) return;
+  checkLaterGoals(want, move_base);
 }
 
 }  // namespace

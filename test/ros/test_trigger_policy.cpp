@@ -6,7 +6,7 @@
 
 #include "prompts_to_pavement/ros/trigger_policy.hpp"
 
-namespace p2p::ros {
+namespace p2p::ros_nodes {
 namespace {
 
 using Kind = IncidentGate::Kind;
@@ -167,4 +167,4 @@ TEST(IncidentGate, FloodsAreRateLimitedPerWindow) {
 }
 
 }  // namespace
-}  // namespace p2p::ros
+}  // namespace p2p::ros_nodes

@@ -25,7 +25,7 @@
 #include "prompts_to_pavement/ros/ros_services.hpp"
 #include "prompts_to_pavement/world/scenario.hpp"
 
-namespace p2p::ros {
+namespace p2p::ros_nodes {
 
 struct BtNavigatorSettings {
   std::string tree_path;          ///< ~tree (required)
@@ -39,7 +39,7 @@ struct BtNavigatorSettings {
   bool groot = false;                         ///< ~groot: serve the Groot2 monitor protocol
   monitor::GrootServerSettings groot_server;  ///< ~groot_port, ~groot_publisher_port
 
-  static BtNavigatorSettings fromParams(const ::ros::NodeHandle& private_nh);
+  static BtNavigatorSettings fromParams(const ros::NodeHandle& private_nh);
 };
 
 /// What the navigator is doing; published on /bt/status.
@@ -79,7 +79,7 @@ const char* toString(NavigatorState state);
 /// in ~btlog_dir, and with ~groot the Groot2 monitor serves it under a new tree id.
 class BtNavigator {
  public:
-  BtNavigator(::ros::NodeHandle nh, ::ros::NodeHandle private_nh);
+  BtNavigator(ros::NodeHandle nh, ros::NodeHandle private_nh);
   ~BtNavigator();
 
   /// Ticks until shutdown.
@@ -114,7 +114,7 @@ class BtNavigator {
   void treeChanged(const char* kind);
   void setState(NavigatorState state, const std::string& note);
 
-  ::ros::NodeHandle nh_;
+  ros::NodeHandle nh_;
   BtNavigatorSettings settings_;
   world::Scenario scenario_;
   std::shared_ptr<RosServices> services_;
@@ -137,12 +137,12 @@ class BtNavigator {
   std::mutex monitor_mutex_;  ///< guards monitor_line_ (written by the spinner's threads)
   std::string monitor_line_;
 
-  ::ros::Subscriber goal_sub_, operator_sub_, intervention_sub_;
-  ::ros::Publisher failure_pub_, status_pub_, marker_pub_, tree_pub_, goal_pub_;
-  ::ros::ServiceServer load_srv_;
+  ros::Subscriber goal_sub_, operator_sub_, intervention_sub_;
+  ros::Publisher failure_pub_, status_pub_, marker_pub_, tree_pub_, goal_pub_;
+  ros::ServiceServer load_srv_;
   actionlib::SimpleActionServer<move_base_msgs::MoveBaseAction> move_base_;
   std::uint64_t move_base_goal_seq_ = 0;  ///< the goal the active action goal started
-  std::unique_ptr<::ros::AsyncSpinner> spinner_;
+  std::unique_ptr<ros::AsyncSpinner> spinner_;
 };
 
-}  // namespace p2p::ros
+}  // namespace p2p::ros_nodes

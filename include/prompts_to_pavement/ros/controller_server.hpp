@@ -18,7 +18,7 @@
 #include "prompts_to_pavement/sim/bicycle_model.hpp"
 #include "prompts_to_pavement/world/scenario.hpp"
 
-namespace p2p::ros {
+namespace p2p::ros_nodes {
 
 /// The MPPI path follower as a ROS node. Action `follow_path`: runs the controller at the
 /// control rate of the `~navigation` file, in sim time (a lockstep participant: with
@@ -32,7 +32,7 @@ namespace p2p::ros {
 /// `~mppi` file, car limits from `~vehicle`, the costmap as ScanCostmap describes.
 class ControllerServer {
  public:
-  ControllerServer(::ros::NodeHandle nh, ::ros::NodeHandle private_nh);
+  ControllerServer(ros::NodeHandle nh, ros::NodeHandle private_nh);
 
  private:
   void onGoal(const prompts_to_pavement::FollowPathGoalConstPtr& goal);
@@ -45,11 +45,11 @@ class ControllerServer {
   void endGoal(std::uint8_t code, const std::string& message, bool succeeded);
   void publishTrajectories();
   /// Publishes `command` on /cmd_vel_raw and records it for the next lockstep report.
-  void publishCommand(const sim::VelocityCommand& command, const ::ros::Time& stamp);
+  void publishCommand(const sim::VelocityCommand& command, const ros::Time& stamp);
   /// publishCommand() of a stop stamped now.
   void publishStop();
 
-  ::ros::NodeHandle nh_;
+  ros::NodeHandle nh_;
   tf2_ros::Buffer tf_buffer_;
   tf2_ros::TransformListener tf_listener_;
   world::Scenario scenario_;
@@ -63,13 +63,13 @@ class ControllerServer {
 
   std::mutex state_mutex_;  ///< guards the fields below (odom and speed callbacks)
   double speed_m_s_ = 0.0;
-  ::ros::Time odom_stamp_;
+  ros::Time odom_stamp_;
   double speed_limit_m_s_ = 0.0;  ///< 0: none
   prompts_to_pavement::MovingObstacles::ConstPtr moving_obstacles_;
 
-  ::ros::Subscriber odom_sub_, speed_sub_, moving_sub_;
-  ::ros::Publisher cmd_pub_, local_plan_pub_, candidates_pub_;
+  ros::Subscriber odom_sub_, speed_sub_, moving_sub_;
+  ros::Publisher cmd_pub_, local_plan_pub_, candidates_pub_;
   actionlib::SimpleActionServer<prompts_to_pavement::FollowPathAction> server_;
 };
 
-}  // namespace p2p::ros
+}  // namespace p2p::ros_nodes

@@ -35,7 +35,7 @@
 #include "prompts_to_pavement/world/occupancy_grid.hpp"
 #include "prompts_to_pavement/world/road.hpp"
 
-namespace p2p::ros {
+namespace p2p::ros_nodes {
 
 using geometry::Pose2D;
 
@@ -68,18 +68,18 @@ geometry_msgs::PoseStamped transformPose(const geometry_msgs::TransformStamped& 
 p2p::Result<Pose2D, std::string> goalFromMsg(const geometry_msgs::PoseStamped& goal,
                                              const world::Road& road,
                                              world::LaneDirection our_direction);
-geometry_msgs::PoseStamped toPoseStamped(const Pose2D& pose, const ::ros::Time& stamp,
+geometry_msgs::PoseStamped toPoseStamped(const Pose2D& pose, const ros::Time& stamp,
                                          const std::string& frame = kMapFrame);
 geometry_msgs::Pose2D toPose2DMsg(const Pose2D& pose);
 Pose2D fromPose2DMsg(const geometry_msgs::Pose2D& pose);
 
 /// `child` placed at `pose` in `parent`.
-geometry_msgs::TransformStamped toTransform(const Pose2D& pose, const ::ros::Time& stamp,
+geometry_msgs::TransformStamped toTransform(const Pose2D& pose, const ros::Time& stamp,
                                             const std::string& parent, const std::string& child);
 /// The 2D part of a transform (x, y, yaw).
 Pose2D fromTransform(const geometry_msgs::Transform& transform);
 
-nav_msgs::Path toPathMsg(const planning::Path& path, const ::ros::Time& stamp,
+nav_msgs::Path toPathMsg(const planning::Path& path, const ros::Time& stamp,
                          const std::string& frame = kMapFrame);
 planning::Path fromPathMsg(const nav_msgs::Path& path);
 
@@ -88,10 +88,10 @@ sim::VelocityCommand fromTwist(const geometry_msgs::Twist& twist);
 /// A command on /cmd_vel_raw and /cmd_vel: stamped with the sim time of the state it was
 /// computed from (frame base_link), so that the sim in lockstep knows when it has arrived.
 geometry_msgs::TwistStamped toTwistStamped(const sim::VelocityCommand& command,
-                                           const ::ros::Time& stamp);
+                                           const ros::Time& stamp);
 
 /// The scan in the convention of sensor_msgs/LaserScan; beams without a return keep +inf.
-sensor_msgs::LaserScan toLaserScanMsg(const sim::LidarScan& scan, const ::ros::Time& stamp,
+sensor_msgs::LaserScan toLaserScanMsg(const sim::LidarScan& scan, const ros::Time& stamp,
                                       const std::string& frame = kLaserFrame);
 /// World positions of the beams that returned (finite range within [range_min, range_max)),
 /// for a sensor at `sensor_pose` in the world.
@@ -105,21 +105,18 @@ std::vector<geometry::Vec2> scanBeamEndpoints(const sensor_msgs::LaserScan& scan
 /// Cell values map as costmap_2d's: 0 free, 1..252 scaled to 1..98, 253 -> 99, 254 -> 100,
 /// 255 -> -1 (unknown).
 std::int8_t toOccupancyValue(std::uint8_t cost);
-nav_msgs::OccupancyGrid toOccupancyGridMsg(const world::OccupancyGrid& grid,
-                                           const ::ros::Time& stamp,
+nav_msgs::OccupancyGrid toOccupancyGridMsg(const world::OccupancyGrid& grid, const ros::Time& stamp,
                                            const std::string& frame = kMapFrame);
 /// The costmap's 0..254 cost of every cell (obstacles and inflation included).
-nav_msgs::OccupancyGrid toOccupancyGridMsg(const planning::Costmap& costmap,
-                                           const ::ros::Time& stamp,
+nav_msgs::OccupancyGrid toOccupancyGridMsg(const planning::Costmap& costmap, const ros::Time& stamp,
                                            const std::string& frame = kMapFrame);
 
 /// One box marker per obstacle (footprint at `t_s`, extruded to its height), in namespace
 /// "obstacles"; a DELETEALL marker first so removed obstacles disappear.
 visualization_msgs::MarkerArray toObstacleMarkers(const std::vector<world::Obstacle>& obstacles,
-                                                  double t_s, const ::ros::Time& stamp,
+                                                  double t_s, const ros::Time& stamp,
                                                   const std::string& frame = kMapFrame);
-geometry_msgs::PolygonStamped toPolygonMsg(const geometry::OrientedBox& box,
-                                           const ::ros::Time& stamp,
+geometry_msgs::PolygonStamped toPolygonMsg(const geometry::OrientedBox& box, const ros::Time& stamp,
                                            const std::string& frame = kMapFrame);
 
 /// The LiDAR tracks: per track a box (namespace "tracks", id = track id; its road-aligned
@@ -128,21 +125,20 @@ geometry_msgs::PolygonStamped toPolygonMsg(const geometry::OrientedBox& box,
 /// first so dropped tracks disappear.
 /// The moving obstacles as they stand at `stamp` (map frame).
 prompts_to_pavement::MovingObstacles toMovingObstaclesMsg(
-    const std::vector<control::MovingObstacle>& obstacles, const ::ros::Time& stamp);
+    const std::vector<control::MovingObstacle>& obstacles, const ros::Time& stamp);
 /// The obstacles of `msg` predicted from its stamp to `time` at their velocities. None when
 /// the message is older than `max_age_s` (its tracks were not renewed: the scans stopped).
 std::vector<control::MovingObstacle> fromMovingObstaclesMsg(
-    const prompts_to_pavement::MovingObstacles& msg, const ::ros::Time& time, double max_age_s);
+    const prompts_to_pavement::MovingObstacles& msg, const ros::Time& time, double max_age_s);
 
 visualization_msgs::MarkerArray toTrackMarkers(const std::vector<perception::Track>& tracks,
-                                               const ::ros::Time& stamp,
+                                               const ros::Time& stamp,
                                                const std::string& frame = kMapFrame);
 
 /// A LINE_STRIP marker through the poses (MPPI candidates, trajectories).
 visualization_msgs::Marker toLineStripMarker(const std::vector<Pose2D>& poses, int id,
-                                             const std::string& ns, const ::ros::Time& stamp,
-                                             float r, float g, float b, float a,
-                                             double width_m = 0.05,
+                                             const std::string& ns, const ros::Time& stamp, float r,
+                                             float g, float b, float a, double width_m = 0.05,
                                              const std::string& frame = kMapFrame);
 
-}  // namespace p2p::ros
+}  // namespace p2p::ros_nodes

@@ -7,7 +7,7 @@
 
 #include <ros/ros.h>
 
-namespace p2p::ros {
+namespace p2p::ros_nodes {
 
 /// The global parameter that switches lockstep on for the whole graph (launch/sim.launch).
 inline constexpr char kLockstepParam[] = "/lockstep";
@@ -30,21 +30,21 @@ bool awaitWall(const std::function<bool()>& arrived, double timeout_s);
 /// threads.
 class StepReporter {
  public:
-  explicit StepReporter(::ros::NodeHandle nh);
+  explicit StepReporter(ros::NodeHandle nh);
 
   bool lockstep() const { return lockstep_; }
   /// A command was published stamped `stamp`; the next report tells the sim to wait for it.
-  void commanded(const ::ros::Time& stamp);
+  void commanded(const ros::Time& stamp);
   /// The sim steps past `next_due` only after this node's next report (now: it waits from
   /// its current time; zero: it no longer waits for this node).
-  void report(const ::ros::Time& next_due);
+  void report(const ros::Time& next_due);
 
  private:
-  ::ros::NodeHandle nh_;
+  ros::NodeHandle nh_;
   bool lockstep_ = false;
   std::mutex mutex_;
-  ::ros::Time command_stamp_;
-  ::ros::ServiceClient client_;
+  ros::Time command_stamp_;
+  ros::ServiceClient client_;
 };
 
 /// Holds the sim's clock at the current time while a node works for longer than a step (the
@@ -75,15 +75,15 @@ class ClockHold {
 /// are applied before the sim moves on. Without lockstep it is a plain rate on sim time.
 class LockstepCycle {
  public:
-  LockstepCycle(::ros::NodeHandle nh, double rate_hz);
+  LockstepCycle(ros::NodeHandle nh, double rate_hz);
 
   bool lockstep() const { return reporter_.lockstep(); }
   /// The first cycle is due at `first_due` (now or later; later is reported to the sim).
-  void start(const ::ros::Time& first_due);
+  void start(const ros::Time& first_due);
   /// Sleeps until the cycle is due, or until `wake` (polled) returns true. False on shutdown.
   bool wait(const std::function<bool()>& wake = {});
   /// A command was published stamped `stamp`; the next report tells the sim to wait for it.
-  void commanded(const ::ros::Time& stamp) { reporter_.commanded(stamp); }
+  void commanded(const ros::Time& stamp) { reporter_.commanded(stamp); }
   /// Reports this cycle done: the next one is due a period later, and the sim may run on
   /// to that time.
   void done();
@@ -92,8 +92,8 @@ class LockstepCycle {
 
  private:
   StepReporter reporter_;
-  ::ros::Duration period_;
-  ::ros::Time due_;
+  ros::Duration period_;
+  ros::Time due_;
 };
 
-}  // namespace p2p::ros
+}  // namespace p2p::ros_nodes

@@ -13,7 +13,7 @@
 #include "prompts_to_pavement/ros/scan_costmap.hpp"
 #include "prompts_to_pavement/world/scenario.hpp"
 
-namespace p2p::ros {
+namespace p2p::ros_nodes {
 
 /// The global planner as a ROS node. Its costmap's static layer comes from the road of the
 /// `~scenario` file only (the HD map); obstacles come only from /scan. Action
@@ -24,13 +24,13 @@ namespace p2p::ros {
 /// ScanCostmap for /lane_policy and /costmap/clear.
 class PlannerServer {
  public:
-  PlannerServer(::ros::NodeHandle nh, ::ros::NodeHandle private_nh);
+  PlannerServer(ros::NodeHandle nh, ros::NodeHandle private_nh);
 
  private:
   void onGoal(const prompts_to_pavement::ComputePathToPoseGoalConstPtr& goal);
-  void publishCostmap(const ::ros::TimerEvent&);
+  void publishCostmap(const ros::TimerEvent&);
 
-  ::ros::NodeHandle nh_;
+  ros::NodeHandle nh_;
   tf2_ros::Buffer tf_buffer_;
   tf2_ros::TransformListener tf_listener_;
   world::Scenario scenario_;  ///< the road outlives the planner, which points into it
@@ -39,9 +39,9 @@ class PlannerServer {
   /// Wall-time safety net for a goal's state; a scan lost on its way costs this once.
   double state_wait_s_ = 5.0;
 
-  ::ros::Publisher costmap_pub_;
-  ::ros::Timer costmap_timer_;
+  ros::Publisher costmap_pub_;
+  ros::Timer costmap_timer_;
   actionlib::SimpleActionServer<prompts_to_pavement::ComputePathToPoseAction> server_;
 };
 
-}  // namespace p2p::ros
+}  // namespace p2p::ros_nodes

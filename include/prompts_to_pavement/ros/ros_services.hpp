@@ -24,7 +24,7 @@
 #include "prompts_to_pavement/world/scenario.hpp"
 #include "prompts_to_pavement/world/vehicle.hpp"
 
-namespace p2p::ros {
+namespace p2p::ros_nodes {
 
 struct RosServicesSettings {
   double plan_timeout_s = 5.0;  ///< sim seconds to wait for compute_path_to_pose
@@ -67,7 +67,7 @@ struct RosServicesSettings {
 class RosServices : public nav::Services {
  public:
   /// Uses the scenario's road (the HD map) and start lane only; never its obstacles.
-  RosServices(::ros::NodeHandle nh, const world::Scenario& scenario,
+  RosServices(ros::NodeHandle nh, const world::Scenario& scenario,
               const world::VehicleParams& vehicle, const RosServicesSettings& settings = {});
   ~RosServices() override;
 
@@ -84,9 +84,9 @@ class RosServices : public nav::Services {
   /// The node's tf buffer (map, odom, base_link and the sensors), for goals in other frames.
   const tf2_ros::Buffer& tfBuffer() const { return tf_buffer_; }
   /// The stamp of the newest stop this service published (zero: none yet).
-  ::ros::Time lastCommandStamp() const;
+  ros::Time lastCommandStamp() const;
   /// Waits (wall time, bounded) until the car's tf and odometry for sim time `stamp` are in.
-  void awaitState(const ::ros::Time& stamp) const;
+  void awaitState(const ros::Time& stamp) const;
 
   nav::PlanResult plan(const nav::Pose2D& goal, const std::string& planner_id) override;
   bool isPathValid(const nav::Path& path) override;
@@ -151,14 +151,14 @@ class RosServices : public nav::Services {
   /// Lockstep: waits until the follow_path goal just sent has its first feedback or has ended.
   void awaitGoalStart();
 
-  ::ros::NodeHandle nh_;
+  ros::NodeHandle nh_;
   RosServicesSettings settings_;
   tf2_ros::Buffer tf_buffer_;
   tf2_ros::TransformListener tf_listener_;
   PlanClient plan_client_;
   FollowClient follow_client_;
-  ::ros::Subscriber odom_sub_;
-  ::ros::Publisher policy_pub_, speed_pub_, clear_pub_, cmd_pub_, operator_pub_, tracks_pub_,
+  ros::Subscriber odom_sub_;
+  ros::Publisher policy_pub_, speed_pub_, clear_pub_, cmd_pub_, operator_pub_, tracks_pub_,
       moving_pub_, plan_pub_;
 
   ScanCostmap costmap_;
@@ -166,9 +166,9 @@ class RosServices : public nav::Services {
   /// Guarded by mutex_.
   nav::RoadPerception perception_;
   nav::Velocity velocity_;
-  ::ros::Time odom_stamp_;
-  ::ros::Time cleared_at_;  ///< the last /costmap/clear's stamp
-  mutable ::ros::Time last_command_stamp_;
+  ros::Time odom_stamp_;
+  ros::Time cleared_at_;  ///< the last /costmap/clear's stamp
+  mutable ros::Time last_command_stamp_;
   std::atomic<std::uint64_t> follow_feedbacks_{0};  ///< of the current follow_path goal
   /// Mutable: motionState() records a follow_path goal's end when it first sees it.
   mutable std::map<nav::MotionId, Motion> motions_;
@@ -179,4 +179,4 @@ class RosServices : public nav::Services {
   std::optional<nav::OperatorRequest> operator_request_;
 };
 
-}  // namespace p2p::ros
+}  // namespace p2p::ros_nodes

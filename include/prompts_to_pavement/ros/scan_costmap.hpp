@@ -16,7 +16,7 @@
 #include "prompts_to_pavement/world/road.hpp"
 #include "prompts_to_pavement/world/vehicle.hpp"
 
-namespace p2p::ros {
+namespace p2p::ros_nodes {
 
 /// The costmap a node keeps from the road of the HD map and the LiDAR: the static layer from
 /// `road`, obstacles marked and cleared by every /scan (sensor pose from tf) and forgotten
@@ -35,18 +35,18 @@ class ScanCostmap {
                          double stamp_s, double range_max_m)>;
 
   /// Lanes driven in `own_direction` are the car's own lanes (the ego's lane in a scenario).
-  ScanCostmap(::ros::NodeHandle nh, const world::Road& road, const world::VehicleParams& vehicle,
+  ScanCostmap(ros::NodeHandle nh, const world::Road& road, const world::VehicleParams& vehicle,
               double resolution_m, world::LaneDirection own_direction,
               const planning::CostmapSettings& settings, const tf2_ros::Buffer& tf_buffer,
               ScanObserver on_scan = nullptr);
 
   /// Whether this costmap has taken in every scan stamped at or before `state_stamp`: at
   /// least one, and the next is due after it by the newest one's scan_time.
-  bool hasScansUpTo(const ::ros::Time& state_stamp) const;
+  bool hasScansUpTo(const ros::Time& state_stamp) const;
 
   /// Forgets the obstacles of the scans stamped up to `stamp`, as /costmap/clear does; a
   /// clear already taken in (an equal or later stamp) changes nothing.
-  void clearUpTo(const ::ros::Time& stamp);
+  void clearUpTo(const ros::Time& stamp);
 
   /// Runs `use` with the costmap under the lock and returns what it returns.
   template <typename Function>
@@ -71,9 +71,9 @@ class ScanCostmap {
   planning::Costmap costmap_;
   bool has_scans_ = false;  ///< a scan at sim time 0 has a zero stamp
   bool has_clear_ = false;
-  ::ros::Time newest_scan_stamp_, newest_clear_stamp_;
+  ros::Time newest_scan_stamp_, newest_clear_stamp_;
   double scan_period_s_ = 0.0;  ///< the newest scan's scan_time
-  ::ros::Subscriber scan_sub_, policy_sub_, clear_sub_;
+  ros::Subscriber scan_sub_, policy_sub_, clear_sub_;
 };
 
-}  // namespace p2p::ros
+}  // namespace p2p::ros_nodes

@@ -25,7 +25,7 @@
 #include "prompts_to_pavement/ros/lockstep.hpp"
 #include "prompts_to_pavement/ros/trigger_policy.hpp"
 
-namespace p2p::ros {
+namespace p2p::ros_nodes {
 
 struct TriggerSettings {
   std::string package_root;   ///< ~package_root: where config/, prompts/, trees/ are
@@ -48,7 +48,7 @@ struct TriggerSettings {
   /// first failure a failure still belongs to it.
   repair::BudgetSettings budget;
 
-  static TriggerSettings fromParams(const ::ros::NodeHandle& private_nh);
+  static TriggerSettings fromParams(const ros::NodeHandle& private_nh);
 };
 
 /// Runs the agent pipeline (Descriptor -> Planner -> Generator) and hands its validated
@@ -74,7 +74,7 @@ struct TriggerSettings {
 /// ~lockstep_timeout, a slow remote model, is left to run on with a warning).
 class Trigger {
  public:
-  Trigger(::ros::NodeHandle nh, ::ros::NodeHandle private_nh);
+  Trigger(ros::NodeHandle nh, ros::NodeHandle private_nh);
   ~Trigger();
 
  private:
@@ -85,12 +85,12 @@ class Trigger {
     bool from_failure = false;
   };
 
-  void onFailure(const ::ros::MessageEvent<const prompts_to_pavement::BtFailure>& event);
+  void onFailure(const ros::MessageEvent<const prompts_to_pavement::BtFailure>& event);
   void onReplan(const std_msgs::String& instruction);
   void onImage(const sensor_msgs::Image& image);
   void onScan(const sensor_msgs::LaserScan::ConstPtr& scan);
-  void onStatus(const ::ros::MessageEvent<const std_msgs::String>& event);
-  void onGoal(const ::ros::MessageEvent<const geometry_msgs::PoseStamped>& event);
+  void onStatus(const ros::MessageEvent<const std_msgs::String>& event);
+  void onGoal(const ros::MessageEvent<const geometry_msgs::PoseStamped>& event);
   void onOdom(const nav_msgs::Odometry& odom);
   /// What the car perceives now, for verification; nullopt (with a warning) while tf has no
   /// pose of the car.
@@ -107,17 +107,17 @@ class Trigger {
   void load(const std::string& xml, const Request& request);
   void requestOperator(const std::string& message);
 
-  ::ros::NodeHandle nh_;
+  ros::NodeHandle nh_;
   TriggerSettings settings_;
   bt::BehaviorTreeFactory factory_;  ///< node models for the validator; outlives pipeline_
   std::unique_ptr<agents::Pipeline> pipeline_;
   std::unique_ptr<repair::RepairLoop> repair_;  ///< the pipeline, verification and re-asks
 
   std::string navigator_name_;  ///< the navigator's resolved node name, e.g. /bt_navigator
-  ::ros::Subscriber failure_sub_, replan_sub_, image_sub_, scan_sub_, status_sub_, goal_sub_,
+  ros::Subscriber failure_sub_, replan_sub_, image_sub_, scan_sub_, status_sub_, goal_sub_,
       odom_sub_;
-  ::ros::Publisher report_pub_, operator_pub_;
-  ::ros::ServiceClient load_client_;
+  ros::Publisher report_pub_, operator_pub_;
+  ros::ServiceClient load_client_;
 
   tf2_ros::Buffer tf_buffer_;
   tf2_ros::TransformListener tf_listener_;
@@ -136,4 +136,4 @@ class Trigger {
   StepReporter step_reporter_;  ///< used by the worker thread and its ClockHold
 };
 
-}  // namespace p2p::ros
+}  // namespace p2p::ros_nodes

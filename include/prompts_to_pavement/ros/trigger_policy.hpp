@@ -12,7 +12,7 @@
 
 #include "prompts_to_pavement/repair/incident_budget.hpp"
 
-namespace p2p::ros {
+namespace p2p::ros_nodes {
 
 struct TriggerLimits {
   std::size_t max_instruction_chars = 500;  ///< ~max_instruction_chars
@@ -97,4 +97,4 @@ class IncidentGate {
   std::deque<double> arrivals_s_;
 };
 
-}  // namespace p2p::ros
+}  // namespace p2p::ros_nodes

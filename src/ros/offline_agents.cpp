@@ -1,4 +1,4 @@
-#include "prompts_to_pavement/ros/offline_agents_node.hpp"
+#include "prompts_to_pavement/ros/offline_agents.hpp"
 
 #include <stdexcept>
 
@@ -9,7 +9,7 @@
 #include "prompts_to_pavement/agents/config.hpp"
 #include "prompts_to_pavement/offline/backend.hpp"
 
-namespace p2p::ros {
+namespace p2p::ros_nodes {
 
 namespace {
 
@@ -17,7 +17,7 @@ constexpr char kBaseUrlParam[] = "base_url";
 
 }  // namespace
 
-OfflineAgentsNode::OfflineAgentsNode(::ros::NodeHandle private_nh) : private_nh_(private_nh) {
+OfflineAgentsNode::OfflineAgentsNode(ros::NodeHandle private_nh) : private_nh_(private_nh) {
   offline::OfflineSettings settings;
   std::string config_path;
   if (private_nh.getParam("agents_config", config_path)) {
@@ -45,4 +45,4 @@ OfflineAgentsNode::~OfflineAgentsNode() {
   server_->stop();
 }
 
-}  // namespace p2p::ros
+}  // namespace p2p::ros_nodes

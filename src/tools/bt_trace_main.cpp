@@ -8,7 +8,7 @@
 #include <iostream>
 #include <string>
 
-#include "../conformance/trace_harness.hpp"
+#include "../bt/conformance/trace_harness.hpp"
 
 int main(int argc, char** argv) {
   using p2p::bt::conformance::TickMode;

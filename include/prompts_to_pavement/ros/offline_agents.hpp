@@ -8,7 +8,7 @@ namespace p2p::offline {
 class OfflineServer;
 }
 
-namespace p2p::ros {
+namespace p2p::ros_nodes {
 
 /// The offline reference backend of the agents as a node: an OpenAI-compatible
 /// chat-completions server on 127.0.0.1:`~port` (default: `offline.port` of `~agents_config`;
@@ -19,12 +19,12 @@ namespace p2p::ros {
 /// the requests.
 class OfflineAgentsNode {
  public:
-  explicit OfflineAgentsNode(::ros::NodeHandle private_nh);
+  explicit OfflineAgentsNode(ros::NodeHandle private_nh);
   ~OfflineAgentsNode();
 
  private:
-  ::ros::NodeHandle private_nh_;
+  ros::NodeHandle private_nh_;
   std::unique_ptr<offline::OfflineServer> server_;
 };
 
-}  // namespace p2p::ros
+}  // namespace p2p::ros_nodes

@@ -1,4 +1,4 @@
-#include "prompts_to_pavement/ros/sim_node.hpp"
+#include "prompts_to_pavement/ros/sim.hpp"
 
 #include <cmath>
 #include <cstring>
@@ -20,9 +20,9 @@
 #include "prompts_to_pavement/ros/node_support.hpp"
 #include "prompts_to_pavement/world/occupancy_grid.hpp"
 
-namespace p2p::ros {
+namespace p2p::ros_nodes {
 
-SimNodeSettings SimNodeSettings::fromParams(const ::ros::NodeHandle& private_nh) {
+SimNodeSettings SimNodeSettings::fromParams(const ros::NodeHandle& private_nh) {
   SimNodeSettings settings;
   private_nh.param("real_time_factor", settings.real_time_factor, settings.real_time_factor);
   private_nh.param("command_timeout", settings.command_timeout_s, settings.command_timeout_s);
@@ -36,7 +36,7 @@ SimNodeSettings SimNodeSettings::fromParams(const ::ros::NodeHandle& private_nh)
   private_nh.param<std::string>("lockstep_wait_for", wait_for, "");
   std::istringstream names(wait_for);
   for (std::string name; names >> name;) {
-    settings.lockstep_wait_for.push_back(::ros::names::resolve(name));
+    settings.lockstep_wait_for.push_back(ros::names::resolve(name));
   }
   if (settings.real_time_factor <= 0.0) {
     throw std::runtime_error("~real_time_factor must be > 0, got " +
@@ -48,7 +48,7 @@ SimNodeSettings SimNodeSettings::fromParams(const ::ros::NodeHandle& private_nh)
   return settings;
 }
 
-SimNode::SimNode(::ros::NodeHandle nh, ::ros::NodeHandle private_nh)
+SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle private_nh)
     : nh_(nh),
       private_nh_(private_nh),
       settings_(SimNodeSettings::fromParams(private_nh)),
@@ -90,20 +90,20 @@ SimNode::SimNode(::ros::NodeHandle nh, ::ros::NodeHandle private_nh)
   publishCollisions();
 }
 
-::ros::Time SimNode::stamp() const {
-  return ::ros::Time(sim_->time() + clock_offset_s_);
+ros::Time SimNode::stamp() const {
+  return ros::Time(sim_->time() + clock_offset_s_);
 }
 
 void SimNode::spin() {
   const double dt_s = sim_->config().dt_s;
-  const ::ros::WallDuration step_period(dt_s / settings_.real_time_factor);
-  ::ros::WallTime next_step = ::ros::WallTime::now();
-  while (::ros::ok()) {
-    ::ros::spinOnce();
+  const ros::WallDuration step_period(dt_s / settings_.real_time_factor);
+  ros::WallTime next_step = ros::WallTime::now();
+  while (ros::ok()) {
+    ros::spinOnce();
     if (settings_.lockstep) awaitParticipants();
     stepOnce();
     next_step += step_period;
-    const ::ros::WallTime now = ::ros::WallTime::now();
+    const ros::WallTime now = ros::WallTime::now();
     if (next_step > now) {
       (next_step - now).sleep();
     } else if ((now - next_step).toSec() > 0.2) {
@@ -116,21 +116,21 @@ void SimNode::spin() {
 void SimNode::awaitParticipants() {
   const double timeout_s =
       first_step_ ? settings_.lockstep_start_timeout_s : settings_.lockstep_timeout_s;
-  const ::ros::WallTime since = ::ros::WallTime::now();
-  ::ros::WallTime clock_sent = since;
-  ::ros::WallTime master_asked = since;
+  const ros::WallTime since = ros::WallTime::now();
+  ros::WallTime clock_sent = since;
+  ros::WallTime master_asked = since;
   bool connected = !first_step_ || stateLinksConnected();
   auto waiting = gate_.waitingFor(static_cast<sim::SimNanos>(stamp().toNSec()));
-  while ((!waiting.empty() || !connected) && ::ros::ok()) {
-    if (first_step_ && (::ros::WallTime::now() - clock_sent).toSec() > 0.1) {
+  while ((!waiting.empty() || !connected) && ros::ok()) {
+    if (first_step_ && (ros::WallTime::now() - clock_sent).toSec() > 0.1) {
       // Nodes that come up during the start wait see the clock only when it is sent again.
       publishClock();
-      clock_sent = ::ros::WallTime::now();
+      clock_sent = ros::WallTime::now();
     }
-    const ::ros::WallTime now = ::ros::WallTime::now();
+    const ros::WallTime now = ros::WallTime::now();
     for (const std::string& node : waiting) {
       const auto heard = last_report_wall_.find(node);
-      const ::ros::WallTime silent_since =
+      const ros::WallTime silent_since =
           heard == last_report_wall_.end() ? since : std::max(since, heard->second);
       if ((now - silent_since).toSec() <= timeout_s) continue;
       ROS_WARN(
@@ -147,11 +147,11 @@ void SimNode::awaitParticipants() {
           command_sub_.getTopic().c_str(), timeout_s);
       connected = true;
     }
-    ::ros::getGlobalCallbackQueue()->callAvailable(::ros::WallDuration(0.001));
+    ros::getGlobalCallbackQueue()->callAvailable(ros::WallDuration(0.001));
     waiting = gate_.waitingFor(static_cast<sim::SimNanos>(stamp().toNSec()));
-    if (!connected && waiting.empty() && (::ros::WallTime::now() - master_asked).toSec() > 0.1) {
+    if (!connected && waiting.empty() && (ros::WallTime::now() - master_asked).toSec() > 0.1) {
       connected = stateLinksConnected();
-      master_asked = ::ros::WallTime::now();
+      master_asked = ros::WallTime::now();
     }
   }
   first_step_ = false;
@@ -159,8 +159,8 @@ void SimNode::awaitParticipants() {
 
 bool SimNode::stateLinksConnected() const {
   XmlRpc::XmlRpcValue args, result, payload;
-  args[0] = ::ros::this_node::getName();
-  if (!::ros::master::execute("getSystemState", args, result, payload, true)) return false;
+  args[0] = ros::this_node::getName();
+  if (!ros::master::execute("getSystemState", args, result, payload, true)) return false;
   // payload: [publishers, subscribers, services], each a list of [topic, [node, ...]].
   const auto nodesOn = [&payload](int kind, const std::string& topic) -> std::size_t {
     XmlRpc::XmlRpcValue& topics = payload[kind];
@@ -181,7 +181,7 @@ bool SimNode::stateLinksConnected() const {
 
 bool SimNode::onStepReport(prompts_to_pavement::StepReport::Request& request,
                            prompts_to_pavement::StepReport::Response&) {
-  last_report_wall_[request.node] = ::ros::WallTime::now();
+  last_report_wall_[request.node] = ros::WallTime::now();
   gate_.report({request.node, static_cast<sim::SimNanos>(request.next_due.toNSec()),
                 static_cast<sim::SimNanos>(request.command_stamp.toNSec())});
   return true;
@@ -267,7 +267,7 @@ void SimNode::publishClock() {
 
 void SimNode::publishState() {
   const auto& state = sim_->vehicle();
-  const ::ros::Time now = stamp();
+  const ros::Time now = stamp();
   tf2_msgs::TFMessage transforms;
   transforms.transforms.push_back(toTransform({}, now, kMapFrame, kOdomFrame));
   transforms.transforms.push_back(toTransform(state.pose, now, kOdomFrame, kBaseFrame));
@@ -288,13 +288,13 @@ void SimNode::publishScan() {
   if (sim_->scanCount() == published_scans_ || !sim_->latestScan()) return;
   published_scans_ = sim_->scanCount();
   const auto& scan = *sim_->latestScan();
-  scan_pub_.publish(toLaserScanMsg(scan, ::ros::Time(scan.stamp_s + clock_offset_s_)));
+  scan_pub_.publish(toLaserScanMsg(scan, ros::Time(scan.stamp_s + clock_offset_s_)));
 }
 
 void SimNode::publishCamera() {
   if (image_pub_.getNumSubscribers() == 0 && info_pub_.getNumSubscribers() == 0) return;
   const cv::Mat frame = sim_->renderCamera();
-  const ::ros::Time now = stamp();
+  const ros::Time now = stamp();
   sensor_msgs::Image image;
   image.header.stamp = now;
   image.header.frame_id = kCameraFrame;
@@ -323,7 +323,7 @@ void SimNode::publishCamera() {
 }
 
 void SimNode::publishMarkers() {
-  const ::ros::Time now = stamp();
+  const ros::Time now = stamp();
   obstacles_pub_.publish(toObstacleMarkers(sim_->scenario().obstacles, sim_->time(), now));
   footprint_pub_.publish(toPolygonMsg(sim_->vehicleFootprint(), now));
 }
@@ -351,7 +351,7 @@ void SimNode::publishCollisions() {
 }
 
 void SimNode::publishStaticFrames() {
-  const ::ros::Time now = stamp();
+  const ros::Time now = stamp();
   const auto& config = sim_->config();
   std::vector<geometry_msgs::TransformStamped> frames;
   frames.push_back(
@@ -379,4 +379,4 @@ void SimNode::publishMap() {
       world::rasterizeRoad(scenario.road, scenario.grid_resolution_m, costs), stamp()));
 }
 
-}  // namespace p2p::ros
+}  // namespace p2p::ros_nodes

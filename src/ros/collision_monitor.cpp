@@ -1,4 +1,4 @@
-#include "prompts_to_pavement/ros/collision_monitor_node.hpp"
+#include "prompts_to_pavement/ros/collision_monitor.hpp"
 
 #include <cmath>
 #include <stdexcept>
@@ -7,13 +7,13 @@
 #include "prompts_to_pavement/ros/convert.hpp"
 #include "prompts_to_pavement/ros/node_support.hpp"
 
-namespace p2p::ros {
+namespace p2p::ros_nodes {
 
 namespace {
 
 constexpr double kSteeringKnownSpeed_m_s = 0.2;
 
-control::CollisionMonitor makeMonitor(const ::ros::NodeHandle& private_nh) {
+control::CollisionMonitor makeMonitor(const ros::NodeHandle& private_nh) {
   auto settings = control::loadCollisionMonitorSettings(requiredParam(private_nh, "config"));
   if (!settings) throw std::runtime_error(settings.error());
   return control::CollisionMonitor(settings.value(), loadVehicleParam(private_nh));
@@ -21,7 +21,7 @@ control::CollisionMonitor makeMonitor(const ::ros::NodeHandle& private_nh) {
 
 }  // namespace
 
-CollisionMonitorNode::CollisionMonitorNode(::ros::NodeHandle nh, ::ros::NodeHandle private_nh)
+CollisionMonitorNode::CollisionMonitorNode(ros::NodeHandle nh, ros::NodeHandle private_nh)
     : nh_(nh),
       tf_listener_(tf_buffer_),
       monitor_(makeMonitor(private_nh)),
@@ -52,7 +52,7 @@ void CollisionMonitorNode::onScan(const sensor_msgs::LaserScan::ConstPtr& scan) 
   // As ScanCostmap: the sensor's tf at the scan's stamp, else the latest one.
   auto sensor = tf_buffer_.canTransform(kMapFrame, scan->header.frame_id, scan->header.stamp)
                     ? lookupPose(tf_buffer_, scan->header.frame_id, scan->header.stamp)
-                    : lookupPose(tf_buffer_, scan->header.frame_id, ::ros::Time(0));
+                    : lookupPose(tf_buffer_, scan->header.frame_id, ros::Time(0));
   if (!sensor) return;
   scan_points_ = scanHitPoints(*scan, *sensor);
   scan_stamp_ = scan->header.stamp;
@@ -60,7 +60,7 @@ void CollisionMonitorNode::onScan(const sensor_msgs::LaserScan::ConstPtr& scan) 
 
 void CollisionMonitorNode::onCommand(const geometry_msgs::TwistStamped& command) {
   const sim::VelocityCommand requested = fromTwist(command.twist);
-  const ::ros::Time now = ::ros::Time::now();
+  const ros::Time now = ros::Time::now();
   const bool has_sources =
       odom_ && scan_stamp_ && (now - *scan_stamp_).toSec() <= source_timeout_s_;
   if (!has_sources) {
@@ -93,7 +93,7 @@ void CollisionMonitorNode::onCommand(const geometry_msgs::TwistStamped& command)
 
 void CollisionMonitorNode::publishIntervention(const control::Intervention& intervention) {
   prompts_to_pavement::CollisionMonitorIntervention msg;
-  msg.header.stamp = ::ros::Time(intervention.time_s);
+  msg.header.stamp = ros::Time(intervention.time_s);
   msg.header.frame_id = kMapFrame;
   msg.kind = control::toString(intervention.kind);
   msg.reason = intervention.reason;
@@ -118,4 +118,4 @@ void CollisionMonitorNode::publishIntervention(const control::Intervention& inte
            intervention.pose.y, intervention.reason.c_str());
 }
 
-}  // namespace p2p::ros
+}  // namespace p2p::ros_nodes

@@ -16,7 +16,7 @@
 #include "prompts_to_pavement/sim/simulation.hpp"
 #include "prompts_to_pavement/sim/step_gate.hpp"
 
-namespace p2p::ros {
+namespace p2p::ros_nodes {
 
 /// Parameters of the `sim` node (private namespace) besides the required ~scenario and
 /// ~vehicle file paths.
@@ -28,7 +28,7 @@ struct SimNodeSettings {
   bool lockstep = false;           ///< /lockstep (global: the participants read it too)
   /// ~lockstep_timeout: wall seconds a step waits for a participant that has not reported
   /// meanwhile before it goes on without it (with a warning) until it reports again. A node
-  /// that works longer holds the clock by reporting meanwhile (ros::ClockHold).
+  /// that works longer holds the clock by reporting meanwhile (ClockHold).
   double lockstep_timeout_s = 10.0;
   /// ~lockstep_wait_for: nodes ("/a /b") the first step waits for until each has reported,
   /// up to ~lockstep_start_timeout wall seconds, so that a run starts alike however long the
@@ -37,7 +37,7 @@ struct SimNodeSettings {
   double lockstep_start_timeout_s = 60.0;
 
   /// Reads the private parameters; throws std::runtime_error naming an invalid one.
-  static SimNodeSettings fromParams(const ::ros::NodeHandle& private_nh);
+  static SimNodeSettings fromParams(const ros::NodeHandle& private_nh);
 };
 
 /// The scenario world as a ROS node: steps sim::Simulation at `real_time_factor` times wall
@@ -53,7 +53,7 @@ struct SimNodeSettings {
 /// clock goes on).
 class SimNode {
  public:
-  SimNode(::ros::NodeHandle nh, ::ros::NodeHandle private_nh);
+  SimNode(ros::NodeHandle nh, ros::NodeHandle private_nh);
 
   /// Steps and publishes until shutdown; callbacks run between steps (one thread).
   void spin();
@@ -84,22 +84,22 @@ class SimNode {
   void publishCollisions();
   void publishStaticFrames();
   void publishMap();
-  ::ros::Time stamp() const;
+  ros::Time stamp() const;
 
-  ::ros::NodeHandle nh_;
-  ::ros::NodeHandle private_nh_;
+  ros::NodeHandle nh_;
+  ros::NodeHandle private_nh_;
   SimNodeSettings settings_;
   std::unique_ptr<sim::Simulation> sim_;
 
-  ::ros::Subscriber command_sub_;
-  ::ros::Publisher clock_pub_, odom_pub_, scan_pub_, image_pub_, info_pub_, map_pub_,
-      obstacles_pub_, footprint_pub_, collisions_pub_;
-  ::ros::ServiceServer spawn_srv_, reset_srv_, step_report_srv_;
+  ros::Subscriber command_sub_;
+  ros::Publisher clock_pub_, odom_pub_, scan_pub_, image_pub_, info_pub_, map_pub_, obstacles_pub_,
+      footprint_pub_, collisions_pub_;
+  ros::ServiceServer spawn_srv_, reset_srv_, step_report_srv_;
   sim::StepGate gate_;
   /// When each participant last reported, wall time: the step timeout runs from there.
-  std::map<std::string, ::ros::WallTime> last_report_wall_;
+  std::map<std::string, ros::WallTime> last_report_wall_;
   bool first_step_ = true;
-  ::ros::Publisher tf_pub_;  ///< /tf; its own publisher, so that its connections can be counted
+  ros::Publisher tf_pub_;  ///< /tf; its own publisher, so that its connections can be counted
   tf2_ros::StaticTransformBroadcaster static_tf_;
 
   double last_command_s_ = -1.0e9;
@@ -112,4 +112,4 @@ class SimNode {
   double clock_offset_s_ = 1.0;
 };
 
-}  // namespace p2p::ros
+}  // namespace p2p::ros_nodes

@@ -13,7 +13,7 @@
 #include "prompts_to_pavement/MovingObstacles.h"
 #include "prompts_to_pavement/control/collision_monitor.hpp"
 
-namespace p2p::ros {
+namespace p2p::ros_nodes {
 
 /// control::CollisionMonitor as a ROS node between every command producer and the car: the
 /// controller server and the navigator publish on /cmd_vel_raw, this node passes what the
@@ -28,7 +28,7 @@ namespace p2p::ros {
 /// stopped. Settings from `~config` (config/collision_monitor.yaml), the car from `~vehicle`.
 class CollisionMonitorNode {
  public:
-  CollisionMonitorNode(::ros::NodeHandle nh, ::ros::NodeHandle private_nh);
+  CollisionMonitorNode(ros::NodeHandle nh, ros::NodeHandle private_nh);
 
  private:
   void onCommand(const geometry_msgs::TwistStamped& command);
@@ -37,7 +37,7 @@ class CollisionMonitorNode {
   void onMovingObstacles(const prompts_to_pavement::MovingObstacles::ConstPtr& msg);
   void publishIntervention(const control::Intervention& intervention);
 
-  ::ros::NodeHandle nh_;
+  ros::NodeHandle nh_;
   tf2_ros::Buffer tf_buffer_;
   tf2_ros::TransformListener tf_listener_;
   control::CollisionMonitor monitor_;
@@ -46,11 +46,11 @@ class CollisionMonitorNode {
 
   std::optional<nav_msgs::Odometry> odom_;
   std::vector<geometry::Vec2> scan_points_;
-  std::optional<::ros::Time> scan_stamp_;
+  std::optional<ros::Time> scan_stamp_;
   prompts_to_pavement::MovingObstacles::ConstPtr moving_obstacles_;
 
-  ::ros::Subscriber command_sub_, odom_sub_, scan_sub_, moving_sub_;
-  ::ros::Publisher command_pub_, intervention_pub_;
+  ros::Subscriber command_sub_, odom_sub_, scan_sub_, moving_sub_;
+  ros::Publisher command_pub_, intervention_pub_;
 };
 
-}  // namespace p2p::ros
+}  // namespace p2p::ros_nodes
