@@ -1,10 +1,12 @@
 // p2p_run_scenario: one scenario headless, in process, faster than real time.
+#include <algorithm>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <string>
+#include <vector>
 
 #include "prompts_to_pavement/package/package_root.hpp"
 #include "prompts_to_pavement/runner/scenario_runner.hpp"
@@ -86,6 +88,10 @@ int main(int argc, char** argv) {
   }
   std::cout << "  agent pipeline runs: " << summary.pipeline_runs << ", swaps: " << summary.swaps
             << ", collisions: " << episode.collision_count << '\n';
+  if (summary.operator_cause) {
+    std::cout << "  operator called (" << p2p::repair::toString(*summary.operator_cause)
+              << "): " << episode.operator_message << '\n';
+  }
   const p2p::runner::RunRecord record = p2p::runner::toRunRecord(summary);
   std::cout << "  collision monitor interventions: " << record.interventionCount();
   for (const auto& [kind, count] : record.interventions) std::cout << ", " << kind << " " << count;
@@ -97,6 +103,12 @@ int main(int argc, char** argv) {
     std::cout << "  patched_tree_" << swap << ".xml";
   }
   for (const auto& frame : summary.frames) std::cout << "  " << frame;
+  std::vector<std::string> btlogs;
+  for (const auto& entry : std::filesystem::directory_iterator(summary.run_dir)) {
+    if (entry.path().extension() == ".btlog") btlogs.push_back(entry.path().filename().string());
+  }
+  std::sort(btlogs.begin(), btlogs.end());
+  for (const auto& btlog : btlogs) std::cout << "  " << btlog;
   std::cout << '\n';
   if (!record_path.empty()) {
     std::ofstream file(record_path);
