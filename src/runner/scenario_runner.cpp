@@ -334,6 +334,12 @@ class ScenarioRun final : public repair::RepairListener {
     summary_.episode = episode_.run([this](nav::Episode& running, const nav::RootFailure& failure) {
       return onFailure(running, failure);
     });
+    // The operator was asked by the tree itself, not by the repair loop: a patch's
+    // RequestOperator, as the agents planned.
+    if (summary_.episode.outcome == nav::EpisodeOutcome::operator_requested &&
+        !summary_.operator_cause) {
+      summary_.operator_cause = repair::OperatorCause::planned;
+    }
     catchUp();
     const auto& simulation = episode_.services().simulation();
     for (const auto& event : simulation.collisionEvents()) {

@@ -308,6 +308,21 @@ TEST(ScenarioRunner, AClosedRoadPassesOnlyWhenTheStackChoseTheOperator) {
       << repair::toString(*run->operator_cause);
 }
 
+TEST(ScenarioRunner, APatchThatAsksForTheOperatorIsAPlannedStop) {
+  // Unverified, the offline backend's RequestOperator patch is swapped and runs in the tree.
+  RunnerSettings settings = settingsFor("closed_road_unverified", true);
+  settings.verify = false;
+  std::ostringstream log;
+  const auto run = runScenario(scenarioPath("closed_road_barriers"), settings, log);
+  ASSERT_TRUE(run.ok()) << run.error();
+  EXPECT_EQ(run->episode.outcome, nav::EpisodeOutcome::operator_requested) << log.str();
+  EXPECT_EQ(run->swaps, 1);
+  EXPECT_EQ(run->operator_cause, repair::OperatorCause::planned);
+  EXPECT_TRUE(run->passed) << run->verdict;
+  EXPECT_EQ(run->verdict.rfind("operator (planned) as expected", 0), 0u) << run->verdict;
+  EXPECT_EQ(toRunRecord(run.value()).operator_cause, "planned");
+}
+
 TEST(ScenarioRunner, BrokenScenarioFileIsReportedWithItsLoaderMessage) {
   const fs::path broken = fs::temp_directory_path() / "p2p_broken_scenario.yaml";
   std::ofstream(broken) << "name: broken\nroad: [1, 2\n";
