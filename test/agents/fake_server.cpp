@@ -115,4 +115,22 @@ int unusedLoopbackPort() {
   return ntohs(address.sin_port);
 }
 
+std::string sceneAnswer(bool is_critical) {
+  return nlohmann::json{{"objects",
+                         {{{"symbol", "F1"},
+                           {"type", "fire_truck"},
+                           {"track", "T1"},
+                           {"lane", "ego"},
+                           {"distance_m", 25},
+                           {"lateral_m", 0},
+                           {"description", "red truck"}}}},
+                        {"relations", {{{"expression", "F1 X E"}, {"meaning", "blocks"}}}},
+                        {"verification", "checked"},
+                        {"confidence", 90},
+                        {"isCritical", is_critical},
+                        {"issueExplanation", is_critical ? "ego lane blocked" : "road is open"},
+                        {"sceneDescription", "two-lane road"}}
+      .dump();
+}
+
 }  // namespace p2p::agents::testing

@@ -40,6 +40,8 @@ std::string completionBody(const std::string& content, const std::string& finish
                            int prompt_tokens = 0, int completion_tokens = 0);
 /// An OpenAI-style error body: {"error": {"message": ...}}.
 std::string errorBody(const std::string& message);
+/// A Descriptor answer: a fire truck in the ego lane 25 m ahead, critical or not.
+std::string sceneAnswer(bool is_critical);
 
 /// `POST /v1/chat/completions` on 127.0.0.1 at an ephemeral port, answering scripted replies
 /// in order (the last one repeats) and recording every request body.

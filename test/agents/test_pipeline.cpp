@@ -16,6 +16,7 @@ using nlohmann::json;
 using testing::completionBody;
 using testing::errorBody;
 using testing::FakeChatServer;
+using testing::sceneAnswer;
 using testing::ScriptedReply;
 
 // Leaves with the shapes of the navigation catalog; only their models matter here.
@@ -29,24 +30,6 @@ void registerTestLeaves(bt::BehaviorTreeFactory& factory) {
       "DriveOnHeading", "Drives straight.", succeed,
       {bt::InputPort<double>("dist_to_travel", "Distance, m.").range(0.05, 200.0)});
   factory.registerSimpleAction("Stop", "Stops the car.", succeed);
-}
-
-std::string sceneAnswer(bool is_critical) {
-  return json{{"objects",
-               {{{"symbol", "F1"},
-                 {"type", "fire_truck"},
-                 {"track", "T1"},
-                 {"lane", "ego"},
-                 {"distance_m", 25},
-                 {"lateral_m", 0},
-                 {"description", "red truck"}}}},
-              {"relations", {{{"expression", "F1 X E"}, {"meaning", "blocks"}}}},
-              {"verification", "checked"},
-              {"confidence", 90},
-              {"isCritical", is_critical},
-              {"issueExplanation", is_critical ? "ego lane blocked" : "road is open"},
-              {"sceneDescription", "two-lane road"}}
-      .dump();
 }
 
 std::string planAnswer() {

@@ -22,6 +22,7 @@ namespace {
 using agents::testing::completionBody;
 using agents::testing::errorBody;
 using agents::testing::FakeChatServer;
+using agents::testing::sceneAnswer;
 using agents::testing::ScriptedReply;
 using nlohmann::json;
 
@@ -106,29 +107,11 @@ TEST(DescribeAgentCall, NamesTheSubGoalAndReAskAndLabelsEstimatedTokens) {
   EXPECT_EQ(describeAgentCall(failed), "descriptor: 3.0 ms, 0 + 0 tokens, error: HTTP 500");
 }
 
-std::string sceneAnswer() {
-  return json{{"objects",
-               {{{"symbol", "F1"},
-                 {"type", "fire_truck"},
-                 {"track", "T1"},
-                 {"lane", "ego"},
-                 {"distance_m", 25},
-                 {"lateral_m", 0},
-                 {"description", "red truck"}}}},
-              {"relations", {{{"expression", "F1 X E"}, {"meaning", "blocks"}}}},
-              {"verification", "checked"},
-              {"confidence", 90},
-              {"isCritical", true},
-              {"issueExplanation", "ego lane blocked"},
-              {"sceneDescription", "two-lane road"}}
-      .dump();
-}
-
 const std::string kPatch = "<BehaviorTree ID=\"Pass\"><Stop/></BehaviorTree>";
 
 /// A Descriptor, a Planner of one sub-goal and a Generator that answer correctly.
 std::vector<ScriptedReply> patchingConversation() {
-  return {ScriptedReply(200, completionBody(sceneAnswer())),
+  return {ScriptedReply(200, completionBody(sceneAnswer(true))),
           ScriptedReply(
               200, completionBody(json{{"reasoning", "stop"}, {"subgoals", {"Stop."}}}.dump())),
           ScriptedReply(200, completionBody(json{{"xml", kPatch}}.dump()))};
@@ -250,7 +233,7 @@ TEST_F(RepairLoopTest, ProseUntilTheReAsksAreSpentIsAnInvalidAnswer) {
 }
 
 TEST_F(RepairLoopTest, ASceneJudgedNotCriticalIsNotAPlannedStop) {
-  json scene = json::parse(sceneAnswer());
+  json scene = json::parse(sceneAnswer(true));
   scene["isCritical"] = false;
   const RepairOutcome outcome =
       repair({ScriptedReply(200, completionBody(scene.dump()))}, true, nothingPerceived);
@@ -264,8 +247,8 @@ TEST_F(RepairLoopTest, ASceneJudgedNotCriticalIsNotAPlannedStop) {
 
 TEST_F(RepairLoopTest, ASlowServerEndsAtTheDeadline) {
   config_.pipeline.deadline_ms = 50;
-  const RepairOutcome outcome =
-      repair({ScriptedReply(200, completionBody(sceneAnswer()), {}, 400)}, true, nothingPerceived);
+  const RepairOutcome outcome = repair(
+      {ScriptedReply(200, completionBody(sceneAnswer(true)), {}, 400)}, true, nothingPerceived);
   ASSERT_TRUE(outcome.operator_call);
   EXPECT_EQ(outcome.operator_call->cause, OperatorCause::deadline)
       << outcome.operator_call->message;
