@@ -65,20 +65,39 @@ void mergeCluster(Cluster& into, const Cluster& from) {
   into.point_count += from.point_count;
 }
 
-bool isOneSurface(const Cluster& a, const Cluster& b, double sensor_lateral_m,
+/// The sensor's place in road coordinates.
+struct SensorOnRoad {
+  double station_m = 0.0;
+  double lateral_m = 0.0;
+};
+
+bool isOneSurface(const Cluster& a, const Cluster& b, const SensorOnRoad& sensor,
                   const ClusterSettings& settings) {
   const double band_low = std::max(a.lateral_min_m, b.lateral_min_m);
   const double band_high = std::min(a.lateral_max_m, b.lateral_max_m);
   if (band_low - band_high >= settings.gap_m) return false;
-  const double along_gap =
-      std::max(a.station_min_m, b.station_min_m) - std::min(a.station_max_m, b.station_max_m);
-  // The returns of the shared band nearest to the sensor are the grazing surface.
-  const double lateral_distance = std::max(
-      settings.gap_m, sensor_lateral_m > band_high
-                          ? sensor_lateral_m - band_high
-                          : (sensor_lateral_m < band_low ? band_low - sensor_lateral_m : 0.0));
-  const double range = std::max(a.range_m, b.range_m);
-  return along_gap < range * range * settings.beam_spacing_rad / lateral_distance;
+  // Groups across the sensor's own line face it: its beams hit them head on, nothing grazes,
+  // and they are two objects (a truck behind the car and a bus ahead in its lane, two
+  // cyclists one behind the other), however far apart the beams fall at their range.
+  if (sensor.lateral_m >= std::min(a.lateral_min_m, b.lateral_min_m) &&
+      sensor.lateral_m <= std::max(a.lateral_max_m, b.lateral_max_m)) {
+    return false;
+  }
+  const Cluster& nearer_start = a.station_min_m <= b.station_min_m ? a : b;
+  const Cluster& farther_start = &nearer_start == &a ? b : a;
+  const double gap_begin_m = nearer_start.station_max_m;
+  const double gap_end_m = farther_start.station_min_m;
+  if (gap_end_m <= gap_begin_m) return true;
+  // The returns of the shared band nearest to the sensor are the grazing surface. Two hits
+  // of neighbouring beams are one beam spacing apart as the sensor sees them (a little more
+  // or less where the surface is not parallel to the road); a gap spanning less than two has
+  // no beam in it that passed through (a gap beside the car spans almost half the circle).
+  const double lateral_distance =
+      std::max(settings.gap_m, sensor.lateral_m > band_high ? sensor.lateral_m - band_high
+                                                            : band_low - sensor.lateral_m);
+  const double angle_span = std::abs(std::atan2(lateral_distance, gap_begin_m - sensor.station_m) -
+                                     std::atan2(lateral_distance, gap_end_m - sensor.station_m));
+  return angle_span < 2.0 * settings.beam_spacing_rad;
 }
 
 }  // namespace
@@ -155,12 +174,13 @@ std::vector<Cluster> clusterReturns(const world::Road& road, const Vec2& sensor,
 
   // Groups along one grazing surface join until no pair does; a group that grew is checked
   // against the others again.
-  const double sensor_lateral_m = road.locate(sensor).lateral_m;
+  const geometry::PolylineProjection sensor_at = road.locate(sensor);
+  const SensorOnRoad sensor_on_road{sensor_at.station_m, sensor_at.lateral_m};
   for (bool joined = true; joined;) {
     joined = false;
     for (std::size_t a = 0; a < groups.size(); ++a) {
       for (std::size_t b = a + 1; b < groups.size();) {
-        if (!isOneSurface(groups[a], groups[b], sensor_lateral_m, settings)) {
+        if (!isOneSurface(groups[a], groups[b], sensor_on_road, settings)) {
           ++b;
           continue;
         }

@@ -62,6 +62,48 @@ TEST(Clustering, ATrucksSideSeenAtAGrazingAngleIsOneClusterWithItsRearFace) {
   EXPECT_NEAR(clusters[0].lateral_max_m, -0.5, 0.01);
 }
 
+TEST(Clustering, ObjectsAheadOfAndBehindTheCarInItsLaneAreNeverJoined) {
+  // The car stands in its lane between a truck 100 m behind and a bus just ahead: both faces
+  // it sees lie in its own lateral band, which no beam grazes.
+  const world::Scenario scene = test::twoLaneScene(
+      300.0, 168.0, -1.75,
+      {"{type: truck, x: 60, y: -1.75, yaw: 0, length: 10, width: 2.5, height: 3.5}",
+       "{type: bus, x: 180, y: -1.75, yaw: 0, length: 12, width: 2.55, height: 3.2}"});
+  std::vector<Cluster> clusters = clustersSeenFrom(scene);
+  ASSERT_EQ(clusters.size(), 2u);
+  EXPECT_NEAR(clusters[0].station_max_m, 65.0, 0.01) << "the truck's front face";
+  EXPECT_NEAR(clusters[1].station_min_m, 174.0, 0.01) << "the bus's rear face";
+}
+
+TEST(Clustering, TwoCyclistsOneBehindTheOtherAheadAreTwoClusters) {
+  // The second rides half a metre further left, so the first does not hide it.
+  const world::Scenario scene = test::twoLaneScene(
+      200.0, 10.0, -1.75,
+      {"{type: cyclist, x: 32, y: -1.75, yaw: 0, length: 1.8, width: 0.6, height: 1.7}",
+       "{type: cyclist, x: 41, y: -1.25, yaw: 0, length: 1.8, width: 0.6, height: 1.7}"});
+  EXPECT_EQ(clustersSeenFrom(scene).size(), 2u);
+  ClusterSettings joined_at_range;
+  EXPECT_EQ(
+      clusterReturns(scene.road, {11.5, -1.75},
+                     {{31.1, -1.6}, {31.1, -1.9}, {40.1, -1.1}, {40.1, -1.4}}, joined_at_range)
+          .size(),
+      2u);
+}
+
+TEST(Clustering, AFarGroupIsNotJoinedToTheSideTheCarPasses) {
+  // From the oncoming lane beside a truck's rear, its left side and a bus's rear face 109 m on
+  // share a lateral band; beams at the bus's range fall that far apart, but the gap starts
+  // right beside the car, where they fall close: they cross it, and the two stay apart.
+  const world::Road road = test::twoLaneScene(300.0, 10.0, -1.75, {}).road;
+  std::vector<Vec2> points;
+  for (double x = 55.0; x <= 65.0; x += 0.5) points.push_back({x, -0.5});
+  for (double y = -3.0; y <= -0.5; y += 0.25) points.push_back({174.0, y});
+  const std::vector<Cluster> clusters = clusterReturns(road, {55.0, 1.75}, points);
+  ASSERT_EQ(clusters.size(), 2u);
+  EXPECT_NEAR(clusters[0].station_max_m, 65.0, 1e-9);
+  EXPECT_NEAR(clusters[1].station_min_m, 174.0, 1e-9);
+}
+
 TEST(Clustering, PointsFartherApartThanTheGapAcrossTheRoadStayApart) {
   const world::Road road = test::twoLaneScene(100.0, 10.0, -1.75, {}).road;
   const std::vector<Cluster> clusters =

@@ -12,9 +12,10 @@ struct ClusterSettings {
   double gap_m = 1.0;
   /// Angle between neighbouring beams of the LiDAR (the simulator's: 360 beams on a circle).
   /// A surface along the road seen at a grazing angle returns points far apart (a truck's
-  /// side seen from the next lane: one return every few metres), about range^2 * spacing /
-  /// lateral distance apart: groups whose lateral extents overlap (within gap_m) are one
-  /// object when the gap along the road between them is below that spacing (0: never).
+  /// side seen from the next lane: one return every few metres): groups whose lateral extents
+  /// overlap (within gap_m) beside the sensor are one object when the gap along the road
+  /// between them spans less than this angle as the sensor sees it, so that no beam could
+  /// fall into it (0: never). Groups in the sensor's own lateral band are never joined so.
   double beam_spacing_rad = 0.017453292519943295;
 };
 
