@@ -76,25 +76,28 @@ bool isOneSurface(const Cluster& a, const Cluster& b, const SensorOnRoad& sensor
   const double band_low = std::max(a.lateral_min_m, b.lateral_min_m);
   const double band_high = std::min(a.lateral_max_m, b.lateral_max_m);
   if (band_low - band_high >= settings.gap_m) return false;
-  // Groups across the sensor's own line face it: its beams hit them head on, nothing grazes,
-  // and they are two objects (a truck behind the car and a bus ahead in its lane, two
-  // cyclists one behind the other), however far apart the beams fall at their range.
-  if (sensor.lateral_m >= std::min(a.lateral_min_m, b.lateral_min_m) &&
-      sensor.lateral_m <= std::max(a.lateral_max_m, b.lateral_max_m)) {
-    return false;
-  }
   const Cluster& nearer_start = a.station_min_m <= b.station_min_m ? a : b;
   const Cluster& farther_start = &nearer_start == &a ? b : a;
   const double gap_begin_m = nearer_start.station_max_m;
   const double gap_end_m = farther_start.station_min_m;
+  // Side by side along the road with touching lateral bands: one object.
   if (gap_end_m <= gap_begin_m) return true;
-  // The returns of the shared band nearest to the sensor are the grazing surface. Two hits
-  // of neighbouring beams are one beam spacing apart as the sensor sees them (a little more
-  // or less where the surface is not parallel to the road); a gap spanning less than two has
-  // no beam in it that passed through (a gap beside the car spans almost half the circle).
-  const double lateral_distance =
-      std::max(settings.gap_m, sensor.lateral_m > band_high ? sensor.lateral_m - band_high
-                                                            : band_low - sensor.lateral_m);
+  // Groups one after the other on the sensor's own line face it: its beams hit them head on,
+  // nothing grazes, and they are two objects (a truck behind the car and a bus ahead in its
+  // lane, two cyclists one behind the other), however far apart beams fall at their range.
+  if (sensor.lateral_m >= band_low && sensor.lateral_m <= band_high) return false;
+  // The returns of the shared band nearest to the sensor are the grazing surface; hits of
+  // neighbouring beams fall about range^2 * spacing / lateral distance apart on it. A gap
+  // joins when it is below that spacing at the farther group's range and also spans less than
+  // two beam spacings as the sensor sees it, so that no beam can have passed through it: the
+  // side of a truck just passed and a bus far ahead in its lane stay two objects.
+  const double lateral_distance = std::max(
+      settings.gap_m, sensor.lateral_m > band_high ? sensor.lateral_m - band_high
+                                                   : std::max(0.0, band_low - sensor.lateral_m));
+  const double range = std::max(a.range_m, b.range_m);
+  if (gap_end_m - gap_begin_m >= range * range * settings.beam_spacing_rad / lateral_distance) {
+    return false;
+  }
   const double angle_span = std::abs(std::atan2(lateral_distance, gap_begin_m - sensor.station_m) -
                                      std::atan2(lateral_distance, gap_end_m - sensor.station_m));
   return angle_span < 2.0 * settings.beam_spacing_rad;

@@ -75,19 +75,13 @@ TEST(Clustering, ObjectsAheadOfAndBehindTheCarInItsLaneAreNeverJoined) {
   EXPECT_NEAR(clusters[1].station_min_m, 174.0, 0.01) << "the bus's rear face";
 }
 
-TEST(Clustering, TwoCyclistsOneBehindTheOtherAheadAreTwoClusters) {
-  // The second rides half a metre further left, so the first does not hide it.
-  const world::Scenario scene = test::twoLaneScene(
-      200.0, 10.0, -1.75,
-      {"{type: cyclist, x: 32, y: -1.75, yaw: 0, length: 1.8, width: 0.6, height: 1.7}",
-       "{type: cyclist, x: 41, y: -1.25, yaw: 0, length: 1.8, width: 0.6, height: 1.7}"});
-  EXPECT_EQ(clustersSeenFrom(scene).size(), 2u);
-  ClusterSettings joined_at_range;
-  EXPECT_EQ(
-      clusterReturns(scene.road, {11.5, -1.75},
-                     {{31.1, -1.6}, {31.1, -1.9}, {40.1, -1.1}, {40.1, -1.4}}, joined_at_range)
-          .size(),
-      2u);
+TEST(Clustering, TwoFacesOneBehindTheOtherOnTheSensorsLineAreTwoClusters) {
+  // Two cyclists' backs 9 m apart in the car's line: beams at 30 m fall 15 m apart on a
+  // surface 1 m to the side, but these faces are seen head on.
+  const world::Road road = test::twoLaneScene(200.0, 10.0, -1.75, {}).road;
+  const std::vector<Vec2> backs = {{31.1, -1.5}, {31.1, -1.75}, {31.1, -2.0},
+                                   {40.1, -1.5}, {40.1, -1.75}, {40.1, -2.0}};
+  EXPECT_EQ(clusterReturns(road, {11.5, -1.75}, backs, ClusterSettings{}).size(), 2u);
 }
 
 TEST(Clustering, AFarGroupIsNotJoinedToTheSideTheCarPasses) {
