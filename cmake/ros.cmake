@@ -75,7 +75,7 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/ros/planner_state.test DEPENDENCIES test_planner_state planner_server_node)
   foreach(test fire_truck_blockage open_road replan_pull_over closed_endpoint untrusted_inputs
                three_goals server_respawn replan_flood oncoming_meets_at_truck sim_reset
-               instruction_keeps_driving fire_truck_verified)
+               instruction_keeps_driving fire_truck_verified three_incidents)
     add_rostest(test/ros/${test}.test DEPENDENCIES test_stack_outcome)
   endforeach()
 endif()

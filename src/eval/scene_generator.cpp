@@ -13,7 +13,7 @@ namespace p2p::eval {
 const std::vector<std::string>& sceneFamilies() {
   static const std::vector<std::string> families = {
       "static_blocker", "shoulder_parked", "closure",    "oncoming", "pedestrian",
-      "slow_traffic",   "curve",           "three_lane", "closed"};
+      "slow_traffic",   "curve",           "three_lane", "closed",   "multi_incident"};
   return families;
 }
 
@@ -371,6 +371,25 @@ SceneBuilder shoulderParked(Random& random) {
   return scene;
 }
 
+/// A taper of 6–10 cones or barriers closing the car's lane over 15–30 m from `station`;
+/// returns what it placed, in words.
+std::string placeTaper(SceneBuilder& scene, double station, Random& random) {
+  const ObstacleType type = random.chance(0.6) ? ObstacleType::cone : ObstacleType::barrier;
+  const double taper = random.uniform(15.0, 30.0);
+  const int count = random.integer(6, 10);
+  const world::Lane& lane = scene.egoLane();
+  for (int i = 0; i < count; ++i) {
+    const double f = static_cast<double>(i) / (count - 1);
+    // From the shoulder edge diagonally to the lane line, then along it.
+    const double lateral = lane.rightEdge() + std::min(1.0, 1.6 * f) * (lane.width - 0.3);
+    Size size = typicalSize(type, random);
+    scene.place(type, size, station + f * taper, lateral,
+                type == ObstacleType::barrier ? geometry::kPi / 4.0 : 0.0);
+  }
+  return std::to_string(count) + " " + world::toString(type) + "s closing the lane over " +
+         std::to_string(static_cast<int>(taper)) + " m";
+}
+
 /// A taper of cones or barriers closing the lane over 15–30 m, or two blockers in a row.
 SceneBuilder closure(Random& random) {
   const double lane_width = random.laneWidth(3.3, 3.75);
@@ -378,20 +397,7 @@ SceneBuilder closure(Random& random) {
   SceneBuilder scene(twoLaneRoad(straight(station + 150.0), lane_width, 1.0), "ego");
   std::string what;
   if (random.chance(0.5)) {
-    const ObstacleType type = random.chance(0.6) ? ObstacleType::cone : ObstacleType::barrier;
-    const double taper = random.uniform(15.0, 30.0);
-    const int count = random.integer(6, 10);
-    const world::Lane& lane = scene.egoLane();
-    for (int i = 0; i < count; ++i) {
-      const double f = static_cast<double>(i) / (count - 1);
-      // From the shoulder edge diagonally to the lane line, then along it.
-      const double lateral = lane.rightEdge() + std::min(1.0, 1.6 * f) * (lane.width - 0.3);
-      Size size = typicalSize(type, random);
-      scene.place(type, size, station + f * taper, lateral,
-                  type == ObstacleType::barrier ? geometry::kPi / 4.0 : 0.0);
-    }
-    what = std::to_string(count) + " " + world::toString(type) + "s closing the lane over " +
-           std::to_string(static_cast<int>(taper)) + " m";
+    what = placeTaper(scene, station, random);
   } else {
     const ObstacleType first = random.pick(kBlockers);
     const ObstacleType second = random.pick(kBlockers);
@@ -548,6 +554,37 @@ SceneBuilder closed(Random& random) {
   return scene;
 }
 
+/// One route of 400 m or more with 2 to 4 incidents 90–140 m apart: blockers of every kind
+/// in the car's lane, the last possibly a taper closing it.
+SceneBuilder multiIncident(Random& random) {
+  const double lane_width = random.laneWidth(3.3, 3.75);
+  const int incidents = random.integer(2, 4);
+  std::vector<double> stations = {kStartStation + random.uniform(35.0, 70.0)};
+  while (static_cast<int>(stations.size()) < incidents) {
+    stations.push_back(stations.back() + random.uniform(90.0, 140.0));
+  }
+  const double goal = std::max(400.0, stations.back() + random.uniform(50.0, 90.0));
+  SceneBuilder scene(twoLaneRoad(straight(goal + 60.0), lane_width, 1.0), "ego");
+  std::string what;
+  for (std::size_t i = 0; i < stations.size(); ++i) {
+    if (!what.empty()) what += ", ";
+    if (i + 1 == stations.size() && random.chance(0.3)) {
+      what += placeTaper(scene, stations[i], random);
+    } else {
+      const ObstacleType type = random.pick(kBlockers);
+      scene.place(type, typicalSize(type, random), stations[i],
+                  scene.egoLane().offset + random.uniform(-0.3, 0.3));
+      what += world::toString(type);
+    }
+    what += " at " + std::to_string(static_cast<int>(stations[i] - kStartStation)) + " m";
+  }
+  scene.scenario().description =
+      describe(scene, std::to_string(incidents) + " incidents on one route: " + what);
+  // Each incident costs the baseline's wait before its failure and the repair's pass.
+  scene.finish(goal, 50.0 * incidents);
+  return scene;
+}
+
 using Family = SceneBuilder (*)(Random&);
 
 Family familyBuilder(const std::string& name) {
@@ -560,6 +597,7 @@ Family familyBuilder(const std::string& name) {
   if (name == "curve") return curve;
   if (name == "three_lane") return threeLane;
   if (name == "closed") return closed;
+  if (name == "multi_incident") return multiIncident;
   return nullptr;
 }
 

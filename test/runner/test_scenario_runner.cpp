@@ -323,6 +323,29 @@ TEST(ScenarioRunner, APatchThatAsksForTheOperatorIsAPlannedStop) {
   EXPECT_EQ(toRunRecord(run.value()).operator_cause, "planned");
 }
 
+TEST(ScenarioRunner, EachIncidentOfALongRouteIsRepairedFromWhatTheCarPerceivesThere) {
+  // A truck, a bus 120 m on, then cones closing the lane: three root FAILUREs, each its own
+  // incident with its own budget, each patch verified in the world perceived at it.
+  std::ostringstream log;
+  const auto run = runScenario(
+      std::string(P2P_SOURCE_DIR) + "/config/scenarios/multi_incident_truck_bus_cones.yaml",
+      settingsFor("three_incidents", true), log);
+  ASSERT_TRUE(run.ok()) << run.error();
+  EXPECT_TRUE(run->passed) << run->verdict << "\n" << log.str();
+  EXPECT_EQ(run->episode.outcome, nav::EpisodeOutcome::goal_reached);
+  EXPECT_EQ(run->episode.collision_count, 0);
+  ASSERT_EQ(run->failures.size(), 3u);
+  for (const FailureRecord& failure : run->failures) {
+    EXPECT_EQ(failure.source, FailureSource::baseline) << failure.reason;
+  }
+  EXPECT_NEAR(run->failures[1].pose.x, 168.2, 1.0) << "in front of the bus";
+  EXPECT_EQ(run->swaps, 3);
+  EXPECT_EQ(run->pipeline_runs, 3);
+  // Verified as generated at each: a track of the truck passed at the first, stretched to the
+  // bus, covered the car there, and every copy of the second incident collided at once.
+  EXPECT_EQ(run->verifications, (std::map<std::string, int>{{"verified", 3}}));
+}
+
 TEST(ScenarioRunner, BrokenScenarioFileIsReportedWithItsLoaderMessage) {
   const fs::path broken = fs::temp_directory_path() / "p2p_broken_scenario.yaml";
   std::ofstream(broken) << "name: broken\nroad: [1, 2\n";
