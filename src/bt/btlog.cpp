@@ -149,10 +149,18 @@ void BtlogSeries::closeCurrent() {
   current_.reset();
 }
 
-Expected<std::filesystem::path> BtlogSeries::startVersion(std::string_view kind) {
+std::string TreeVersion::name() const {
+  return "tree_" + std::to_string(number) + "_" + kind;
+}
+
+const TreeVersion& TreeVersions::next(std::string_view kind) {
+  current_ = {current_.number + 1, std::string(kind)};
+  return current_;
+}
+
+Expected<std::filesystem::path> BtlogSeries::startVersion(const TreeVersion& version) {
   closeCurrent();
-  const std::filesystem::path path =
-      folder_ / ("tree_" + std::to_string(++versions_) + "_" + std::string(kind) + ".btlog");
+  const std::filesystem::path path = folder_ / (version.name() + ".btlog");
   auto writer = BtlogWriter::open(path, tree_);
   if (!writer) return Expected<std::filesystem::path>::failure(writer.error());
   current_ = std::move(writer).value();

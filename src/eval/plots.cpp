@@ -77,23 +77,63 @@ void barChart(cv::Mat& image, const cv::Rect& area, const std::string& title,
 }  // namespace
 
 cv::Mat plotPassRates(const SuiteSummary& summary) {
-  const std::vector<std::string> families = summary.families();
-  std::vector<std::string> modes;
-  for (const char* known : {"baseline", "agentic"}) {
-    if (summary.modes.count(known)) modes.push_back(known);
+  // Horizontal bars, one row per family: names of any length and number stay on their own
+  // line, and the legend has its own line above the bars.
+  std::vector<std::string> rows = summary.families();
+  rows.push_back("all");
+  const std::vector<std::string> modes = modeOrder(summary);
+  constexpr double kLabelScale = 0.45;
+  constexpr int kBarHeight = 14;
+  constexpr int kRowGap = 10;
+  constexpr int kBarsWidth = 500;
+  int label_width = 0;
+  for (const auto& row : rows) {
+    int baseline = 0;
+    label_width =
+        std::max(label_width,
+                 cv::getTextSize(row, cv::FONT_HERSHEY_SIMPLEX, kLabelScale, 1, &baseline).width);
   }
-  std::vector<std::vector<double>> values(modes.size(), std::vector<double>(families.size(), 0.0));
+  const int left = 10 + label_width + 12;
+  const int top = 80;
+  const int row_height = kBarHeight * std::max<int>(1, static_cast<int>(modes.size())) + kRowGap;
+  const int width = std::max(640, left + kBarsWidth + 110);
+  const int height = top + row_height * static_cast<int>(rows.size()) + 10;
+  cv::Mat image(height, width, CV_8UC3, cv::Scalar(255, 255, 255));
+  text(image, "pass rate per family", {10, 22}, 0.55);
   for (std::size_t m = 0; m < modes.size(); ++m) {
-    const auto& rates = summary.modes.at(modes[m]).families;
-    for (std::size_t f = 0; f < families.size(); ++f) {
-      const auto found = rates.find(families[f]);
-      if (found != rates.end()) values[m][f] = found->second.rate();
+    const cv::Point at(left + static_cast<int>(m) * 150, 48);
+    cv::rectangle(image, {at.x, at.y - 9, 10, 10}, kModeColors[m % 3], cv::FILLED);
+    text(image, modes[m], {at.x + 14, at.y});
+  }
+  const int bottom = height - 10;
+  for (int i = 0; i <= 4; ++i) {
+    const int x = left + kBarsWidth * i / 4;
+    cv::line(image, {x, top - 6}, {x, bottom}, kGrid, 1);
+    text(image, std::to_string(25 * i) + "%", {x - 12, top - 10}, 0.35);
+  }
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    const int y0 = top + static_cast<int>(r) * row_height;
+    if (rows[r] == "all" && r + 1 == rows.size()) {
+      cv::line(image, {10, y0 - kRowGap / 2}, {width - 10, y0 - kRowGap / 2}, kInk, 1);
+    }
+    const int bars = kBarHeight * static_cast<int>(modes.size());
+    text(image, rows[r], {10, y0 + bars / 2 + 5}, kLabelScale);
+    for (std::size_t m = 0; m < modes.size(); ++m) {
+      const ModeSummary& mode = summary.modes.at(modes[m]);
+      const auto found = mode.families.find(rows[r]);
+      const bool is_total = r + 1 == rows.size();
+      if (!is_total && found == mode.families.end()) continue;
+      const PassRate rate = is_total ? mode.overall : found->second;
+      const int y = y0 + static_cast<int>(m) * kBarHeight;
+      const int length = static_cast<int>(kBarsWidth * rate.rate() + 0.5);
+      cv::rectangle(image, cv::Rect(left, y, std::max(length, 1), kBarHeight - 2),
+                    kModeColors[m % 3], cv::FILLED);
+      text(image,
+           std::to_string(static_cast<int>(100 * rate.rate() + 0.5)) + "% (" +
+               std::to_string(rate.passed) + "/" + std::to_string(rate.total) + ")",
+           {left + length + 4, y + kBarHeight - 4}, 0.35);
     }
   }
-  const int width = std::max(640, 110 * static_cast<int>(families.size()) + 80);
-  cv::Mat image(360, width, CV_8UC3, cv::Scalar(255, 255, 255));
-  barChart(image, {10, 5, width - 20, 350}, "pass rate per family", families, modes, values, {},
-           1.0, true);
   return image;
 }
 

@@ -21,6 +21,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "prompts_to_pavement/eval/plots.hpp"
+#include "prompts_to_pavement/eval/report_html.hpp"
 #include "prompts_to_pavement/eval/summary.hpp"
 #include "prompts_to_pavement/world/scenario.hpp"
 
@@ -343,7 +344,8 @@ world::Result<std::vector<std::string>> writeSuiteOutputs(const std::vector<RunR
   for (const RunRecord& record : records) lines += runner::toJson(record).dump() + "\n";
   const SuiteSummary summary = summarize(records);
   bool ok = text("results.jsonl", lines) && text("summary.md", toMarkdown(summary)) &&
-            text("summary.json", toJson(summary).dump(2) + "\n");
+            text("summary.json", toJson(summary).dump(2) + "\n") &&
+            text("report.html", reportHtml(records, dir));
   for (const auto& [name, image] : {std::make_pair("pass_rate.png", plotPassRates(summary)),
                                     std::make_pair("agent_costs.png", plotAgentCosts(summary))}) {
     ok = ok && cv::imwrite((out / name).string(), image);

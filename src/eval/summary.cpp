@@ -48,6 +48,8 @@ namespace {
 
 const char* const kAgents[] = {"descriptor", "planner", "generator"};
 
+}  // namespace
+
 std::string familyOf(const runner::RunRecord& record) {
   return record.family.empty() ? "unlabelled" : record.family;
 }
@@ -57,8 +59,6 @@ std::string fixed(double value, int digits) {
   out << std::fixed << std::setprecision(digits) << value;
   return out.str();
 }
-
-}  // namespace
 
 bool isUnusableInput(const runner::RunRecord& record) {
   return record.outcome == "error";
@@ -154,7 +154,156 @@ std::string percent(const PassRate& rate) {
   return out.str();
 }
 
-/// Modes in the order a reader compares them: the baseline first.
+/// A part with its id and heading, to be filled.
+SummarySection titled(std::string id, std::string title, int level = 2) {
+  SummarySection section;
+  section.id = std::move(id);
+  section.title = std::move(title);
+  section.level = level;
+  return section;
+}
+
+SummarySection passRates(const SuiteSummary& summary, const std::vector<std::string>& modes) {
+  SummarySection section = titled("pass_rates", "Pass rate per family");
+  section.header = {"family"};
+  section.header.insert(section.header.end(), modes.begin(), modes.end());
+  for (const auto& family : summary.families()) {
+    std::vector<std::string> row = {family};
+    for (const auto& mode : modes) {
+      const auto& families = summary.modes.at(mode).families;
+      const auto found = families.find(family);
+      row.push_back(found == families.end() ? "—" : percent(found->second));
+    }
+    section.rows.push_back(row);
+  }
+  std::vector<std::string> total = {"all"};
+  for (const auto& mode : modes) total.push_back(percent(summary.modes.at(mode).overall));
+  section.rows.push_back(total);
+  section.total_row = true;
+  return section;
+}
+
+SummarySection drivingScores(const SuiteSummary& summary, const std::vector<std::string>& modes) {
+  SummarySection section =
+      titled("driving_score", "Driving score (CARLA Leaderboard 2.0 penalties)");
+  section.intro =
+      "RC route completion (the farthest point of the route reached before the run ended; an "
+      "operator call ends it; the metres driven against traffic beyond what the passes needed "
+      "come off it), IS infraction score (pedestrian ×0.50, vehicle ×0.60, static ×0.65 per "
+      "collision), DS = RC × IS; means over the runs. Against traffic: metres in lanes of the "
+      "other direction, those beyond the passes' allowance (the blockage passed + " +
+      fixed(runner::kPassReturnGap_m, 0) + " m return gap + " + fixed(runner::kPassMargin_m, 0) +
+      " m margin per stretch), and the runs with any.";
+  section.header = {"mode",
+                    "DS",
+                    "RC",
+                    "IS",
+                    "collisions",
+                    "against traffic (m / beyond / runs)",
+                    "monitor interventions",
+                    "patches verified / tuned / unresolved / rejected"};
+  for (const auto& mode : modes) {
+    const ModeSummary& result = summary.modes.at(mode);
+    std::string interventions = std::to_string(result.interventionCount());
+    for (const auto& [kind, count] : result.interventions) {
+      interventions += ", " + kind + " " + std::to_string(count);
+    }
+    const auto verified = [&](const char* decision) {
+      const auto found = result.verifications.find(decision);
+      return std::to_string(found == result.verifications.end() ? 0 : found->second);
+    };
+    section.rows.push_back({mode, fixed(result.driving_score, 3), fixed(result.route_completion, 3),
+                            fixed(result.infraction_score, 3), std::to_string(result.collisions),
+                            fixed(result.wrong_way_m, 1) + " / " +
+                                fixed(result.excess_wrong_way_m, 1) + " / " +
+                                std::to_string(result.wrong_way_runs),
+                            interventions,
+                            verified("verified") + " / " + verified("tuned") + " / " +
+                                verified("unresolved") + " / " + verified("rejected")});
+  }
+  return section;
+}
+
+SummarySection scoredInfractions() {
+  SummarySection section = titled("infractions", "Which infractions are scored", 3);
+  section.header = {"CARLA Leaderboard 2.0 infraction", "here"};
+  section.rows = {
+      {"collision with a pedestrian (×0.50), a vehicle (×0.60), the layout (×0.65)",
+       "scored: the simulator's contacts; cyclists count as vehicles, cones, barriers and the "
+       "road edge as layout"},
+      {"outside route lanes (off route completion)",
+       "scored: driving against traffic beyond what the passes needed; leaving the road is a "
+       "road-edge contact"},
+      {"agent blocked, route timeout",
+       "scored: the run ends there, which ends its route completion"},
+      {"running a red light (×0.70), a stop sign (×0.80)", "cannot occur: no junctions or signals"},
+      {"route deviation", "cannot occur: one road, one route"},
+      {"failure to yield to an emergency vehicle (×0.70)",
+       "cannot occur: no vehicle comes from behind"},
+      {"scenario timeout (×0.70), minimum speed (×0.7–1.0)", "not scored"}};
+  return section;
+}
+
+SummarySection operatorCauses(const SuiteSummary& summary, const std::vector<std::string>& modes) {
+  SummarySection section = titled("operator_causes", "Operator calls by cause");
+  section.intro =
+      "planned: the patch asked for the operator; no_verified_patch: every patch failed "
+      "verification (the two a scenario's `expect: operator` accepts); the others say which "
+      "part failed.";
+  section.header = {"mode", "calls", "by cause"};
+  for (const auto& mode : modes) {
+    int calls = 0;
+    std::string causes;
+    for (const auto& [cause, count] : summary.modes.at(mode).operator_causes) {
+      calls += count;
+      causes += (causes.empty() ? "" : ", ") + cause + " " + std::to_string(count);
+    }
+    section.rows.push_back({mode, std::to_string(calls), causes.empty() ? "—" : causes});
+  }
+  return section;
+}
+
+SummarySection tableOne(const SuiteSummary& summary) {
+  SummarySection section = titled("table_1", "Generation efficiency (the paper's Table I)");
+  section.intro = "Per scene where the agent pipeline ran (" +
+                  std::to_string(summary.pipeline_scenes) +
+                  " scenes): generation time GT in seconds and token count TC (prompt + "
+                  "completion) of each agent, summed over the scene's pipeline runs; `tokens` "
+                  "says whether the server reported them (usage) or they were estimated.";
+  // A token count the server did not report is estimated, and its header says so.
+  const auto total = summary.agents.find("total");
+  const std::string tc = total != summary.agents.end() && total->second.token_source == "estimated"
+                             ? "TC (estimated)"
+                             : "TC";
+  section.header = {"agent",     "GT mean",   "GT p50", "GT p95",   tc + " mean",
+                    tc + " p50", tc + " p95", "tokens", "paper GT", "paper TC"};
+  for (const char* agent : {"descriptor", "planner", "generator", "total"}) {
+    const auto found = summary.agents.find(agent);
+    if (found == summary.agents.end()) continue;
+    const AgentCost& cost = found->second;
+    const bool is_total = std::string(agent) == "total";
+    section.rows.push_back({agent, fixed(cost.time_s.mean, 3), fixed(cost.time_s.p50, 3),
+                            fixed(cost.time_s.p95, 3), fixed(cost.tokens.mean, 0),
+                            fixed(cost.tokens.p50, 0), fixed(cost.tokens.p95, 0), cost.token_source,
+                            is_total ? fixed(kPaperTotalTimeS, 2) : "—",
+                            is_total ? fixed(kPaperTotalTokens, 0) : "—"});
+  }
+  if (summary.pipeline_scenes == 0) section.outro = "The pipeline ran in no scene.";
+  return section;
+}
+
+/// A list of runs under a heading, "None." when there are none.
+SummarySection runList(std::string id, std::string title, std::string intro,
+                       const std::vector<std::string>& items) {
+  SummarySection section = titled(std::move(id), std::move(title));
+  section.intro = std::move(intro);
+  section.items = items;
+  section.if_no_items = "None.";
+  return section;
+}
+
+}  // namespace
+
 std::vector<std::string> modeOrder(const SuiteSummary& summary) {
   std::vector<std::string> order;
   for (const char* known : {"baseline", "agentic"}) {
@@ -166,137 +315,74 @@ std::vector<std::string> modeOrder(const SuiteSummary& summary) {
   return order;
 }
 
-}  // namespace
-
-std::string toMarkdown(const SuiteSummary& summary) {
-  std::ostringstream out;
-  const std::vector<std::string> modes = modeOrder(summary);
+std::string summaryHeadline(const SuiteSummary& summary) {
   int passed = 0;
   int judged = 0;
   for (const auto& [mode, result] : summary.modes) {
     passed += result.overall.passed;
     judged += result.overall.total;
   }
-  out << "# p2p_eval summary\n\n"
-      << judged << " runs, " << passed << " passed ("
-      << (judged ? std::lround(100.0 * passed / judged) : 0) << " %)";
+  std::string line = std::to_string(judged) + " runs, " + std::to_string(passed) + " passed (" +
+                     std::to_string(judged ? std::lround(100.0 * passed / judged) : 0) + " %)";
   if (!summary.unusable.empty()) {
-    out << "; " << summary.unusable.size() << " more with unusable input (listed below)";
+    line +=
+        "; " + std::to_string(summary.unusable.size()) + " more with unusable input (listed below)";
   }
-  out << ".\n\n"
-      << "## Pass rate per family\n\n| family |";
-  for (const auto& mode : modes) out << ' ' << mode << " |";
-  out << "\n| --- |";
-  for (std::size_t i = 0; i < modes.size(); ++i) out << " --- |";
-  out << '\n';
-  for (const auto& family : summary.families()) {
-    out << "| " << family << " |";
-    for (const auto& mode : modes) {
-      const auto& families = summary.modes.at(mode).families;
-      const auto found = families.find(family);
-      out << ' ' << (found == families.end() ? "—" : percent(found->second)) << " |";
-    }
-    out << '\n';
-  }
-  out << "| **all** |";
-  for (const auto& mode : modes) out << " **" << percent(summary.modes.at(mode).overall) << "** |";
-  out << "\n\n## Driving score (CARLA Leaderboard 2.0 penalties)\n\n"
-      << "RC route completion (the farthest point of the route reached before the run ended; "
-         "an operator call ends it; the metres driven against traffic beyond what the passes "
-         "needed come off it), IS infraction score (pedestrian ×0.50, vehicle ×0.60, "
-         "static ×0.65 per collision), DS = RC × IS; means over the runs. Against traffic: "
-         "metres in lanes of the other direction, those beyond the passes' allowance (the "
-         "blockage passed + "
-      << fixed(runner::kPassReturnGap_m, 0) << " m return gap + " << fixed(runner::kPassMargin_m, 0)
-      << " m margin per stretch), and the runs with any.\n\n"
-      << "| mode | DS | RC | IS | collisions | against traffic (m / beyond / runs) | monitor "
-         "interventions | patches verified / tuned / unresolved / rejected |\n"
-         "| --- | --- | --- | --- | --- | --- | --- | --- |\n";
-  for (const auto& mode : modes) {
-    const ModeSummary& result = summary.modes.at(mode);
-    out << "| " << mode << " | " << fixed(result.driving_score, 3) << " | "
-        << fixed(result.route_completion, 3) << " | " << fixed(result.infraction_score, 3) << " | "
-        << result.collisions << " | " << fixed(result.wrong_way_m, 1) << " / "
-        << fixed(result.excess_wrong_way_m, 1) << " / " << result.wrong_way_runs << " | "
-        << result.interventionCount();
-    for (const auto& [kind, count] : result.interventions) out << ", " << kind << " " << count;
-    const auto verified = [&](const char* decision) {
-      const auto found = result.verifications.find(decision);
-      return found == result.verifications.end() ? 0 : found->second;
-    };
-    out << " | " << verified("verified") << " / " << verified("tuned") << " / "
-        << verified("unresolved") << " / " << verified("rejected") << " |\n";
-  }
-  out << "\n### Which infractions are scored\n\n"
-         "| CARLA Leaderboard 2.0 infraction | here |\n| --- | --- |\n"
-         "| collision with a pedestrian (×0.50), a vehicle (×0.60), the layout (×0.65) | "
-         "scored: the simulator's contacts; cyclists count as vehicles, cones, barriers and the "
-         "road edge as layout |\n"
-         "| outside route lanes (off route completion) | scored: driving against traffic beyond "
-         "what the passes needed; leaving the road is a road-edge contact |\n"
-         "| agent blocked, route timeout | scored: the run ends there, which ends its route "
-         "completion |\n"
-         "| running a red light (×0.70), a stop sign (×0.80) | cannot occur: no junctions or "
-         "signals |\n"
-         "| route deviation | cannot occur: one road, one route |\n"
-         "| failure to yield to an emergency vehicle (×0.70) | cannot occur: no vehicle comes "
-         "from behind |\n"
-         "| scenario timeout (×0.70), minimum speed (×0.7–1.0) | not scored |\n";
+  return line + ".";
+}
+
+std::vector<SummarySection> summarySections(const SuiteSummary& summary) {
+  const std::vector<std::string> modes = modeOrder(summary);
+  std::vector<SummarySection> sections = {passRates(summary, modes), drivingScores(summary, modes),
+                                          scoredInfractions()};
   if (!summary.wrong_way.empty()) {
-    out << "\nRuns that drove against traffic beyond what their passes needed:\n\n";
-    for (const auto& line : summary.wrong_way) out << "- " << line << '\n';
+    SummarySection wrong_way = titled("wrong_way", "");
+    wrong_way.intro = "Runs that drove against traffic beyond what their passes needed:";
+    wrong_way.items = summary.wrong_way;
+    sections.push_back(wrong_way);
   }
-  out << "\n## Operator calls by cause\n\n"
-      << "planned: the patch asked for the operator; no_verified_patch: every patch failed "
-         "verification (the two a scenario's `expect: operator` accepts); the others say which "
-         "part failed.\n\n| mode | calls | by cause |\n| --- | --- | --- |\n";
-  for (const auto& mode : modes) {
-    const ModeSummary& result = summary.modes.at(mode);
-    int calls = 0;
-    std::string causes;
-    for (const auto& [cause, count] : result.operator_causes) {
-      calls += count;
-      causes += (causes.empty() ? "" : ", ") + cause + " " + std::to_string(count);
-    }
-    out << "| " << mode << " | " << calls << " | " << (causes.empty() ? "—" : causes) << " |\n";
-  }
-  // A token count the server did not report is estimated, and its header says so.
-  const auto total = summary.agents.find("total");
-  const std::string tc = total != summary.agents.end() && total->second.token_source == "estimated"
-                             ? "TC (estimated)"
-                             : "TC";
-  out << "\n## Generation efficiency (the paper's Table I)\n\n"
-      << "Per scene where the agent pipeline ran (" << summary.pipeline_scenes
-      << " scenes): generation time GT in seconds and token count TC (prompt + completion) of "
-         "each agent, summed over the scene's pipeline runs; `tokens` says whether the server "
-         "reported them (usage) or they were estimated.\n\n"
-      << "| agent | GT mean | GT p50 | GT p95 | " << tc << " mean | " << tc << " p50 | " << tc
-      << " p95 | tokens | paper GT | paper TC |\n"
-         "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
-  for (const char* agent : {"descriptor", "planner", "generator", "total"}) {
-    const auto found = summary.agents.find(agent);
-    if (found == summary.agents.end()) continue;
-    const AgentCost& cost = found->second;
-    const bool total = std::string(agent) == "total";
-    out << "| " << agent << " | " << fixed(cost.time_s.mean, 3) << " | "
-        << fixed(cost.time_s.p50, 3) << " | " << fixed(cost.time_s.p95, 3) << " | "
-        << fixed(cost.tokens.mean, 0) << " | " << fixed(cost.tokens.p50, 0) << " | "
-        << fixed(cost.tokens.p95, 0) << " | " << cost.token_source << " | "
-        << (total ? fixed(kPaperTotalTimeS, 2) : "—") << " | "
-        << (total ? fixed(kPaperTotalTokens, 0) : "—") << " |\n";
-  }
-  if (summary.pipeline_scenes == 0) out << "\nThe pipeline ran in no scene.\n";
-  out << "\n## Collision monitor interventions\n\n"
-      << "Runs in which the monitor between the commands and the car stopped, slowed or capped "
-         "a command.\n\n";
-  if (summary.intervened.empty()) out << "None.\n";
-  for (const auto& line : summary.intervened) out << "- " << line << '\n';
-  out << "\n## Runs that did not pass\n\n";
-  if (summary.not_passed.empty()) out << "None.\n";
-  for (const auto& line : summary.not_passed) out << "- " << line << '\n';
+  sections.push_back(operatorCauses(summary, modes));
+  sections.push_back(tableOne(summary));
+  sections.push_back(runList("interventions", "Collision monitor interventions",
+                             "Runs in which the monitor between the commands and the car stopped, "
+                             "slowed or capped a command.",
+                             summary.intervened));
+  sections.push_back(runList("not_passed", "Runs that did not pass", "", summary.not_passed));
   if (!summary.unusable.empty()) {
-    out << "\n## Unusable input (not counted above)\n\n";
-    for (const auto& line : summary.unusable) out << "- " << line << '\n';
+    SummarySection unusable = titled("unusable", "Unusable input (not counted above)");
+    unusable.items = summary.unusable;
+    sections.push_back(unusable);
+  }
+  return sections;
+}
+
+std::string toMarkdown(const SuiteSummary& summary) {
+  std::ostringstream out;
+  out << "# p2p_eval summary\n\n" << summaryHeadline(summary) << "\n";
+  for (const SummarySection& section : summarySections(summary)) {
+    out << '\n';
+    if (!section.title.empty()) {
+      out << std::string(section.level, '#') << ' ' << section.title << "\n\n";
+    }
+    if (!section.intro.empty()) out << section.intro << "\n\n";
+    if (!section.header.empty()) {
+      out << '|';
+      for (const auto& column : section.header) out << ' ' << column << " |";
+      out << "\n|";
+      for (std::size_t i = 0; i < section.header.size(); ++i) out << " --- |";
+      out << '\n';
+      for (std::size_t r = 0; r < section.rows.size(); ++r) {
+        const char* bold = section.total_row && r + 1 == section.rows.size() ? "**" : "";
+        out << '|';
+        for (const auto& cell : section.rows[r]) out << ' ' << bold << cell << bold << " |";
+        out << '\n';
+      }
+    }
+    if (section.items.empty() && !section.if_no_items.empty()) {
+      out << section.if_no_items << '\n';
+    }
+    for (const auto& item : section.items) out << "- " << item << '\n';
+    if (!section.outro.empty()) out << '\n' << section.outro << '\n';
   }
   return out.str();
 }

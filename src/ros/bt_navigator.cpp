@@ -505,6 +505,7 @@ void BtNavigator::publishStatus() {
     std::lock_guard<std::mutex> lock(tree_mutex_);
     text = std::string(toString(state_));
     if (!state_note_.empty()) text += " (" + state_note_ + ")";
+    text += " [" + tree_versions_.current().name() + "]";
     if (!monitor_line.empty()) text += "\n" + monitor_line;
     text += "\n" + tree_.toText(true);
   }
@@ -533,8 +534,9 @@ void BtNavigator::treeChanged(const char* kind) {
   std_msgs::String xml;
   xml.data = tree_.toXml();
   tree_pub_.publish(xml);
+  const bt::TreeVersion& version = tree_versions_.next(kind);
   if (btlogs_) {
-    const auto started = btlogs_->startVersion(kind);
+    const auto started = btlogs_->startVersion(version);
     if (started) {
       ROS_INFO("bt_navigator: logging the %s tree to %s", kind, started->c_str());
     } else {

@@ -470,7 +470,7 @@ class ScenarioRun final : public repair::RepairListener {
 
   /// The next .btlog of the run folder (tree_<n>_<kind>.btlog), for the tree as it is now.
   void startBtlog(const char* kind, double time_s) {
-    const auto started = btlogs_.startVersion(kind);
+    const auto started = btlogs_.startVersion(tree_versions_.next(kind));
     if (!started) timeline_.add(time_s, "no .btlog for this tree version: " + started.error());
   }
 
@@ -519,6 +519,7 @@ class ScenarioRun final : public repair::RepairListener {
   Timeline timeline_;
   bt::PatchSlot slot_;
   repair::IncidentBudget budget_;
+  bt::TreeVersions tree_versions_;
   bt::BtlogSeries btlogs_;  ///< one .btlog per version of the tree
   nlohmann::json reports_ = nlohmann::json::array();
   std::vector<TopDownEvent> events_;

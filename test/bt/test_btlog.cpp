@@ -167,10 +167,14 @@ TEST_F(BtlogTest, SeriesWritesOneFilePerTreeVersion) {
   Tree tree = harness_.loadDocument(kTree);
   {
     BtlogSeries series(tree, folder_);
-    ASSERT_TRUE(series.startVersion("baseline").ok());
+    TreeVersions versions;
+    EXPECT_EQ(versions.current().number, 0);
+    ASSERT_TRUE(series.startVersion(versions.next("baseline")).ok());
     tick(tree, 2);
     ASSERT_TRUE(tree.replaceSubtree("Slot", kPatch).ok());
-    ASSERT_TRUE(series.startVersion("patch").ok());
+    ASSERT_TRUE(series.startVersion(versions.next("patch")).ok());
+    EXPECT_EQ(versions.current().number, 2);
+    EXPECT_EQ(versions.current().name(), "tree_2_patch");
     tick(tree, 1);
     EXPECT_EQ(series.files(), (std::vector<fs::path>{folder_ / "tree_1_baseline.btlog",
                                                      folder_ / "tree_2_patch.btlog"}));

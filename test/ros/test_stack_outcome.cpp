@@ -70,6 +70,7 @@
 #include <std_msgs/Int32.h>
 #include <std_msgs/String.h>
 #include <std_srvs/Empty.h>
+#include <visualization_msgs/MarkerArray.h>
 #include <xmlrpcpp/XmlRpcClient.h>
 #include <nlohmann/json.hpp>
 
@@ -169,7 +170,9 @@ struct Observed {
   std::vector<std::string> verification_decisions;  // of each report ("" without the section)
   double last_failure_clock_s = 0.0;                // /clock when the latest failure came
   double longest_pipeline_clock_s = 0.0;  // most sim time from a failure to the report after it
-  std::string status;
+  std::string status;                     // the first line of the latest /bt/status
+  std::string marker_text;                // of the latest /bt/status_marker (the rviz panel)
+  int tree_messages = 0;                  // /bt/tree messages: one per version of the tree
   std::optional<std::string> operator_request;
   std::size_t plan_poses = 0;                // of the latest /plan
   double fastest_moving_m_s = 0.0;           // over every /moving_obstacles message
@@ -206,6 +209,7 @@ class StackOutcome : public ::testing::Test {
         seen_.speed_at_patch_end = seen_.odom->twist.twist.linear.x;
       }
       seen_.patch = patch;
+      ++seen_.tree_messages;
       if (seen_.patch != kDefaultPatch) ++seen_.swaps;
     }));
     subs_.push_back(nh.subscribe<std_msgs::String>("agents/report", 10, [this](const auto& msg) {
@@ -225,6 +229,11 @@ class StackOutcome : public ::testing::Test {
       std::lock_guard<std::mutex> lock(seen_.mutex);
       seen_.status = msg->data.substr(0, msg->data.find('\n'));
     }));
+    subs_.push_back(nh.subscribe<visualization_msgs::MarkerArray>(
+        "bt/status_marker", 10, [this](const auto& msg) {
+          std::lock_guard<std::mutex> lock(seen_.mutex);
+          if (!msg->markers.empty()) seen_.marker_text = msg->markers.front().text;
+        }));
     subs_.push_back(nh.subscribe<std_msgs::String>("operator_request", 10, [this](const auto& msg) {
       std::lock_guard<std::mutex> lock(seen_.mutex);
       seen_.operator_request = msg->data;
@@ -516,6 +525,14 @@ class StackOutcomeRun : public StackOutcome {
         EXPECT_GE(seen_.swaps, 1);
         EXPECT_LE(seen_.swaps, want.max_swaps);
       }
+      // The status and the rviz panel name the tree's version as its .btlog does: one
+      // version per /bt/tree message, the baseline first.
+      const std::string kind = seen_.tree_messages == 1       ? "baseline"
+                               : seen_.patch == kDefaultPatch ? "default"
+                                                              : "patch";
+      const std::string version = "[tree_" + std::to_string(seen_.tree_messages) + "_" + kind + "]";
+      EXPECT_NE(seen_.status.find(version), std::string::npos) << seen_.status;
+      EXPECT_NE(seen_.marker_text.find(version), std::string::npos) << seen_.marker_text;
       EXPECT_GE(seen_.reports, want.min_runs);
       if (want.max_runs >= 0) {
         EXPECT_LE(seen_.reports, want.max_runs);

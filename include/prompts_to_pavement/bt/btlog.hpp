@@ -49,9 +49,31 @@ class BtlogWriter : public TransitionLogger {
   Duration flushed_at_;  ///< the tree clock at the last flush
 };
 
+/// One version of a running tree: the n-th since it was loaded (1: as loaded; each swap and
+/// each return to a slot's default makes the next) and the caller's word for it (baseline,
+/// patch, default).
+struct TreeVersion {
+  int number = 0;
+  std::string kind;
+  /// "tree_<n>_<kind>": the name of its .btlog and how the stacks' status names it.
+  std::string name() const;
+};
+
+/// Numbers the versions of one tree in order.
+class TreeVersions {
+ public:
+  /// The next version, of `kind`; it is the current one from now on.
+  const TreeVersion& next(std::string_view kind);
+  /// Number 0 before the first.
+  const TreeVersion& current() const { return current_; }
+
+ private:
+  TreeVersion current_;
+};
+
 /// The .btlog files of one tree, one per version, in a folder: tree_1_baseline.btlog, then
-/// tree_2_patch.btlog at a swap, and so on (the kind is the caller's word). Use from the
-/// thread that ticks the tree; the tree must outlive the series.
+/// tree_2_patch.btlog at a swap, and so on (TreeVersion::name). Use from the thread that
+/// ticks the tree; the tree must outlive the series.
 class BtlogSeries {
  public:
   BtlogSeries(Tree& tree, std::filesystem::path folder);
@@ -59,10 +81,10 @@ class BtlogSeries {
   BtlogSeries(const BtlogSeries&) = delete;
   BtlogSeries& operator=(const BtlogSeries&) = delete;
 
-  /// Closes the current file and starts "tree_<n>_<kind>.btlog" with the tree as it is
+  /// Closes the current file and starts "<version's name>.btlog" with the tree as it is
   /// now; returns its path, or why it cannot be written (nothing is logged until the next
   /// version then).
-  Expected<std::filesystem::path> startVersion(std::string_view kind);
+  Expected<std::filesystem::path> startVersion(const TreeVersion& version);
   /// The files started so far, in order.
   const std::vector<std::filesystem::path>& files() const { return files_; }
 
@@ -72,7 +94,6 @@ class BtlogSeries {
   std::filesystem::path folder_;
   std::shared_ptr<BtlogWriter> current_;
   std::vector<std::filesystem::path> files_;
-  int versions_ = 0;
 };
 
 /// One node of a .btlog's tree, from its XML.

@@ -6,7 +6,8 @@
 
 namespace p2p::eval {
 
-/// Bars of the pass rate per family, one bar per mode (BGR image).
+/// Horizontal bars of the pass rate per family and over all, one bar per mode, the legend
+/// above them (BGR image).
 cv::Mat plotPassRates(const SuiteSummary& summary);
 /// Generation time and tokens per agent: mean bars with a p95 tick (BGR image).
 cv::Mat plotAgentCosts(const SuiteSummary& summary);

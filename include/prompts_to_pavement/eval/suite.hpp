@@ -57,8 +57,8 @@ world::Result<std::vector<runner::RunRecord>> readResults(const std::string& pat
 /// (file and mode) present in two folders is an error: shards must not overlap.
 world::Result<std::vector<runner::RunRecord>> mergeResults(const std::vector<std::string>& dirs);
 
-/// results.jsonl, summary.md, summary.json, pass_rate.png and agent_costs.png into `dir`;
-/// returns the paths written.
+/// results.jsonl, summary.md, summary.json, report.html (reportHtml), pass_rate.png and
+/// agent_costs.png into `dir`; returns the paths written.
 world::Result<std::vector<std::string>> writeSuiteOutputs(
     const std::vector<runner::RunRecord>& records, const std::string& dir);
 

@@ -83,8 +83,37 @@ struct SuiteSummary {
 };
 
 SuiteSummary summarize(const std::vector<runner::RunRecord>& records);
+
+/// One part of the summary as text: a heading, a paragraph, a table, a list. summary.md and
+/// report.html render the same parts, so both show the same numbers.
+struct SummarySection {
+  std::string id;     ///< a name for the part ("pass_rates", "table_1", ...)
+  std::string title;  ///< empty: the part goes on from the one before, without a heading
+  int level = 2;      ///< the heading's level
+  std::string intro;  ///< a paragraph before the table; `backticks` mark names
+  std::vector<std::string> header;  ///< the table's columns; empty: no table
+  std::vector<std::vector<std::string>> rows;
+  bool total_row = false;          ///< the last row is the total of the others (shown bold)
+  std::vector<std::string> items;  ///< a list after the table
+  std::string if_no_items;         ///< shown instead of an empty list; empty: nothing
+  std::string outro;               ///< a paragraph at the end
+};
+/// "<n> runs, <p> passed (<x> %)", and how many more had unusable input, as a sentence.
+std::string summaryHeadline(const SuiteSummary& summary);
+/// The parts of the summary in reading order: pass rates per family, driving scores, the
+/// scored infractions, driving against traffic, operator causes, Table I, the monitor's
+/// interventions, the runs that did not pass, unusable input.
+std::vector<SummarySection> summarySections(const SuiteSummary& summary);
+/// The modes in the order a reader compares them: the baseline first.
+std::vector<std::string> modeOrder(const SuiteSummary& summary);
+
 std::string toMarkdown(const SuiteSummary& summary);
 nlohmann::json toJson(const SuiteSummary& summary);
+
+/// The run's family, "unlabelled" when its scenario names none.
+std::string familyOf(const runner::RunRecord& record);
+/// `value` with `digits` decimals, as the summaries print numbers.
+std::string fixed(double value, int digits);
 
 /// True for a run whose input was unusable rather than a run of the stack.
 bool isUnusableInput(const runner::RunRecord& record);

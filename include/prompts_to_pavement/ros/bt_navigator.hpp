@@ -129,8 +129,9 @@ class BtNavigator {
   double patch_deadline_s_ = 0.0;
   int swap_count_ = 0;
   std::map<std::string, std::unique_ptr<bt::PatchSlot>> slots_;  ///< each slot ever patched
-  std::unique_ptr<bt::BtlogSeries> btlogs_;                      ///< with ~btlog_dir
-  std::unique_ptr<monitor::GrootServer> groot_;                  ///< with ~groot
+  bt::TreeVersions tree_versions_;           ///< the status names the current one, as its .btlog
+  std::unique_ptr<bt::BtlogSeries> btlogs_;  ///< with ~btlog_dir
+  std::unique_ptr<monitor::GrootServer> groot_;  ///< with ~groot
   /// The operator instruction the patch in the AgentPatch slot was made for.
   std::optional<std::string> instruction_;
 
