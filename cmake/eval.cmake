@@ -17,7 +17,8 @@ add_dependencies(p2p_eval_main p2p_run_scenario)
 install(TARGETS p2p_eval_main RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 p2p_add_gtest(test_eval SOURCES test/eval/test_scores.cpp test/eval/test_scene_generator.cpp
-  test/eval/test_suite.cpp test/eval/test_diff.cpp test/eval/test_report_html.cpp LIBS p2p_eval gtest_main)
+  test/eval/test_suite.cpp test/eval/test_diff.cpp test/eval/test_report_html.cpp LIBS p2p_eval
+  opencv_imgproc gtest_main)
 if(TARGET test_eval)
   add_dependencies(test_eval p2p_run_scenario p2p_eval_main)
   target_compile_definitions(test_eval PRIVATE P2P_RUN_SCENARIO="$<TARGET_FILE:p2p_run_scenario>"

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
+#include <opencv2/imgproc.hpp>
 
+#include "prompts_to_pavement/eval/plots.hpp"
 #include "prompts_to_pavement/eval/scores.hpp"
 #include "prompts_to_pavement/eval/summary.hpp"
 
@@ -156,6 +158,47 @@ TEST(Summary, UnusableInputIsListedApartAndLeftOutOfRatesAndScores) {
   const std::string xml = toJUnitXml({broken}, "suite");
   EXPECT_NE(xml.find("failures=\"0\" errors=\"1\""), std::string::npos) << xml;
   EXPECT_NE(xml.find("<error message="), std::string::npos) << xml;
+}
+
+/// Runs of pixels of `color` down column x.
+int verticalRuns(const cv::Mat& image, int x, const cv::Vec3b& color) {
+  int runs = 0;
+  bool inside = false;
+  for (int y = 0; y < image.rows; ++y) {
+    const bool hit = image.at<cv::Vec3b>(y, x) == color;
+    runs += hit && !inside ? 1 : 0;
+    inside = hit;
+  }
+  return runs;
+}
+
+TEST(Plots, PassRatesGiveEveryFamilyItsOwnBarsRightOfTheLongestName) {
+  const std::string long_name = "static_blocker_beside_a_parked_bus_on_a_narrow_two_lane_road";
+  std::vector<RunRecord> records;
+  for (int f = 0; f < 20; ++f) {
+    const std::string family = f == 7 ? long_name : "family_" + std::to_string(f);
+    for (const char* mode : {"baseline", "agentic"}) {
+      records.push_back(record("s" + std::to_string(f), family, mode, true, 1.0));
+    }
+  }
+  const cv::Mat image = plotPassRates(summarize(records));
+  const cv::Vec3b baseline(200, 130, 40);
+  const cv::Vec3b agentic(60, 170, 60);
+  // The bars start where the "all" row's baseline bar does, at the bottom.
+  int bars_left = image.cols;
+  for (int y = image.rows - 40; y < image.rows; ++y) {
+    for (int x = 0; x < image.cols; ++x) {
+      if (image.at<cv::Vec3b>(y, x) == baseline) bars_left = std::min(bars_left, x);
+    }
+  }
+  int baseline_of_text = 0;
+  const int name_width =
+      cv::getTextSize(long_name, cv::FONT_HERSHEY_SIMPLEX, 0.45, 1, &baseline_of_text).width;
+  EXPECT_GT(bars_left, 10 + name_width);
+  // Down a column through every bar (clear of the legend's swatches): one bar per family and
+  // mode and one for all, none merged with another.
+  EXPECT_EQ(verticalRuns(image, bars_left + 100, baseline), 21);
+  EXPECT_EQ(verticalRuns(image, bars_left + 100, agentic), 21);
 }
 
 TEST(JUnit, EachRunIsATestCaseAndEachMissAFailureWithItsVerdict) {
