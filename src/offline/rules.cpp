@@ -108,17 +108,38 @@ struct RoadFacts {
     }
     return best;
   }
-  /// The lane left of ours a pass uses (oncoming or ours), past the lanes of our direction
-  /// in `taken`; null when there is none.
+  /// The lane a pass uses, from the lanes' directions alone (left- and right-hand traffic
+  /// alike): the nearest lane of our direction on either side that is not in `taken`, else
+  /// the nearest oncoming lane (the pass crosses the lanes of ours between); null when the
+  /// road has neither. Of two free lanes of ours equally near, the one toward the oncoming
+  /// lanes, the side overtaking traffic uses.
   const LaneFact* passLane(const std::set<std::string>& taken = {}) const {
     const LaneFact* ours = ourLane();
+    if (!ours) return nullptr;
+    const double oncoming_side = oncomingSide();
     const LaneFact* best = nullptr;
+    auto better = [&](const LaneFact& fact) {
+      if (!best) return true;
+      if (fact.ours != best->ours) return fact.ours;
+      const double distance = std::abs(fact.centre_m - ours->centre_m);
+      const double best_distance = std::abs(best->centre_m - ours->centre_m);
+      if (std::abs(distance - best_distance) > 1e-6) return distance < best_distance;
+      return (fact.centre_m - ours->centre_m) * oncoming_side > 0.0;
+    };
     for (const auto& fact : lanes) {
-      if (!ours || fact.centre_m <= ours->centre_m) continue;
-      if (fact.ours && taken.count(fact.id) != 0) continue;
-      if (!best || fact.centre_m < best->centre_m) best = &fact;
+      if (&fact == ours || (fact.ours && taken.count(fact.id) != 0)) continue;
+      if (better(fact)) best = &fact;
     }
     return best;
+  }
+  /// +1 when the oncoming lanes lie left of our lane, -1 right (left-hand traffic), 0 on a
+  /// road without them.
+  double oncomingSide() const {
+    const LaneFact* ours = ourLane();
+    for (const auto& fact : lanes) {
+      if (!fact.ours && ours) return fact.centre_m > ours->centre_m ? 1.0 : -1.0;
+    }
+    return 0.0;
   }
   std::string laneAt(double lateral_m) const {
     for (const auto& fact : lanes) {
@@ -471,7 +492,7 @@ json planFromScene(const json& descriptor_answer, const json& grounded,
     return stop_plan("the scene is critical but no obstacle blocks lane " + our_lane + ".");
   }
   if (!pass_lane && instruction.find("shoulder") == std::string::npos) {
-    return stop_plan("lane " + our_lane + " is blocked and the map has no lane left of it.");
+    return stop_plan("lane " + our_lane + " is blocked and the map has no other lane to pass in.");
   }
 
   const json& blocker = blockers.front();
@@ -504,7 +525,7 @@ json planFromScene(const json& descriptor_answer, const json& grounded,
   if (!taken.empty() && instruction.find("shoulder") == std::string::npos) {
     pass_lane = road.passLane(taken);
     if (!pass_lane) {
-      return stop_plan("lane " + our_lane + " is blocked and every lane left of it is taken " +
+      return stop_plan("lane " + our_lane + " is blocked and every other lane is taken " +
                        "beside the blockage.");
     }
   }

@@ -24,18 +24,21 @@ SensedScene senseScenarioFile(const std::string& path, double distance_m,
   const world::Road& road = scenario->road;
   const auto ego_lane = road.laneAt({scenario->ego.x, scenario->ego.y});
   if (!ego_lane) throw std::runtime_error(path + ": ego start is not on a lane");
+  // Stations grow along the map's centerline; ahead is the other way in a backward lane.
+  const double ahead = ego_lane->lane->direction == world::LaneDirection::forward ? 1.0 : -1.0;
   double camera_station =
-      road.locate({scenario->ego.x, scenario->ego.y}).station_m + camera.mount().forward_m;
+      road.locate({scenario->ego.x, scenario->ego.y}).station_m + ahead * camera.mount().forward_m;
   if (!scenario->obstacles.empty()) {
     const world::Obstacle& target = scenario->obstacles.front();
-    camera_station =
-        road.locate({target.pose.x, target.pose.y}).station_m - 0.5 * target.length - distance_m;
+    camera_station = road.locate({target.pose.x, target.pose.y}).station_m -
+                     ahead * (0.5 * target.length + distance_m);
   }
-  SensedScene sensed{cv::Mat(),
-                     road.lanePoseAt(*ego_lane->lane, camera_station - camera.mount().forward_m),
-                     {},
-                     road,
-                     world::egoLaneDirection(scenario.value())};
+  SensedScene sensed{
+      cv::Mat(),
+      road.lanePoseAt(*ego_lane->lane, camera_station - ahead * camera.mount().forward_m),
+      {},
+      road,
+      world::egoLaneDirection(scenario.value())};
   sensed.frame =
       sim::CameraRenderer(camera).render(road, scenario->obstacles, 0.0, sensed.vehicle_pose);
   std::vector<geometry::OrientedBox> boxes;

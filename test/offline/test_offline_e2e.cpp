@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "prompts_to_pavement/agents/bt_validator.hpp"
@@ -11,6 +12,8 @@
 #include "prompts_to_pavement/nav/grounded_context.hpp"
 #include "prompts_to_pavement/nav/register_nodes.hpp"
 #include "prompts_to_pavement/offline/backend.hpp"
+#include "prompts_to_pavement/offline/rules.hpp"
+#include "prompts_to_pavement/offline/scene_vision.hpp"
 #include "prompts_to_pavement/sim/lidar.hpp"
 #include "rendered_frames.hpp"
 
@@ -315,6 +318,93 @@ TEST(OfflineShapes, ThePipelineReadsTheSceneFromTheGroundedContext) {
   EXPECT_EQ(answer["objects"][1]["lane"], "ego");
   EXPECT_EQ(answer["objects"][1]["distance_m"], 25.0);
   EXPECT_FALSE(reply.body.contains("usage"));
+}
+
+// The Descriptor's and the Planner's answers for the frame and the grounded context of a car
+// `distance_m` behind the first obstacle of config/scenarios/<name>.yaml, as the backend
+// reads a request.
+struct RoadAnswers {
+  nlohmann::json scene;
+  nlohmann::json plan;
+};
+RoadAnswers answersFor(const std::string& name, double distance_m) {
+  const auto sensed = testing::senseScenarioFile(
+      std::string(P2P_SOURCE_DIR) + "/config/scenarios/" + name + ".yaml", distance_m,
+      cameraAt(kDefaultMount));
+  const auto grounded = groundedOf(sensed);
+  const auto camera = sim::CameraModel::withResolution(sensed.frame.cols, sensed.frame.rows);
+  SceneGeometry geometry = analyseFrame(sensed.frame, camera);
+  geometry.track_shapes = readTrackShapes(sensed.frame, camera, grounded);
+  RoadAnswers answers;
+  answers.scene = describeScene(geometry, grounded);
+  answers.plan = planFromScene(answers.scene, grounded, "");
+  return answers;
+}
+
+std::vector<std::string> planSteps(const RoadAnswers& answers) {
+  return answers.plan["subgoals"].get<std::vector<std::string>>();
+}
+
+TEST(OfflineRoadLayouts, LeftHandTrafficIsPassedThroughTheOncomingLaneOnOurRight) {
+  const auto answers = answersFor("traffic_side_left_hand_truck", 20.0);
+  EXPECT_TRUE(answers.scene["isCritical"].get<bool>());
+  EXPECT_EQ(answers.scene["objects"][1]["lane"], "ego");
+  EXPECT_EQ(planSteps(answers),
+            (std::vector<std::string>{
+                "Wait up to 10 s for the ego lane to be clear for 25 m.",
+                "Set the lane policy to allow_oncoming.",
+                "Pass the truck through the oncoming lane once that lane is clear (at most 60 s), "
+                "assuming 12 m of it, and get back into the ego lane behind it.",
+                "Restore the keep_lane lane policy."}))
+      << answers.plan.dump();
+}
+
+TEST(OfflineRoadLayouts, OurLaneAsTheMapsBackwardLaneIsPassedLikeAForwardOne) {
+  const auto answers = answersFor("traffic_side_backward_lane_truck", 20.0);
+  EXPECT_TRUE(answers.scene["isCritical"].get<bool>());
+  EXPECT_EQ(answers.scene["objects"][1]["lane"], "westbound");
+  const auto steps = planSteps(answers);
+  ASSERT_EQ(steps.size(), 4u) << answers.plan.dump();
+  EXPECT_EQ(steps[1], "Set the lane policy to allow_oncoming.");
+  EXPECT_EQ(steps[2].rfind("Pass the truck through the eastbound lane once that lane is clear", 0),
+            0u)
+      << steps[2];
+}
+
+TEST(OfflineRoadLayouts, OnTwoPlusTwoLanesTheFreeLaneOfOursOnTheRightIsUsedBeforeTheOncomingOne) {
+  const auto answers = answersFor("four_lane_right_free", 20.0);
+  const auto steps = planSteps(answers);
+  ASSERT_EQ(steps.size(), 4u) << answers.plan.dump();
+  EXPECT_EQ(steps[1], "Set the lane policy to keep_lane.");
+  EXPECT_EQ(steps[2].rfind("Pass the truck through the outer lane once that lane is clear", 0), 0u)
+      << steps[2];
+  EXPECT_EQ(steps[3], "Restore the keep_lane lane policy.");
+}
+
+TEST(OfflineRoadLayouts, OnTwoPlusTwoLanesTheFreeLaneOfOursOnTheLeftIsUsed) {
+  const auto answers = answersFor("four_lane_left_free", 20.0);
+  const auto steps = planSteps(answers);
+  ASSERT_EQ(steps.size(), 4u) << answers.plan.dump();
+  EXPECT_EQ(steps[1], "Set the lane policy to keep_lane.");
+  EXPECT_EQ(steps[2].rfind("Pass the bus through the inner lane once that lane is clear", 0), 0u)
+      << steps[2];
+}
+
+TEST(OfflineRoadLayouts, WithBothLanesOfOursTakenThePassUsesTheNearestOncomingLaneOnEitherSide) {
+  for (const std::string name : {"four_lane_both_blocked", "four_lane_left_hand_both_blocked"}) {
+    const auto answers = answersFor(name, 20.0);
+    const auto steps = planSteps(answers);
+    ASSERT_GE(steps.size(), 3u) << name << ": " << answers.plan.dump();
+    const auto pass = std::find_if(steps.begin(), steps.end(), [](const std::string& step) {
+      return step.rfind("Pass the ", 0) == 0;
+    });
+    ASSERT_NE(pass, steps.end()) << name << ": " << answers.plan.dump();
+    EXPECT_NE(pass->find(" through the oncoming_inner lane "), std::string::npos)
+        << name << ": " << *pass;
+    EXPECT_NE(std::find(steps.begin(), steps.end(), "Set the lane policy to allow_oncoming."),
+              steps.end())
+        << name;
+  }
 }
 
 }  // namespace

@@ -291,8 +291,8 @@ TEST(OfflineRules, ALaneOfOursTakenBesideTheBlockageIsCrossedToTheOncomingOne) {
       sceneWith({object("fire_truck", "r1", 20.0), object("bus", "r2", 22.0, 3.0)}), one_way, "");
   ASSERT_EQ(subgoalsOf(none).size(), 2u);
   EXPECT_EQ(subgoalsOf(none)[1],
-            "Request an operator: lane r1 is blocked and every lane left of it is taken beside "
-            "the blockage.");
+            "Request an operator: lane r1 is blocked and every other lane is taken beside the "
+            "blockage.");
 }
 
 TEST(OfflineRules, ARoadClosedInEveryLaneCallsTheOperator) {
@@ -351,16 +351,54 @@ TEST(OfflineRules, ConesNarrowingOurLaneArePassedSlowlyInTheNextLaneOfOurs) {
                 "Restore the keep_lane lane policy.", "Remove the speed limit."}));
 }
 
-TEST(OfflineRules, ASlowVehicleAheadGetsAGraceWaitBeforeThePass) {
+TEST(OfflineRules, ASlowVehicleAheadGetsAGraceWaitBeforeThePassInTheFreeLaneOfOursOnTheRight) {
   const auto grounded = threeLaneRoad("r2", "ours", nlohmann::json::array());
   const auto plan = planFromScene(sceneWith({object("car", "r2", 30.0)}), grounded, "");
   const auto subgoals = subgoalsOf(plan);
   ASSERT_EQ(subgoals.size(), 4u);
   EXPECT_EQ(subgoals[0], "Wait up to 10 s for the r2 lane to be clear for 35 m.");
+  EXPECT_EQ(subgoals[1], "Set the lane policy to keep_lane.");
+  EXPECT_EQ(subgoals[2],
+            "Pass the car through the r1 lane once that lane is clear (at most 60 s), assuming "
+            "5 m of it, and get back into the r2 lane behind it.");
+}
+
+TEST(OfflineRules, WithTheLaneOfOursOnTheRightTakenTooThePassGoesToTheOncomingLane) {
+  const auto grounded = threeLaneRoad("r2", "ours", nlohmann::json::array());
+  auto beside = object("truck", "r1", 31.0, -3.0);
+  beside["symbol"] = "T1";
+  const auto plan = planFromScene(sceneWith({object("car", "r2", 30.0), beside}), grounded, "");
+  const auto subgoals = subgoalsOf(plan);
+  ASSERT_EQ(subgoals.size(), 4u);
   EXPECT_EQ(subgoals[1], "Set the lane policy to allow_oncoming.");
   EXPECT_EQ(subgoals[2],
             "Pass the car through the o1 lane once that lane is clear (at most 60 s), assuming "
             "5 m of it, and get back into the r2 lane behind it.");
+}
+
+// Left-hand traffic as the map gives it: our lane left of the centre line, the oncoming one
+// on our right; the lanes' directions name the pass lane.
+TEST(OfflineRules, InLeftHandTrafficTheOncomingLaneOnOurRightIsThePassLane) {
+  const nlohmann::json grounded = {
+      {"ego", {{"lane", "near"}, {"lane_direction", "ours"}, {"offset_from_lane_centre_m", 0.0}}},
+      {"road",
+       {{"lanes_left_to_right",
+         {{{"id", "near"},
+           {"direction", "ours"},
+           {"width_m", 3.5},
+           {"centre_left_of_car_lane_m", 0.0}},
+          {{"id", "far"},
+           {"direction", "oncoming"},
+           {"width_m", 3.5},
+           {"centre_left_of_car_lane_m", -3.5}}}}}},
+      {"tracks", nlohmann::json::array()}};
+  const auto plan = planFromScene(sceneWith({object("fire_truck", "near", 25.0)}), grounded, "");
+  EXPECT_EQ(subgoalsOf(plan),
+            (std::vector<std::string>{
+                "Set the lane policy to allow_oncoming.",
+                "Pass the fire truck through the far lane once that lane is clear (at most 60 s), "
+                "assuming 10 m of it, and get back into the near lane behind it.",
+                "Restore the keep_lane lane policy."}));
 }
 
 TEST(OfflineRules, WithTheGroundedContextABlockedLaneStaysCriticalUnderAnotherPalette) {

@@ -44,9 +44,10 @@ nlohmann::json describeScene(const SceneGeometry& scene, const nlohmann::json& g
 /// outside a lane of its direction returns first; a road closed in every lane calls the
 /// operator (a barrier or cone closes each lane its LiDAR track leaves narrower than
 /// pass_width_m, anything else the lane it is in); a pedestrian or cyclist who may leave gets a
-/// bounded wait; otherwise the blocker is passed in the lane left of ours, past lanes of ours
-/// closed or taken beside it (a vehicle that may move on gets a bounded wait first, cones are
-/// passed slowly).
+/// bounded wait; otherwise the blocker is passed in the nearest lane of our direction on
+/// either side that is not closed or taken beside it, else in the nearest oncoming lane: the
+/// lanes' directions in the map decide, never left or right (a vehicle that may move on gets a
+/// bounded wait first, cones are passed slowly).
 nlohmann::json planFromScene(const nlohmann::json& descriptor_answer,
                              const nlohmann::json& grounded,
                              const std::string& operator_instruction,
