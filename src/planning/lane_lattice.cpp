@@ -290,6 +290,12 @@ class LaneLattice {
 std::optional<Path> planOnLaneLattice(const geometry::Pose2D& start, const geometry::Pose2D& goal,
                                       const world::Road& road, const Costmap& costmap,
                                       const PlannerSettings& settings) {
+  // The lattice runs along the centerline: a car whose lanes run against it (the map's
+  // backward lanes) searches the same road described from its other end.
+  const double heading = road.centerline().project({start.x, start.y}).heading_rad;
+  if (std::abs(geometry::angleDifference(start.yaw, heading)) > 0.5 * geometry::kPi) {
+    return LaneLattice(world::reversed(road), costmap, settings).plan(start, goal);
+  }
   return LaneLattice(road, costmap, settings).plan(start, goal);
 }
 

@@ -15,6 +15,8 @@ namespace p2p::planning {
 /// profile (zero curvature at both ends). The cheapest sequence is found by dynamic
 /// programming over the stations; edges are checked against the costmap lazily, only when
 /// they lie on the current best sequence, which is re-searched after each invalid edge.
+/// A start heading against the centerline searches along the road described from its other
+/// end (world::reversed), so the map's backward lanes plan as its forward ones do.
 /// Returns nullopt when the query is not road-shaped (goal behind the start, headings
 /// against the road) or no sequence is collision-free.
 std::optional<Path> planOnLaneLattice(const geometry::Pose2D& start, const geometry::Pose2D& goal,

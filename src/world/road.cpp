@@ -203,4 +203,16 @@ geometry::Pose2D Road::lanePoseAt(const Lane& lane, double station_m) const {
   return {center.x(), center.y(), yaw};
 }
 
+Road reversed(const Road& road) {
+  std::vector<Vec2> points = road.givenCenterline().points();
+  std::reverse(points.begin(), points.end());
+  std::vector<Lane> lanes = road.lanes();
+  for (Lane& lane : lanes) {
+    lane.offset = -lane.offset;
+    lane.direction =
+        lane.direction == LaneDirection::forward ? LaneDirection::backward : LaneDirection::forward;
+  }
+  return Road(geometry::Polyline(std::move(points)), std::move(lanes), road.shoulderWidth());
+}
+
 }  // namespace p2p::world

@@ -242,6 +242,43 @@ TEST(Planner, OpenRoadUnderKeepLaneStaysOnTheLaneCentre) {
   }
 }
 
+TEST(Planner, TheMapsBackwardLaneIsPlannedOnTheLaneLatticeToo) {
+  // The car drives the lane at +1.75 against the centerline (toward -x).
+  const world::Road road = test::makeTwoLaneRoad(100.0);
+  const Costmap costmap = makeRoadCostmap(road, 0.2, footprintOf(world::VehicleParams{}), {},
+                                          world::LaneDirection::backward);
+  const Planner planner(PlannerSettings{}, &road);
+  const PlanResult result =
+      planner.plan({90.0, 1.75, geometry::kPi}, {10.0, 1.75, geometry::kPi}, costmap);
+  ASSERT_TRUE(result.ok()) << result.failure().message;
+  EXPECT_EQ(result.stage(), PlanStage::lane_lattice);
+  EXPECT_NEAR(result.path().length(), 80.0, 0.01);
+  EXPECT_NEAR(result.path().poses.front().x, 90.0, 1e-6);
+  EXPECT_NEAR(result.path().poses.back().x, 10.0, 1e-6);
+  for (const Pose2D& pose : result.path().poses) {
+    EXPECT_NEAR(pose.y, 1.75, 1e-6);
+    EXPECT_NEAR(std::abs(pose.yaw), geometry::kPi, 1e-6);
+  }
+}
+
+TEST(Planner, ATruckInTheMapsBackwardLaneIsPassedOnTheLaneLattice) {
+  const world::Road road = test::makeTwoLaneRoad(200.0);
+  Costmap costmap = makeRoadCostmap(road, 0.2, footprintOf(world::VehicleParams{}), {},
+                                    world::LaneDirection::backward);
+  costmap.setLanePolicy(LanePolicy::allow_oncoming);
+  const std::vector<world::Obstacle> obstacles = {
+      makeObstacle(world::ObstacleType::truck, 120.0, 1.75, geometry::kPi, 10.0, 2.5)};
+  costmap.markBoxes(footprints(obstacles));
+  const Planner planner(PlannerSettings{}, &road);
+  const PlanResult result =
+      planner.plan({150.0, 1.75, geometry::kPi}, {90.0, 1.75, geometry::kPi}, costmap);
+  ASSERT_TRUE(result.ok()) << result.failure().message;
+  EXPECT_EQ(result.stage(), PlanStage::lane_lattice);
+  for (const Pose2D& pose : result.path().poses) {
+    ASSERT_FALSE(collidesInWorld(pose, road, obstacles)) << "(" << pose.x << ", " << pose.y << ")";
+  }
+}
+
 TEST(Planner, PassesABlockageOnACurvedRoad) {
   // A quarter circle of 80 m radius, sampled every 2 degrees.
   std::vector<geometry::Vec2> centerline;

@@ -380,5 +380,26 @@ TEST(Collision, MovingObstacleHitsOnlyWhenItArrives) {
   EXPECT_FALSE(collidesWithObstacle(parked, scenario.obstacles, 8.0));
 }
 
+TEST(Road, TheRoadDescribedFromItsOtherEndKeepsEveryPointInItsLane) {
+  const Road road(
+      geometry::Polyline({{0.0, 0.0}, {60.0, 0.0}, {100.0, 30.0}}),
+      {{"east", -1.75, 3.5, LaneDirection::forward}, {"west", 1.75, 3.5, LaneDirection::backward}},
+      1.0);
+  const Road other = reversed(road);
+  EXPECT_NEAR(other.length(), road.length(), 1e-6);
+  EXPECT_NEAR(other.givenCenterline().points().front().x(), 100.0, 1e-12);
+  EXPECT_EQ(other.findLane("east")->direction, LaneDirection::backward);
+  EXPECT_DOUBLE_EQ(other.findLane("east")->offset, 1.75);
+  for (const Vec2 point : {Vec2(20.0, -1.75), Vec2(20.0, 1.75), Vec2(85.0, 17.0)}) {
+    const auto before = road.laneAt(point);
+    const auto after = other.laneAt(point);
+    ASSERT_TRUE(before && after);
+    EXPECT_EQ(after->lane->id, before->lane->id);
+    EXPECT_NEAR(
+        std::abs(geometry::angleDifference(after->travel_heading_rad, before->travel_heading_rad)),
+        0.0, 1e-6);
+  }
+}
+
 }  // namespace
 }  // namespace p2p::world

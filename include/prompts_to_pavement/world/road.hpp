@@ -123,4 +123,10 @@ class Road {
   geometry::Polyline right_edge_;
 };
 
+/// The same road described from its other end: the given centerline drawn the other way,
+/// each lane's offset negated and its direction flipped, so every point keeps its lane and
+/// every lane the way its traffic drives. Road-frame searches that run along the centerline
+/// use it for a car whose lanes run against it.
+Road reversed(const Road& road);
+
 }  // namespace p2p::world
