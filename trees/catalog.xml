@@ -72,7 +72,7 @@
             <input_port name="max_failures" type="int" default="1">Failed children that make the node fail; negative counts from the number of children (-1: all)</input_port>
         </Control>
         <Action ID="PassObstacle" description="Passes what blocks the car&apos;s lane through lane (planned, replanned each second as more of it is seen) and returns to the own lane return_gap beyond it; first waits, stopped in its lane, at most wait_timeout for the pass lane to clear.">
-            <input_port name="lane" type="std::string" default="left">Lane to pass in: a lane id of the road map (e.g. oncoming), or left / right of the current lane. The lane policy must allow it.</input_port>
+            <input_port name="lane" type="std::string" default="overtaking">Lane to pass in: a lane id of the road map (e.g. oncoming), left / right of the current lane, or overtaking: the one beside it toward the oncoming lanes. The lane policy must allow it.</input_port>
             <input_port name="return_gap" type="double" default="20" min="8" max="60">Road length beyond the blockage's far end at which the car is back in its own lane, m.</input_port>
             <input_port name="assumed_length" type="double" default="12" min="0" max="40">Length assumed for the blockage beyond its first return until its far end is seen, m.</input_port>
             <input_port name="look_ahead" type="double" default="60" min="5" max="150">How far ahead the blockage may begin, m.</input_port>

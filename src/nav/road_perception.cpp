@@ -126,6 +126,25 @@ double RoadPerception::travelSign() const {
   return own_direction_ == world::LaneDirection::forward ? 1.0 : -1.0;
 }
 
+bool RoadPerception::oncomingOnTheRight() const {
+  // Mean offsets, left of our direction of travel, of our lanes and of the oncoming ones.
+  double ours = 0.0, oncoming = 0.0;
+  int ours_count = 0, oncoming_count = 0;
+  for (const world::Lane& lane : road_.lanes()) {
+    const bool own = lane.direction == own_direction_;
+    (own ? ours : oncoming) += lane.offset * travelSign();
+    (own ? ours_count : oncoming_count) += 1;
+  }
+  return ours_count > 0 && oncoming_count > 0 && ours / ours_count > oncoming / oncoming_count;
+}
+
+double RoadPerception::ownShoulderLateral() const {
+  // Left of our direction of travel is towards larger offsets when we drive forward.
+  const bool larger_offsets = oncomingOnTheRight() == (travelSign() > 0.0);
+  return larger_offsets ? road_.edgeLeft() - shoulder_inset_m_
+                        : road_.edgeRight() + shoulder_inset_m_;
+}
+
 void RoadPerception::setScanHits(const Vec2& sensor, const std::vector<Vec2>& hits, double stamp_s,
                                  double range_m) {
   obstacle_points_ = perception::carriagewayReturns(road_, hits, settings_.curb_margin_m);
@@ -179,11 +198,13 @@ const world::Lane* RoadPerception::referenceLane(const Pose2D& car) const {
 
 const world::Lane* RoadPerception::laneNamed(const std::string& name, const Pose2D& car) const {
   if (const world::Lane* lane = road_.findLane(name)) return lane;
-  if (name != "left" && name != "right") return nullptr;
+  const bool overtaking = name == "overtaking";
+  if (name != "left" && name != "right" && !overtaking) return nullptr;
   const world::Lane* from = referenceLane(car);
   if (!from) return nullptr;
+  const bool to_the_left = overtaking ? !oncomingOnTheRight() : name == "left";
   // Left of our direction of travel is towards larger offsets when we drive forward.
-  const double side = (name == "left" ? 1.0 : -1.0) * travelSign();
+  const double side = (to_the_left ? 1.0 : -1.0) * travelSign();
   const world::Lane* beside = nullptr;
   for (const world::Lane& lane : road_.lanes()) {
     const double step = (lane.offset - from->offset) * side;
@@ -267,8 +288,7 @@ std::optional<Pose2D> RoadPerception::lanePoseAhead(const std::string& lane, dou
   const double sign = travelSign();
   double lateral = 0.0;
   if (lane == "shoulder") {
-    lateral =
-        sign > 0.0 ? road_.edgeRight() + shoulder_inset_m_ : road_.edgeLeft() - shoulder_inset_m_;
+    lateral = ownShoulderLateral();
   } else if (const world::Lane* target = laneNamed(lane, car)) {
     lateral = target->offset;
   } else {

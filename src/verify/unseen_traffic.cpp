@@ -116,7 +116,7 @@ std::vector<std::string> lanesUsedBy(const std::string& patch_xml, const Perceiv
     const std::string name = element->Name();
     if (name == "PassObstacle" || name == "ChangeLane") {
       const char* lane = element->Attribute("lane");
-      const std::string requested = lane ? lane : (name == "PassObstacle" ? "left" : "");
+      const std::string requested = lane ? lane : (name == "PassObstacle" ? "overtaking" : "");
       if (const auto id = road.resolveLane(requested, world.ego)) lanes.insert(*id);
     }
     if (name == "SetLanePolicy") {

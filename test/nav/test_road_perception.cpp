@@ -71,6 +71,37 @@ TEST(RoadPerception, ShoulderPoseLiesInsideTheEdgeOnTheRightOfTravel) {
       << "beyond the road's start";
 }
 
+// Left-hand traffic: our lane ("near", forward) left of the centerline, the oncoming one
+// ("far") right of it; the lanes' directions, not their sides, place the overtaking lane
+// and our shoulder.
+RoadPerception leftHandTraffic() {
+  return RoadPerception(world::Road(geometry::Polyline({{0.0, 0.0}, {100.0, 0.0}}),
+                                    {{"far", -1.75, 3.5, world::LaneDirection::backward},
+                                     {"near", 1.75, 3.5, world::LaneDirection::forward}},
+                                    1.0),
+                        world::LaneDirection::forward, world::VehicleParams{}, kShoulderInset_m);
+}
+
+TEST(RoadPerception, TheOvertakingLaneLiesTowardTheOncomingLanesInEitherTraffic) {
+  const Pose2D right_hand_car{20.0, -1.75, 0.0};
+  EXPECT_EQ(perceptionFor(world::LaneDirection::forward).resolveLane("overtaking", right_hand_car),
+            std::optional<std::string>("oncoming"));
+  const Pose2D backward_car{80.0, 1.75, geometry::kPi};
+  EXPECT_EQ(perceptionFor(world::LaneDirection::backward).resolveLane("overtaking", backward_car),
+            std::optional<std::string>("ego"));
+  const Pose2D left_hand_car{20.0, 1.75, 0.0};
+  EXPECT_EQ(leftHandTraffic().resolveLane("overtaking", left_hand_car),
+            std::optional<std::string>("far"));
+  EXPECT_EQ(leftHandTraffic().resolveLane("left", left_hand_car), std::nullopt);
+}
+
+TEST(RoadPerception, InLeftHandTrafficTheShoulderIsOnTheLeftOfTravel) {
+  const auto ahead = leftHandTraffic().lanePoseAhead("shoulder", 20.0, {20.0, 1.75, 0.0});
+  ASSERT_TRUE(ahead.has_value());
+  EXPECT_NEAR(ahead->x, 40.0, 1e-9);
+  EXPECT_NEAR(ahead->y, 4.5 - kShoulderInset_m, 1e-9);
+}
+
 TEST(RoadPerception, CorridorLooksAheadOfTheFrontOrBehindTheRear) {
   RoadPerception perception = perceptionFor(world::LaneDirection::forward);
   const Pose2D car{20.0, -1.75, 0.0};

@@ -106,9 +106,19 @@ class RoadPerception {
  private:
   /// +1 when the car's own lanes run along the centerline, -1 against it.
   double travelSign() const;
+  /// Whether the oncoming lanes lie right of ours in our direction of travel (left-hand
+  /// traffic), from the lanes' directions in the map; false on a road of one direction.
+  bool oncomingOnTheRight() const;
+  /// The lateral offset (from the centerline) of the shoulder point a "shoulder" query
+  /// names: beside the lanes of our direction, on the side away from the oncoming lanes (the
+  /// right of the direction of travel in right-hand traffic, the left in left-hand traffic;
+  /// the right on a road with lanes of one direction only).
+  double ownShoulderLateral() const;
   /// The lane a lane query starts from: the one the car is in, else the nearest by offset.
   const world::Lane* referenceLane(const Pose2D& car) const;
-  /// A lane id, or "left" / "right" of the reference lane in our direction of travel.
+  /// A lane id, "left" / "right" of the reference lane in our direction of travel, or
+  /// "overtaking": the lane beside it on the side of the oncoming lanes (left in right-hand
+  /// traffic, right in left-hand traffic).
   const world::Lane* laneNamed(const std::string& name, const Pose2D& car) const;
 
   world::Road road_;

@@ -214,8 +214,10 @@ class Services {
 
   /// The lane the car's reference point is in; nullopt on the shoulder or off the road.
   virtual std::optional<LaneInfo> currentLane() const = 0;
-  /// Resolves a lane name for the lane queries: a lane id of the road map, or "left" /
-  /// "right" for the lane beside the current one; nullopt when there is none.
+  /// Resolves a lane name for the lane queries: a lane id of the road map, "left" / "right"
+  /// for the lane beside the current one, or "overtaking" for the one beside it on the side of
+  /// the oncoming lanes as the map's lane directions place them (left in right-hand traffic,
+  /// right in left-hand traffic); nullopt when there is none.
   virtual std::optional<std::string> resolveLane(const std::string& lane) const = 0;
   /// Clear when the sensors see nothing in `lane` from `behind_m` behind the car to
   /// `ahead_m` ahead of it (stations along the road) and no tracked object will enter that
@@ -228,7 +230,9 @@ class Services {
   /// inside the corridor the car's footprint sweeps along its heading.
   virtual bool isObstacleAhead(double distance_m) const = 0;
   /// The pose `ahead_m` further along the road on the centre of `lane` (a lane id, "left",
-  /// "right", or "shoulder" for the shoulder on the right of the direction of travel),
+  /// "right", or "shoulder" for the shoulder beside the lanes of our direction, away from the
+  /// oncoming ones: the right of the direction of travel in right-hand traffic, the left in
+  /// left-hand traffic),
   /// heading along our direction of travel. nullopt when the lane is unknown or the point
   /// lies beyond the road's end.
   virtual std::optional<Pose2D> lanePoseAhead(const std::string& lane, double ahead_m) const = 0;

@@ -86,9 +86,10 @@ class PassObstacle : public MotionAction {
   using MotionAction::MotionAction;
 
   static bt::PortsList providedPorts() {
-    return {InputPort<std::string>("lane", "left",
+    return {InputPort<std::string>("lane", "overtaking",
                                    "Lane to pass in: a lane id of the road map (e.g. oncoming), "
-                                   "or left / right of the current lane. The lane policy must "
+                                   "left / right of the current lane, or overtaking: the one "
+                                   "beside it toward the oncoming lanes. The lane policy must "
                                    "allow it."),
             InputPort<double>("return_gap", 20.0,
                               "Road length beyond the blockage's far end at which the car is "
