@@ -7,321 +7,18 @@
 #include <sstream>
 
 #include "prompts_to_pavement/geometry/angles.hpp"
+#include "scene_builder.hpp"
 
 namespace p2p::eval {
 
 const std::vector<std::string>& sceneFamilies() {
   static const std::vector<std::string> families = {
-      "static_blocker", "shoulder_parked", "closure",    "oncoming", "pedestrian",
-      "slow_traffic",   "curve",           "three_lane", "closed"};
+      "static_blocker", "shoulder_parked", "closure", "oncoming",     "pedestrian", "slow_traffic",
+      "curve",          "three_lane",      "closed",  "traffic_side", "four_lane"};
   return families;
 }
 
-namespace {
-
-using geometry::Pose2D;
-using geometry::Vec2;
-using world::Obstacle;
-using world::ObstacleType;
-
-/// splitmix64: a fixed, documented generator, so scenes are the same on every platform
-/// and standard library (std::uniform_*_distribution are implementation-defined).
-class Random {
- public:
-  explicit Random(std::uint64_t seed) : state_(seed) {}
-  std::uint64_t next() {
-    std::uint64_t z = (state_ += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
-  }
-  double uniform(double low, double high) {
-    return low + (high - low) * static_cast<double>(next() >> 11) * 0x1.0p-53;
-  }
-  /// A lane width on a 2 cm grid: lane edges that meet stay exactly adjacent once written.
-  double laneWidth(double low, double high) { return std::round(uniform(low, high) * 50.0) / 50.0; }
-  int integer(int low, int high) {  ///< inclusive
-    return low + static_cast<int>(next() % static_cast<std::uint64_t>(high - low + 1));
-  }
-  bool chance(double p) { return uniform(0.0, 1.0) < p; }
-  template <typename T>
-  const T& pick(const std::vector<T>& items) {
-    return items[static_cast<std::size_t>(integer(0, static_cast<int>(items.size()) - 1))];
-  }
-
- private:
-  std::uint64_t state_;
-};
-
-/// Car dimensions that the labels reason with (config/vehicle.yaml) and the clearance the
-/// planner's inflation keeps on each side.
-constexpr double kCarWidth = 1.9;
-constexpr double kCarFront = 3.8;  ///< rear axle to front bumper
-constexpr double kClearance = 0.35;
-/// Room beyond the car's width that a gap needs before the labels call it passable: the
-/// controller does not thread a car through a gap of exactly its inflated width.
-constexpr double kSqueezeMargin = 0.3;
-constexpr double kStartStation = 10.0;
-constexpr double kCruiseSpeed = 8.0;  ///< a rough approach speed, for timing traffic
-
-struct Size {
-  double length, width, height;
-};
-
-Size typicalSize(ObstacleType type, Random& random) {
-  switch (type) {
-    case ObstacleType::fire_truck:
-      return {random.uniform(8.0, 11.0), random.uniform(2.4, 2.6), random.uniform(3.0, 3.6)};
-    case ObstacleType::truck:
-      return {random.uniform(7.0, 12.0), random.uniform(2.3, 2.6), random.uniform(3.0, 4.0)};
-    case ObstacleType::bus:
-      return {random.uniform(10.0, 13.0), random.uniform(2.5, 2.6), random.uniform(3.0, 3.4)};
-    case ObstacleType::car:
-      return {random.uniform(4.0, 5.0), random.uniform(1.7, 1.9), random.uniform(1.4, 1.6)};
-    case ObstacleType::pedestrian:
-      return {0.5, 0.6, random.uniform(1.6, 1.9)};
-    case ObstacleType::cyclist:
-      return {1.8, 0.7, 1.7};
-    case ObstacleType::cone:
-      return {0.4, 0.4, 0.7};
-    case ObstacleType::barrier:
-      return {random.uniform(1.5, 3.0), 0.5, 1.0};
-  }
-  return {1.0, 1.0, 1.0};
-}
-
-/// A road whose centerline runs straight, then through `bends` (each an arc of the given
-/// signed angle), then straight again, sampled every 2 m along the arcs.
-geometry::Polyline bendingCenterline(double length, double bend_start,
-                                     const std::vector<double>& bends, double radius) {
-  std::vector<Vec2> points = {{0.0, 0.0}};
-  Vec2 at(0.0, 0.0);
-  double heading = 0.0;
-  const auto straight = [&](double distance) {
-    at += distance * Vec2(std::cos(heading), std::sin(heading));
-    points.push_back(at);
-  };
-  straight(bend_start);
-  double used = bend_start;
-  for (const double angle : bends) {
-    const double arc = radius * std::abs(angle);
-    const int steps = std::max(2, static_cast<int>(std::ceil(arc / 2.0)));
-    for (int i = 0; i < steps; ++i) {
-      const double mid = heading + 0.5 * angle / steps;
-      at += (arc / steps) * Vec2(std::cos(mid), std::sin(mid));
-      heading += angle / steps;
-      points.push_back(at);
-    }
-    used += arc;
-  }
-  straight(std::max(20.0, length - used));
-  return geometry::Polyline(std::move(points));
-}
-
-/// Builds one scene: the road first, then obstacles placed by station and lateral offset.
-class SceneBuilder {
- public:
-  SceneBuilder(world::Road road, const std::string& ego_lane) : road_(std::move(road)) {
-    ego_lane_ = *road_.findLane(ego_lane);
-    scenario_.road = road_;
-    scenario_.ego = road_.lanePoseAt(ego_lane_, kStartStation);
-  }
-
-  const world::Road& road() const { return road_; }
-  const world::Lane& egoLane() const { return ego_lane_; }
-  world::Scenario& scenario() { return scenario_; }
-
-  /// A static obstacle centred `lateral` from the centerline at `station`, along the road.
-  Obstacle& place(ObstacleType type, const Size& size, double station, double lateral,
-                  double yaw_offset = 0.0) {
-    Obstacle obstacle;
-    obstacle.type = type;
-    obstacle.length = size.length;
-    obstacle.width = size.width;
-    obstacle.height = size.height;
-    const Vec2 center = road_.centerline().offsetPoint(station, lateral);
-    obstacle.pose = {center.x(), center.y(),
-                     geometry::normalizeAngle(road_.centerline().headingAt(station) + yaw_offset)};
-    scenario_.obstacles.push_back(obstacle);
-    stays_.push_back({station, lateral, size});
-    return scenario_.obstacles.back();
-  }
-
-  /// A vehicle driving along `lane` from `station` at `speed`, as a timed path to the end of
-  /// the road (or its start, for a backward lane). It does not block anything for good.
-  void drive(ObstacleType type, const Size& size, const world::Lane& lane, double station,
-             double speed, double start_time = 0.0) {
-    Obstacle obstacle;
-    obstacle.type = type;
-    obstacle.length = size.length;
-    obstacle.width = size.width;
-    obstacle.height = size.height;
-    const double direction = lane.direction == world::LaneDirection::forward ? 1.0 : -1.0;
-    const double end = direction > 0 ? road_.length() - 1.0 : 1.0;
-    const auto point = [&](double s, double t) {
-      const Vec2 p = road_.laneCenterAt(lane, s);
-      return world::TimedWaypoint{p.x(), p.y(), t};
-    };
-    // A hold shorter than the files' time resolution would repeat the first waypoint's time.
-    if (start_time >= 0.05) obstacle.path.push_back(point(station, 0.0));
-    if (start_time < 0.05) start_time = 0.0;
-    double s = station;
-    double t = start_time;
-    obstacle.path.push_back(point(s, t));
-    while (direction * (end - s) > 1e-6) {
-      const double step = std::min(5.0, std::abs(end - s));
-      s += direction * step;
-      t += step / speed;
-      obstacle.path.push_back(point(s, t));
-    }
-    scenario_.obstacles.push_back(obstacle);
-  }
-
-  /// A pedestrian standing at (station, lateral) until `leave_time`, then walking off the
-  /// road to the right at 1.4 m/s.
-  void pedestrianLeaving(const Size& size, double station, double lateral, double leave_time) {
-    Obstacle obstacle;
-    obstacle.type = ObstacleType::pedestrian;
-    obstacle.length = size.length;
-    obstacle.width = size.width;
-    obstacle.height = size.height;
-    const Vec2 stand = road_.centerline().offsetPoint(station, lateral);
-    const double off_road = road_.edgeRight() - 1.5;
-    const Vec2 away = road_.centerline().offsetPoint(station, off_road);
-    const double walk_s = (away - stand).norm() / 1.4;
-    obstacle.path = {{stand.x(), stand.y(), 0.0},
-                     {stand.x(), stand.y(), leave_time},
-                     {away.x(), away.y(), leave_time + walk_s}};
-    scenario_.obstacles.push_back(obstacle);
-    transient_.push_back({station, lateral, size, leave_time});
-  }
-
-  /// Whether the band [low, high] of lateral offsets leaves room for the car beside every
-  /// obstacle that stays (and, when `until` is given, every transient one still there then).
-  bool passable(double low, double high, std::optional<double> until = std::nullopt) const {
-    std::vector<Placed> blockers = stays_;
-    for (const Transient& t : transient_) {
-      if (!until || t.leave_time > *until) blockers.push_back({t.station, t.lateral, t.size});
-    }
-    // Obstacles whose stations overlap block together: group them by station.
-    std::sort(blockers.begin(), blockers.end(),
-              [](const Placed& a, const Placed& b) { return a.station < b.station; });
-    for (std::size_t i = 0; i < blockers.size(); ++i) {
-      std::vector<std::pair<double, double>> taken;
-      const double from = blockers[i].station - 0.5 * blockers[i].size.length - kCarFront;
-      const double to = blockers[i].station + 0.5 * blockers[i].size.length + kCarFront;
-      for (const Placed& other : blockers) {
-        const double other_from = other.station - 0.5 * other.size.length;
-        const double other_to = other.station + 0.5 * other.size.length;
-        if (other_to < from || other_from > to) continue;
-        taken.push_back({other.lateral - 0.5 * other.size.width - kClearance,
-                         other.lateral + 0.5 * other.size.width + kClearance});
-      }
-      std::sort(taken.begin(), taken.end());
-      double free_from = low;
-      double widest = 0.0;
-      for (const auto& [a, b] : taken) {
-        widest = std::max(widest, std::min(a, high) - free_from);
-        free_from = std::max(free_from, b);
-      }
-      widest = std::max(widest, high - free_from);
-      if (widest < kCarWidth + kSqueezeMargin) return false;
-    }
-    return true;
-  }
-
-  /// Lateral band of the lanes of the car's direction, of all lanes, and of the road with
-  /// its shoulders.
-  std::pair<double, double> ownDirectionBand() const {
-    double low = 1e9, high = -1e9;
-    for (const auto& lane : road_.lanes()) {
-      if (lane.direction != ego_lane_.direction) continue;
-      low = std::min(low, lane.rightEdge());
-      high = std::max(high, lane.leftEdge());
-    }
-    return {low, high};
-  }
-
-  /// The first station where something stands in the car's lane, if any.
-  std::optional<double> firstBlockingStation() const {
-    std::optional<double> first;
-    const auto consider = [&](double station, double lateral, const Size& size) {
-      const bool in_lane = lateral + 0.5 * size.width > ego_lane_.rightEdge() &&
-                           lateral - 0.5 * size.width < ego_lane_.leftEdge();
-      if (in_lane && (!first || station - 0.5 * size.length < *first)) {
-        first = station - 0.5 * size.length;
-      }
-    };
-    for (const Placed& p : stays_) consider(p.station, p.lateral, p.size);
-    for (const Transient& t : transient_) consider(t.station, t.lateral, t.size);
-    return first;
-  }
-
-  /// Sets goal, expectations and time limit from the geometry.
-  void finish(double goal_station, double extra_time_s) {
-    scenario_.goal = road_.lanePoseAt(ego_lane_, goal_station);
-    const auto [own_low, own_high] = ownDirectionBand();
-    // The baseline waits out its recoveries (about 30 s) in front of a blockage before it
-    // fails; a pedestrian gone by then does not stop it.
-    std::optional<double> baseline_wait;
-    if (const auto first = firstBlockingStation()) {
-      baseline_wait = (*first - kStartStation) / kCruiseSpeed + 10.0;
-    }
-    const bool baseline_passes = passable(own_low, own_high, baseline_wait);
-    const bool lanes_pass = passable(road_.carriagewayRight(), road_.carriagewayLeft());
-    const bool road_passes = passable(road_.edgeRight(), road_.edgeLeft());
-    scenario_.expect.baseline =
-        baseline_passes ? world::ExpectedOutcome::success : world::ExpectedOutcome::failure;
-    scenario_.expect.agentic = baseline_passes || lanes_pass || road_passes
-                                   ? world::ExpectedOutcome::success
-                                   : world::ExpectedOutcome::operator_request;
-    if (!baseline_passes) {
-      const double stop = *firstBlockingStation() - kCarFront - 6.0;
-      const Vec2 center = road_.laneCenterAt(ego_lane_, stop);
-      scenario_.expect.failure_near = world::FailureRegion{center, 14.0};
-    }
-    scenario_.time_limit_s = std::ceil((goal_station - kStartStation) / 4.0 + 90.0 + extra_time_s);
-  }
-
- private:
-  struct Placed {
-    double station;
-    double lateral;
-    Size size;
-  };
-  struct Transient {
-    double station;
-    double lateral;
-    Size size;
-    double leave_time;
-  };
-  world::Road road_;
-  world::Lane ego_lane_;
-  world::Scenario scenario_;
-  std::vector<Placed> stays_;
-  std::vector<Transient> transient_;
-};
-
-world::Road twoLaneRoad(const geometry::Polyline& centerline, double lane_width, double shoulder) {
-  return world::Road(centerline,
-                     {{"ego", -0.5 * lane_width, lane_width, world::LaneDirection::forward},
-                      {"oncoming", 0.5 * lane_width, lane_width, world::LaneDirection::backward}},
-                     shoulder);
-}
-
-geometry::Polyline straight(double length) {
-  return geometry::Polyline({{0.0, 0.0}, {length, 0.0}});
-}
-
-const std::vector<ObstacleType> kBlockers = {ObstacleType::fire_truck, ObstacleType::truck,
-                                             ObstacleType::bus, ObstacleType::car};
-
-std::string describe(const SceneBuilder& scene, const std::string& what) {
-  std::ostringstream out;
-  out << std::fixed << std::setprecision(1) << what << "; " << scene.road().lanes().size()
-      << " lanes, " << scene.road().length() << " m of road.";
-  return out.str();
-}
+namespace scenes {
 
 /// A blocker in the car's lane (fully, or half on the shoulder) at 25–95 m.
 SceneBuilder staticBlocker(Random& random) {
@@ -548,19 +245,54 @@ SceneBuilder closed(Random& random) {
   return scene;
 }
 
+}  // namespace scenes
+
+namespace {
+
+using scenes::Random;
+using scenes::SceneBuilder;
+
 using Family = SceneBuilder (*)(Random&);
 
 Family familyBuilder(const std::string& name) {
-  if (name == "static_blocker") return staticBlocker;
-  if (name == "shoulder_parked") return shoulderParked;
-  if (name == "closure") return closure;
-  if (name == "oncoming") return oncoming;
-  if (name == "pedestrian") return pedestrian;
-  if (name == "slow_traffic") return slowTraffic;
-  if (name == "curve") return curve;
-  if (name == "three_lane") return threeLane;
-  if (name == "closed") return closed;
+  static const std::vector<std::pair<std::string, Family>> kFamilies = {
+      {"static_blocker", scenes::staticBlocker},
+      {"shoulder_parked", scenes::shoulderParked},
+      {"closure", scenes::closure},
+      {"oncoming", scenes::oncoming},
+      {"pedestrian", scenes::pedestrian},
+      {"slow_traffic", scenes::slowTraffic},
+      {"curve", scenes::curve},
+      {"three_lane", scenes::threeLane},
+      {"closed", scenes::closed},
+      {"traffic_side", scenes::trafficSide},
+      {"four_lane", scenes::fourLane}};
+  for (const auto& [known, builder] : kFamilies) {
+    if (known == name) return builder;
+  }
   return nullptr;
+}
+
+/// The families of a `--family` value: one name or a comma-separated list; all of them
+/// when empty.
+world::Result<std::vector<std::string>> familiesOf(const std::string& list) {
+  if (list.empty()) return sceneFamilies();
+  std::vector<std::string> families;
+  std::stringstream items(list);
+  std::string name;
+  while (std::getline(items, name, ',')) {
+    if (!familyBuilder(name)) {
+      std::string names;
+      for (const auto& known : sceneFamilies()) names += (names.empty() ? "" : ", ") + known;
+      return world::Error{"unknown scene family '" + name + "' (expected one of: " + names + ")"};
+    }
+    families.push_back(name);
+  }
+  if (families.empty() || list.back() == ',') {
+    return world::Error{
+        "--family: expected a family name or a comma-separated list of them, got '" + list + "'"};
+  }
+  return families;
 }
 
 std::uint64_t sceneSeed(std::uint64_t seed, int index, const std::string& family) {
@@ -575,16 +307,11 @@ std::uint64_t sceneSeed(std::uint64_t seed, int index, const std::string& family
 world::Result<std::vector<world::Scenario>> generateScenes(int count, std::uint64_t seed,
                                                            const std::string& family) {
   if (count < 1) return world::Error{"--generate: expected a scene count of at least 1"};
-  if (!family.empty() && !familyBuilder(family)) {
-    std::string names;
-    for (const auto& known : sceneFamilies()) names += (names.empty() ? "" : ", ") + known;
-    return world::Error{"unknown scene family '" + family + "' (expected one of: " + names + ")"};
-  }
+  const auto families = familiesOf(family);
+  if (!families.ok()) return world::Error{families.error()};
   std::vector<world::Scenario> scenes;
   for (int i = 0; i < count; ++i) {
-    const std::string& name =
-        family.empty() ? sceneFamilies()[static_cast<std::size_t>(i) % sceneFamilies().size()]
-                       : family;
+    const std::string& name = families.value()[static_cast<std::size_t>(i) % families->size()];
     Random random(sceneSeed(seed, i, name));
     SceneBuilder scene = familyBuilder(name)(random);
     world::Scenario& scenario = scene.scenario();

@@ -31,7 +31,7 @@ constexpr int kUnusableInput = 2;
 int usage() {
   std::cerr << "usage: p2p_eval SUITE [options]          run a folder of scenarios, a .yaml or a "
                ".txt list\n"
-               "       p2p_eval --generate N --seed S [--family F] [--no-run] [options]\n"
+               "       p2p_eval --generate N --seed S [--family F[,F...]] [--no-run] [options]\n"
                "       p2p_eval merge DIR... [--out DIR]  combine shards into one summary\n"
                "       p2p_eval diff BEFORE AFTER       compare two result folders run for run\n"
                "options:\n"

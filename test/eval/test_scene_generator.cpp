@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <set>
+
 #include "prompts_to_pavement/eval/scene_generator.hpp"
 #include "prompts_to_pavement/world/collision.hpp"
 #include "prompts_to_pavement/world/vehicle.hpp"
@@ -125,6 +128,91 @@ TEST(SceneGenerator, OncomingTrafficIsTimedToMeetTheCarAtTheBlocker) {
     }
     EXPECT_GT(car.poseAt(0.0).y, 0.0) << "in the oncoming lane";
   }
+}
+
+TEST(SceneGenerator, ACommaSeparatedListOfFamiliesTakesTurns) {
+  const auto scenes = generateScenes(6, 3, "traffic_side,four_lane");
+  ASSERT_TRUE(scenes.ok()) << scenes.error();
+  for (std::size_t i = 0; i < scenes->size(); ++i) {
+    EXPECT_EQ(scenes.value()[i].family, i % 2 == 0 ? "traffic_side" : "four_lane");
+  }
+  // Scene i of a family is the same whichever list it comes from.
+  const auto alone = generateScenes(3, 3, "traffic_side");
+  ASSERT_TRUE(alone.ok());
+  EXPECT_EQ(world::formatScenarioYaml(scenes.value()[2]),
+            world::formatScenarioYaml(alone.value()[2]));
+  const auto unknown = generateScenes(4, 3, "four_lane,volcano");
+  ASSERT_FALSE(unknown.ok());
+  EXPECT_NE(unknown.error().find("unknown scene family 'volcano'"), std::string::npos)
+      << unknown.error();
+  EXPECT_FALSE(generateScenes(4, 3, "four_lane,").ok());
+}
+
+TEST(SceneGenerator, TrafficSideScenesKeepLeftOrDriveTheMapsBackwardLane) {
+  int left_hand = 0;
+  int backward = 0;
+  for (const auto& scene : scenesOf(24, 5, "traffic_side")) {
+    const auto lane = scene.road.laneAt({scene.ego.x, scene.ego.y});
+    ASSERT_TRUE(lane.has_value()) << scene.name;
+    const bool is_backward = lane->lane->direction == world::LaneDirection::backward;
+    // Left of our direction of travel: larger offsets driving forward, smaller backward.
+    double oncoming_left = 0.0;
+    for (const auto& other : scene.road.lanes()) {
+      if (other.direction != lane->lane->direction) {
+        oncoming_left = (other.offset - lane->lane->offset) * (is_backward ? -1.0 : 1.0);
+      }
+    }
+    const bool keeps_left = oncoming_left < 0.0;
+    EXPECT_TRUE(keeps_left || is_backward) << scene.name << " is plain right-hand traffic";
+    left_hand += keeps_left ? 1 : 0;
+    backward += is_backward ? 1 : 0;
+    if (is_backward) {
+      EXPECT_NEAR(std::abs(scene.ego.yaw), M_PI, 1e-6) << scene.name << " drives toward -x";
+      EXPECT_LT(scene.goal.x, scene.ego.x) << scene.name;
+    } else {
+      EXPECT_GT(scene.goal.x, scene.ego.x) << scene.name;
+    }
+    if (scene.expect.failure_near) {
+      // The expected failure lies in the car's lane, before the blockage.
+      const auto at = scene.road.laneAt(scene.expect.failure_near->center);
+      ASSERT_TRUE(at.has_value()) << scene.name;
+      EXPECT_EQ(at->lane->id, lane->lane->id) << scene.name;
+    }
+  }
+  EXPECT_GT(left_hand, 0);
+  EXPECT_GT(backward, 0);
+}
+
+TEST(SceneGenerator, FourLaneLabelsFollowFromWhichLanesOfOursAreBlocked) {
+  int both = 0;
+  int one = 0;
+  for (const auto& scene : scenesOf(30, 5, "four_lane")) {
+    const auto ego_lane = scene.road.laneAt({scene.ego.x, scene.ego.y});
+    ASSERT_TRUE(ego_lane.has_value()) << scene.name;
+    int ours = 0;
+    int oncoming = 0;
+    for (const auto& lane : scene.road.lanes()) {
+      (lane.direction == ego_lane->lane->direction ? ours : oncoming) += 1;
+    }
+    EXPECT_EQ(oncoming, 2) << scene.name;
+    std::set<std::string> blocked;
+    for (const auto& obstacle : scene.obstacles) {
+      if (obstacle.isMoving()) continue;
+      const auto at = scene.road.laneAt({obstacle.pose.x, obstacle.pose.y});
+      ASSERT_TRUE(at.has_value()) << scene.name;
+      EXPECT_EQ(at->lane->direction, ego_lane->lane->direction) << scene.name;
+      blocked.insert(at->lane->id);
+    }
+    EXPECT_EQ(blocked.count(ego_lane->lane->id), 1u) << scene.name;
+    const bool free_lane_of_ours = static_cast<int>(blocked.size()) < ours;
+    (free_lane_of_ours ? one : both) += 1;
+    EXPECT_EQ(scene.expect.baseline,
+              free_lane_of_ours ? world::ExpectedOutcome::success : world::ExpectedOutcome::failure)
+        << scene.name;
+    EXPECT_EQ(scene.expect.agentic, world::ExpectedOutcome::success) << scene.name;
+  }
+  EXPECT_GT(both, 0);
+  EXPECT_GT(one, 0);
 }
 
 }  // namespace

@@ -18,12 +18,18 @@ namespace p2p::eval {
 ///   slow_traffic    a cyclist or car ahead in the lane, driving on;
 ///   curve           a bend of 10–45° or an S-curve, with or without a blocker on it;
 ///   three_lane      two lanes of the car's direction, one or both blocked;
-///   closed          every lane blocked, shoulders too (the operator's case).
+///   closed          every lane blocked, shoulders too (the operator's case);
+///   traffic_side    a static_blocker, oncoming, closure or shoulder_parked scene in left-hand
+///                   traffic, with our lane as the map's backward lane, or both;
+///   four_lane       2+2 (or 1+2) lanes: our lane blocked with the lane of ours on its right
+///                   or left free, or every lane of ours blocked; sometimes oncoming traffic
+///                   timed to meet the car there, sometimes left-hand traffic.
 const std::vector<std::string>& sceneFamilies();
 
 /// `count` scenes from `seed`, deterministic: scene i depends only on (seed, i, family), so
 /// a longer run starts with the scenes of a shorter one. With an empty family the families
-/// take turns. Each scene's `expect` follows from its geometry: the baseline passes when
+/// take turns, as do those of a comma-separated `family` list. Each scene's `expect` follows
+/// from its geometry: the baseline passes when
 /// the lanes of its direction leave room for the car beside every obstacle that stays, or
 /// a standing pedestrian leaves before the car has waited long; the agents succeed when
 /// some lane or shoulder leaves room, and call the operator when none does.
