@@ -78,6 +78,11 @@ OmplSearch planWithOmpl(const geometry::Pose2D& start, const geometry::Pose2D& g
   from->setYaw(start.yaw);
   to->setXY(goal.x, goal.y);
   to->setYaw(goal.yaw);
+  // SO(2) states are valid in [-pi, pi) only: a heading of pi or just above it (a car driving
+  // toward -x, as in the map's backward lanes, or a file's 3.1416) would make the goal
+  // invalid, and RRTConnect would wait for a valid one until its budget ran out.
+  space->enforceBounds(from.get());
+  space->enforceBounds(to.get());
   setup.setStartAndGoalStates(from, to);
   // The RNGs in the order solve() would create them: the trees' in setup, then the sampler.
   setup.setup();

@@ -261,6 +261,18 @@ TEST(Planner, TheMapsBackwardLaneIsPlannedOnTheLaneLatticeToo) {
   }
 }
 
+TEST(Planner, AShortQueryTowardMinusXWithAHeadingJustAbovePiIsSolvedByTheOmplFallback) {
+  // 5 m along the backward lane: too short for the lattice; 3.1416 is how a file writes pi.
+  const world::Road road = test::makeTwoLaneRoad(100.0);
+  const Costmap costmap = makeRoadCostmap(road, 0.2, footprintOf(world::VehicleParams{}), {},
+                                          world::LaneDirection::backward);
+  const Planner planner(PlannerSettings{}, &road);
+  const PlanResult result = planner.plan({50.0, 1.75, -3.13}, {45.0, 1.75, 3.1416}, costmap);
+  ASSERT_TRUE(result.ok()) << result.failure().message;
+  EXPECT_EQ(result.stage(), PlanStage::ompl);
+  EXPECT_NEAR(result.path().poses.back().x, 45.0, 0.05);
+}
+
 TEST(Planner, ATruckInTheMapsBackwardLaneIsPassedOnTheLaneLattice) {
   const world::Road road = test::makeTwoLaneRoad(200.0);
   Costmap costmap = makeRoadCostmap(road, 0.2, footprintOf(world::VehicleParams{}), {},
