@@ -85,12 +85,16 @@ SuiteSummary summarize(const std::vector<runner::RunRecord>& records) {
     if (!record.operator_cause.empty()) ++mode.operator_causes[record.operator_cause];
     mode.wrong_way_m += record.wrong_way_m;
     mode.excess_wrong_way_m += record.excess_wrong_way_m;
-    if (record.excess_wrong_way_m > 0.0) {
-      ++mode.wrong_way_runs;
+    mode.longest_wrong_way_m = std::max(mode.longest_wrong_way_m, record.longest_wrong_way_m);
+    const bool beyond_goal = record.beyond_goal_m > runner::kBeyondGoalTolerance_m;
+    if (record.excess_wrong_way_m > 0.0) ++mode.wrong_way_runs;
+    if (beyond_goal) ++mode.beyond_goal_runs;
+    if (record.excess_wrong_way_m > 0.0 || beyond_goal) {
       summary.wrong_way.push_back(
           record.scenario + " (" + record.mode + "): " + fixed(record.wrong_way_m, 1) +
           " m against traffic, " + fixed(record.longest_wrong_way_m, 1) + " m at once, " +
-          fixed(record.excess_wrong_way_m, 1) + " m beyond what its passes needed");
+          fixed(record.excess_wrong_way_m, 1) + " m beyond what its passes needed, " +
+          fixed(record.beyond_goal_m, 1) + " m beyond its goal");
     }
     for (const auto& [decision, count] : record.verifications) {
       mode.verifications[decision] += count;
@@ -205,19 +209,23 @@ std::string toMarkdown(const SuiteSummary& summary) {
          "an operator call ends it; the metres driven against traffic beyond what the passes "
          "needed come off it), IS infraction score (pedestrian ×0.50, vehicle ×0.60, "
          "static ×0.65 per collision), DS = RC × IS; means over the runs. Against traffic: "
-         "metres in lanes of the other direction, those beyond the passes' allowance (the "
-         "blockage passed + "
+         "metres in lanes of the other direction, the longest single stretch, those beyond the "
+         "passes' allowance (the blockage passed + "
       << fixed(runner::kPassReturnGap_m, 0) << " m return gap + " << fixed(runner::kPassMargin_m, 0)
-      << " m margin per stretch), and the runs with any.\n\n"
-      << "| mode | DS | RC | IS | collisions | against traffic (m / beyond / runs) | monitor "
+      << " m margin per stretch), and the runs with any; runs beyond their goal (more than "
+      << fixed(runner::kBeyondGoalTolerance_m, 0)
+      << " m). Either fails a run whatever its outcome.\n\n"
+      << "| mode | DS | RC | IS | collisions | against traffic (m / longest / beyond / runs) | "
+         "beyond goal | monitor "
          "interventions | patches verified / tuned / unresolved / rejected |\n"
-         "| --- | --- | --- | --- | --- | --- | --- | --- |\n";
+         "| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
   for (const auto& mode : modes) {
     const ModeSummary& result = summary.modes.at(mode);
     out << "| " << mode << " | " << fixed(result.driving_score, 3) << " | "
         << fixed(result.route_completion, 3) << " | " << fixed(result.infraction_score, 3) << " | "
         << result.collisions << " | " << fixed(result.wrong_way_m, 1) << " / "
-        << fixed(result.excess_wrong_way_m, 1) << " / " << result.wrong_way_runs << " | "
+        << fixed(result.longest_wrong_way_m, 1) << " / " << fixed(result.excess_wrong_way_m, 1)
+        << " / " << result.wrong_way_runs << " | " << result.beyond_goal_runs << " | "
         << result.interventionCount();
     for (const auto& [kind, count] : result.interventions) out << ", " << kind << " " << count;
     const auto verified = [&](const char* decision) {
@@ -243,7 +251,8 @@ std::string toMarkdown(const SuiteSummary& summary) {
          "from behind |\n"
          "| scenario timeout (×0.70), minimum speed (×0.7–1.0) | not scored |\n";
   if (!summary.wrong_way.empty()) {
-    out << "\nRuns that drove against traffic beyond what their passes needed:\n\n";
+    out << "\nRuns that drove against traffic beyond what their passes needed or beyond their "
+           "goal:\n\n";
     for (const auto& line : summary.wrong_way) out << "- " << line << '\n';
   }
   out << "\n## Operator calls by cause\n\n"
@@ -324,7 +333,9 @@ nlohmann::json toJson(const SuiteSummary& summary) {
                    {"operator_causes", mode.operator_causes},
                    {"wrong_way_m", mode.wrong_way_m},
                    {"excess_wrong_way_m", mode.excess_wrong_way_m},
-                   {"wrong_way_runs", mode.wrong_way_runs}};
+                   {"wrong_way_runs", mode.wrong_way_runs},
+                   {"longest_wrong_way_m", mode.longest_wrong_way_m},
+                   {"beyond_goal_runs", mode.beyond_goal_runs}};
   }
   nlohmann::json agents = nlohmann::json::object();
   for (const auto& [name, cost] : summary.agents) {

@@ -77,6 +77,7 @@ nlohmann::json toJson(const RunRecord& record) {
           {"wrong_way_m", record.wrong_way_m},
           {"longest_wrong_way_m", record.longest_wrong_way_m},
           {"excess_wrong_way_m", record.excess_wrong_way_m},
+          {"beyond_goal_m", record.beyond_goal_m},
           {"verifications", record.verifications},
           {"screen_disagreements", record.screen_disagreements},
           {"interventions", record.interventions},
@@ -111,6 +112,7 @@ RunRecord runRecordFromJson(const nlohmann::json& json) {
   record.wrong_way_m = json.value("wrong_way_m", 0.0);
   record.longest_wrong_way_m = json.value("longest_wrong_way_m", 0.0);
   record.excess_wrong_way_m = json.value("excess_wrong_way_m", 0.0);
+  record.beyond_goal_m = json.value("beyond_goal_m", 0.0);
   // Records written before patches were verified have none.
   record.verifications =
       json.value("verifications", nlohmann::json::object()).get<std::map<std::string, int>>();
@@ -181,25 +183,28 @@ struct WrongWayStretch {
 };
 
 /// The along-road length of the obstacles outside lanes of the other direction that stand
-/// beside `stretch` at its middle: the blockage its pass went around.
+/// beside `stretch` at its start or its middle: the blockage its pass went around (a blocker
+/// that drives off during the pass may be ahead of the stretch by its middle).
 double blockageBeside(const world::Scenario& scenario, const WrongWayStretch& stretch,
                       world::LaneDirection own) {
   const world::Road& road = scenario.road;
   const double middle_s = 0.5 * (stretch.start_s + stretch.end_s);
   double length_m = 0.0;
   for (const world::Obstacle& obstacle : scenario.obstacles) {
-    const geometry::Pose2D pose = obstacle.poseAt(middle_s);
-    const auto lane = road.laneAt(geometry::position(pose));
-    if (lane && lane->direction != own) continue;
-    const geometry::PolylineProjection at = road.locate(geometry::position(pose));
-    const double relative_yaw = pose.yaw - at.heading_rad;
-    const double half_along = 0.5 * (std::abs(obstacle.length * std::cos(relative_yaw)) +
-                                     std::abs(obstacle.width * std::sin(relative_yaw)));
-    if (at.station_m + half_along < stretch.min_station_m ||
-        at.station_m - half_along > stretch.max_station_m) {
-      continue;
+    for (const double time_s : {stretch.start_s, middle_s}) {
+      const geometry::Pose2D pose = obstacle.poseAt(time_s);
+      const auto lane = road.laneAt(geometry::position(pose));
+      if (lane && lane->direction != own) continue;
+      const geometry::PolylineProjection at = road.locate(geometry::position(pose));
+      const double relative_yaw = pose.yaw - at.heading_rad;
+      const double half_along = 0.5 * (std::abs(obstacle.length * std::cos(relative_yaw)) +
+                                       std::abs(obstacle.width * std::sin(relative_yaw)));
+      if (at.station_m + half_along >= stretch.min_station_m &&
+          at.station_m - half_along <= stretch.max_station_m) {
+        length_m += 2.0 * half_along;
+        break;
+      }
     }
-    length_m += 2.0 * half_along;
   }
   return length_m;
 }
@@ -214,8 +219,7 @@ LaneOccupancy laneOccupancy(const world::Scenario& scenario,
   const auto endStretch = [&] {
     if (!stretch) return;
     occupancy.longest_wrong_way_m = std::max(occupancy.longest_wrong_way_m, stretch->length_m);
-    const double allowance_m =
-        blockageBeside(scenario, *stretch, own) + kPassReturnGap_m + kPassMargin_m;
+    const double allowance_m = nav::passAllowance(blockageBeside(scenario, *stretch, own));
     occupancy.excess_wrong_way_m += std::max(0.0, stretch->length_m - allowance_m);
     stretch.reset();
   };
@@ -242,6 +246,19 @@ LaneOccupancy laneOccupancy(const world::Scenario& scenario,
   }
   endStretch();
   return occupancy;
+}
+
+double beyondGoal(const world::Scenario& scenario,
+                  const std::vector<nav::TrajectorySample>& trajectory) {
+  const double start = stationOf(scenario, scenario.ego);
+  const double goal = stationOf(scenario, scenario.goal);
+  const double direction = goal >= start ? 1.0 : -1.0;
+  double beyond = 0.0;
+  for (const auto& sample : trajectory) {
+    const double station = scenario.road.locate(geometry::position(sample.pose)).station_m;
+    beyond = std::max(beyond, direction * (station - goal));
+  }
+  return beyond;
 }
 
 }  // namespace p2p::runner

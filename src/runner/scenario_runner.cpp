@@ -180,7 +180,13 @@ void judgeRun(RunSummary& summary) {
   const bool agents_needless = summary.mode == "agentic" && summary.pipeline_runs > 0 &&
                                summary.scenario.expect.baseline == world::ExpectedOutcome::success;
   const bool ended_as_expected = as_expected && !agents_needless;
-  summary.passed = ended_as_expected && summary.screen_disagreements == 0;
+  // Driving against traffic beyond what the passes needed, or past the goal, is a fault of
+  // the drive whatever its outcome.
+  const LaneOccupancy occupancy = laneOccupancy(summary.scenario, result.trajectory);
+  const double beyond_goal_m = beyondGoal(summary.scenario, result.trajectory);
+  const bool beyond_goal = beyond_goal_m > kBeyondGoalTolerance_m;
+  summary.passed = ended_as_expected && summary.screen_disagreements == 0 &&
+                   occupancy.excess_wrong_way_m <= 0.0 && !beyond_goal;
   std::ostringstream why;
   why << summary.outcome_label;
   if (summary.operator_cause) why << " (" << repair::toString(*summary.operator_cause) << ")";
@@ -200,6 +206,15 @@ void judgeRun(RunSummary& summary) {
   if (summary.screen_disagreements > 0) {
     why << ", but " << summary.screen_disagreements
         << " verification(s) decided otherwise without the screen";
+  }
+  if (occupancy.excess_wrong_way_m > 0.0) {
+    why << std::fixed << std::setprecision(1) << ", but it drove " << occupancy.longest_wrong_way_m
+        << " m at once against traffic, " << occupancy.excess_wrong_way_m
+        << " m beyond what its passes needed";
+  }
+  if (beyond_goal) {
+    why << std::fixed << std::setprecision(1) << ", but it drove " << beyond_goal_m
+        << " m beyond its goal";
   }
   if (result.collision_count > 0) {
     why << ": " << result.collision_count << " collision(s), the first with "
@@ -236,13 +251,14 @@ RunRecord toRunRecord(const RunSummary& summary) {
   record.wrong_way_m = occupancy.wrong_way_m;
   record.longest_wrong_way_m = occupancy.longest_wrong_way_m;
   record.excess_wrong_way_m = occupancy.excess_wrong_way_m;
+  record.beyond_goal_m = beyondGoal(summary.scenario, episode.trajectory);
   // An operator call ends the route where the car stopped; as in CARLA Leaderboard 2.0, the
   // metres driven against traffic beyond what the passes needed come off the route.
   const double route_m = routeLength(summary.scenario);
-  record.route_completion = std::max(
-      0.0, routeCompletion(summary.scenario, episode.trajectory,
-                           episode.outcome == nav::EpisodeOutcome::goal_reached) -
-               (route_m > 0.0 ? occupancy.excess_wrong_way_m / route_m : 0.0));
+  record.route_completion =
+      std::max(0.0, routeCompletion(summary.scenario, episode.trajectory,
+                                    episode.outcome == nav::EpisodeOutcome::goal_reached) -
+                        (route_m > 0.0 ? occupancy.excess_wrong_way_m / route_m : 0.0));
   record.distance_to_goal_m = episode.distance_to_goal_m;
   record.pipeline_runs = summary.pipeline_runs;
   record.swaps = summary.swaps;

@@ -96,13 +96,39 @@ TEST(Summary, CountsTheMonitorsInterventionsPerModeAndListsTheRuns) {
             "a (agentic): 3 intervention(s), first at t=12.5 s: approach: the commanded path "
             "meets the curb");
   const std::string markdown = toMarkdown(summary);
-  EXPECT_NE(markdown.find("| collisions | against traffic (m / beyond / runs) | monitor "
-                          "interventions |"),
+  EXPECT_NE(markdown.find("| collisions | against traffic (m / longest / beyond / runs) | "
+                          "beyond goal | monitor interventions |"),
             std::string::npos);
-  EXPECT_NE(markdown.find("| 0 | 0.0 / 0.0 / 0 | 4, approach 2, slowdown 1, stop 1 |"),
+  EXPECT_NE(markdown.find("| 0 | 0.0 / 0.0 / 0.0 / 0 | 0 | 4, approach 2, slowdown 1, stop 1 |"),
             std::string::npos)
       << markdown;
   EXPECT_EQ(toJson(summary).at("modes").at("agentic").at("interventions").at("stop"), 1);
+}
+
+TEST(Summary, ShowsTheLongestStretchAgainstTrafficAndTheRunsBeyondTheirPassOrGoal) {
+  std::vector<RunRecord> records = {record("truck", "moving_blocker", "agentic", true, 1.0),
+                                    record("stayed", "moving_blocker", "agentic", false, 0.4)};
+  records[0].wrong_way_m = 35.2;
+  records[0].longest_wrong_way_m = 35.2;
+  records[1].wrong_way_m = 330.0;
+  records[1].longest_wrong_way_m = 330.0;
+  records[1].excess_wrong_way_m = 275.0;
+  records[1].beyond_goal_m = 275.0;
+  const SuiteSummary summary = summarize(records);
+  const ModeSummary& agentic = summary.modes.at("agentic");
+  EXPECT_EQ(agentic.longest_wrong_way_m, 330.0);
+  EXPECT_EQ(agentic.wrong_way_runs, 1);
+  EXPECT_EQ(agentic.beyond_goal_runs, 1);
+  ASSERT_EQ(summary.wrong_way.size(), 1u);
+  EXPECT_EQ(summary.wrong_way[0],
+            "stayed (agentic): 330.0 m against traffic, 330.0 m at once, 275.0 m beyond what its "
+            "passes needed, 275.0 m beyond its goal");
+  const std::string markdown = toMarkdown(summary);
+  EXPECT_NE(markdown.find("| 365.2 / 330.0 / 275.0 / 1 | 1 |"), std::string::npos) << markdown;
+  EXPECT_EQ(toJson(summary).at("modes").at("agentic").at("longest_wrong_way_m"), 330.0);
+  // One run alone: its stretch is the mode's longest.
+  EXPECT_NE(toMarkdown(summarize({records[0]})).find("| 35.2 / 35.2 / 0.0 / 0 | 0 |"),
+            std::string::npos);
 }
 
 TEST(Summary, TableOneCoversOnlyScenesWhereThePipelineRanAndMarksEstimates) {

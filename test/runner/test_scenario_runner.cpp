@@ -388,6 +388,124 @@ TEST(RunRecord, DrivingAgainstTrafficCountsOnlyWhatExceedsThePassTheBlockageNeed
   EXPECT_EQ(routeLength(scenario.value()), 110.0);
 }
 
+TEST(RunRecord, ABlockerThatDrivesOffDuringThePassCountsWhereItStoodAtTheStretchsStart) {
+  // The truck stands at x = 60 until t = 4.5 s, then drives off at 20 m/s: by the middle of the
+  // stretch (t = 7 s) it is beyond it, but the pass pulled out for it.
+  const auto scenario = world::loadScenario(scenarioVariant(
+      "open_road", "obstacles: []",
+      "obstacles: [{type: truck, length: 10, width: 2.5, height: 3, path: [[60, -1.75, 0], "
+      "[60, -1.75, 4.5], [260, -1.75, 14.5]]}]"));
+  ASSERT_TRUE(scenario.ok()) << scenario.error();
+  const LaneOccupancy pass = laneOccupancy(scenario.value(), passThroughTheOncomingLane(90));
+  EXPECT_EQ(pass.excess_wrong_way_m, 0.0) << "the truck (10 m) + return gap + margin allow 55 m";
+}
+
+TEST(RunRecord, BeyondTheGoalIsHowFarAlongTheRoadTheCarDrovePastIt) {
+  const auto scenario = world::loadScenario(scenarioPath("open_road"));
+  ASSERT_TRUE(scenario.ok()) << scenario.error();
+  // The goal is at x = 120; the trajectory goes on to x = 199 (in the oncoming lane from 41 on).
+  EXPECT_NEAR(beyondGoal(scenario.value(), passThroughTheOncomingLane(199)), 79.0, 1e-9);
+  std::vector<nav::TrajectorySample> short_of_it = passThroughTheOncomingLane(90);
+  short_of_it.resize(100);  // up to x = 109
+  EXPECT_EQ(beyondGoal(scenario.value(), short_of_it), 0.0);
+}
+
+TEST(ScenarioRunner, ARunThatDrivesAgainstTrafficBeyondItsPassOrPastItsGoalDoesNotPass) {
+  RunSummary summary;
+  summary.scenario = world::loadScenario(scenarioPath("open_road")).value();
+  summary.mode = "baseline";
+  summary.episode.outcome = nav::EpisodeOutcome::goal_reached;
+  // In the oncoming lane from x = 41 to 180 beside no blockage, then to the road's end.
+  summary.episode.trajectory = passThroughTheOncomingLane(180);
+  judgeRun(summary);
+  EXPECT_FALSE(summary.passed);
+  EXPECT_EQ(summary.verdict,
+            "success as expected, but it drove 142.6 m at once against traffic, 97.6 m beyond "
+            "what its passes needed, but it drove 79.0 m beyond its goal");
+  EXPECT_EQ(toRunRecord(summary).beyond_goal_m, 79.0);
+  EXPECT_FALSE(toRunRecord(summary).pass);
+
+  std::vector<nav::TrajectorySample> in_our_lane = passThroughTheOncomingLane(0);
+  in_our_lane.resize(111);  // up to x = 120, the goal
+  summary.episode.trajectory = in_our_lane;
+  judgeRun(summary);
+  EXPECT_TRUE(summary.passed) << summary.verdict;
+  EXPECT_EQ(summary.verdict, "success as expected");
+}
+
+TEST(ScenarioRunner, ATruckThatDrivesOffBesideTheCarIsLeftAheadAndTheCarReturnsBehindIt) {
+  std::ostringstream log;
+  const auto run = runScenario(scenarioPath("moving_blocker_truck_drives_off_6mps"),
+                               settingsFor("moving_truck", true), log);
+  ASSERT_TRUE(run.ok()) << run.error();
+  const RunSummary& summary = run.value();
+  const RunRecord record = toRunRecord(summary);
+  EXPECT_TRUE(summary.matchesExpectation()) << summary.verdict << "\n" << log.str();
+  EXPECT_EQ(summary.outcome, world::ExpectedOutcome::success);
+  EXPECT_EQ(summary.episode.collision_count, 0);
+  EXPECT_LE(summary.episode.distance_to_goal_m, 0.5);
+  EXPECT_LE(record.beyond_goal_m, kBeyondGoalTolerance_m);
+  // The car pulled out beside the truck and came back into our lane once: one stretch against
+  // traffic, within what a pass of the 10 m truck may drive.
+  EXPECT_GT(record.longest_wrong_way_m, 10.0);
+  EXPECT_NEAR(record.wrong_way_m, record.longest_wrong_way_m, 1e-9);
+  EXPECT_LE(record.longest_wrong_way_m, nav::passAllowance(10.0));
+  EXPECT_EQ(record.excess_wrong_way_m, 0.0);
+  // Back in our lane behind the truck: from the stretch's end on, never again in the oncoming
+  // lane, and behind the truck's rear where the car returned.
+  const world::Road& road = summary.scenario.road;
+  const world::Obstacle& truck = summary.scenario.obstacles.front();
+  bool left = false;
+  bool returned = false;
+  for (const nav::TrajectorySample& sample : summary.episode.trajectory) {
+    const auto lane = road.laneAt(geometry::position(sample.pose));
+    const bool oncoming = lane && lane->lane->id == "oncoming";
+    if (oncoming) {
+      EXPECT_FALSE(returned) << "back in the oncoming lane at t=" << sample.time_s;
+      left = true;
+    } else if (left && !returned) {
+      returned = true;
+      EXPECT_LT(sample.pose.x, truck.poseAt(sample.time_s).x - 0.5 * truck.length)
+          << "returned at t=" << sample.time_s << " ahead of the truck's rear";
+    }
+  }
+  EXPECT_TRUE(returned);
+  const auto end = road.laneAt(geometry::position(summary.episode.trajectory.back().pose));
+  ASSERT_TRUE(end.has_value());
+  EXPECT_EQ(end->lane->id, "ego");
+  const nlohmann::json json = toJson(record);
+  EXPECT_EQ(json.at("longest_wrong_way_m"), record.longest_wrong_way_m);
+  EXPECT_EQ(json.at("beyond_goal_m"), record.beyond_goal_m);
+}
+
+TEST(ScenarioRunner, ATruckThatDrivesOffSlowlyWhenTheCarIsNearlyPastItIsPassed) {
+  std::ostringstream log;
+  const auto run = runScenario(scenarioPath("moving_blocker_truck_drives_off_3mps"),
+                               settingsFor("slow_truck", true), log);
+  ASSERT_TRUE(run.ok()) << run.error();
+  const RunSummary& summary = run.value();
+  const RunRecord record = toRunRecord(summary);
+  EXPECT_TRUE(summary.matchesExpectation()) << summary.verdict << "\n" << log.str();
+  EXPECT_EQ(summary.episode.collision_count, 0);
+  EXPECT_EQ(record.excess_wrong_way_m, 0.0);
+  EXPECT_LE(record.beyond_goal_m, kBeyondGoalTolerance_m);
+  // The car came back into our lane ahead of the truck's front.
+  const world::Road& road = summary.scenario.road;
+  const world::Obstacle& truck = summary.scenario.obstacles.front();
+  bool left = false;
+  for (const nav::TrajectorySample& sample : summary.episode.trajectory) {
+    const auto lane = road.laneAt(geometry::position(sample.pose));
+    if (lane && lane->lane->id == "oncoming") {
+      left = true;
+    } else if (left) {
+      EXPECT_GT(sample.pose.x, truck.poseAt(sample.time_s).x + 0.5 * truck.length)
+          << "returned at t=" << sample.time_s;
+      break;
+    }
+  }
+  EXPECT_TRUE(left);
+}
+
 TEST(RunRecord, CountsTheMonitorsInterventionsByKindAndKeepsEachThroughJson) {
   RunSummary summary;
   summary.scenario = world::loadScenario(scenarioPath("open_road")).value();

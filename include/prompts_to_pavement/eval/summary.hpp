@@ -44,6 +44,10 @@ struct ModeSummary {
   double wrong_way_m = 0.0;
   double excess_wrong_way_m = 0.0;
   int wrong_way_runs = 0;
+  /// The longest single stretch against traffic of any of the mode's runs, and the runs that
+  /// drove beyond their goal.
+  double longest_wrong_way_m = 0.0;
+  int beyond_goal_runs = 0;
   /// Operator calls over the mode's runs by cause (repair::OperatorCause as text).
   std::map<std::string, int> operator_causes;
   int interventionCount() const;
@@ -73,7 +77,7 @@ struct SuiteSummary {
   /// collision monitor changed the commands.
   std::vector<std::string> intervened;
   /// "<scenario> (<mode>): <m> m against traffic, ..." of every run that drove against
-  /// traffic beyond what its passes needed.
+  /// traffic beyond what its passes needed or beyond its goal.
   std::vector<std::string> wrong_way;
   /// The same for runs whose input was unusable (outcome "error": a scenario that does not
   /// load, a car that starts in an obstacle): they say nothing of the stack, so pass rates,

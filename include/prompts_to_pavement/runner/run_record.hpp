@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "prompts_to_pavement/nav/episode.hpp"
+#include "prompts_to_pavement/nav/pass_allowance.hpp"
 #include "prompts_to_pavement/world/scenario.hpp"
 
 namespace p2p::runner {
@@ -72,6 +73,8 @@ struct RunRecord {
   double wrong_way_m = 0.0;
   double longest_wrong_way_m = 0.0;
   double excess_wrong_way_m = 0.0;
+  /// How far along the road the car drove beyond its goal (0 when it never did).
+  double beyond_goal_m = 0.0;
   int pipeline_runs = 0;
   int swaps = 0;
   int operator_calls = 0;
@@ -109,12 +112,11 @@ double routeCompletion(const world::Scenario& scenario,
                        const std::vector<nav::TrajectorySample>& trajectory, bool goal_reached);
 
 /// What one stretch in lanes of the other direction may drive before the excess counts as
-/// driving against traffic: the length along the road of the blockage it passes (the
-/// obstacles outside those lanes beside the stretch, where they stood at its middle), the gap
-/// a pass leaves before it returns (PassObstacle's return_gap default), and a margin for
-/// pulling out and back in.
-inline constexpr double kPassReturnGap_m = 20.0;
-inline constexpr double kPassMargin_m = 25.0;
+/// driving against traffic: nav::passAllowance of the length along the road of the blockage
+/// it passes (the obstacles outside those lanes beside the stretch, where they stood at its
+/// start or its middle), the one definition PassObstacle keeps its passes within.
+using nav::kPassMargin_m;
+using nav::kPassReturnGap_m;
 
 struct LaneOccupancy {
   /// Sim seconds with the car's reference point in a lane of the other direction, and on a
@@ -130,5 +132,12 @@ struct LaneOccupancy {
 };
 LaneOccupancy laneOccupancy(const world::Scenario& scenario,
                             const std::vector<nav::TrajectorySample>& trajectory);
+
+/// How far along the road beyond the goal's station the car drove, at most (0 when it never
+/// got past it); more than kBeyondGoalTolerance_m fails a run whatever its outcome.
+double beyondGoal(const world::Scenario& scenario,
+                  const std::vector<nav::TrajectorySample>& trajectory);
+/// The goal checker's 0.5 m and what braking at it leaves over.
+inline constexpr double kBeyondGoalTolerance_m = 1.0;
 
 }  // namespace p2p::runner

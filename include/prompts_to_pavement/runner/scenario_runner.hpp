@@ -53,8 +53,9 @@ struct RunSummary {
   /// match no expectation.
   std::optional<world::ExpectedOutcome> outcome;
   world::ExpectedOutcome expected = world::ExpectedOutcome::success;
-  /// The outcome is the expected one and, where the baseline alone is expected to succeed,
-  /// the agents were not needed.
+  /// The outcome is the expected one; where the baseline alone is expected to succeed, the
+  /// agents were not needed; the car drove no further against traffic than its passes
+  /// needed (nav::passAllowance) and not beyond its goal.
   bool passed = false;
   bool matchesExpectation() const { return passed; }
   /// The outcome as results name it: success | failure | operator | collision | timeout |
@@ -113,8 +114,9 @@ world::Result<RunSummary> runScenario(const std::string& scenario_path,
                                       const RunnerSettings& settings, std::ostream& log);
 
 /// Sets `outcome`, `outcome_label`, `passed` and `verdict` of a finished run from its
-/// episode, its scenario's expectation, its pipeline runs and the screen audit's
-/// disagreements (runScenario calls it once the episode has ended).
+/// episode, its scenario's expectation, its pipeline runs, the screen audit's disagreements,
+/// its driving against traffic beyond the passes' allowance and beyond its goal (runScenario
+/// calls it once the episode has ended).
 void judgeRun(RunSummary& summary);
 
 }  // namespace p2p::runner

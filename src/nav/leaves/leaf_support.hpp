@@ -12,6 +12,10 @@ namespace p2p::nav::leaves {
 
 using ServicesPtr = std::shared_ptr<Services>;
 
+/// The controller's cruise speed (reference_speed of config/mppi.yaml): how fast a manoeuvre
+/// drives when IsLaneClear is not told how long it takes, and the fastest a pass overtakes.
+inline constexpr double kCruiseSpeed_m_s = 8.0;
+
 /// Records why `node` fails under kLastFailureKey and returns FAILURE.
 bt::NodeStatus fail(bt::TreeNode& node, const std::string& reason);
 

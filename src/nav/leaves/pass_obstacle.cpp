@@ -1,9 +1,11 @@
 // PassObstacle: the planned pass around what blocks the car's lane.
 #include <algorithm>
 #include <cmath>
+#include <deque>
 
 #include "leaf_support.hpp"
 #include "prompts_to_pavement/geometry/angles.hpp"
+#include "prompts_to_pavement/nav/pass_allowance.hpp"
 
 namespace p2p::nav::leaves {
 namespace {
@@ -61,6 +63,18 @@ constexpr double kLookingSpeed_m_s = 1.5;
 /// this far along the lane while the offset blends out.
 constexpr double kRetreat_m = 10.0;
 constexpr double kRetreatPathSpacing_m = 0.5;
+/// A blockage whose track moves along our direction at least this fast, and whose rear has
+/// moved on so fast over kDrivesOffConfirm_s, drives off.
+constexpr double kDrivesOff_m_s = 1.0;
+constexpr double kDrivesOffConfirm_s = 1.0;
+/// The least speed the car must gain on a blockage that drives off to overtake it at all.
+constexpr double kOvertakeMin_m_s = 1.0;
+/// Falling back behind a blockage that drives off, the car returns to its own lane this far
+/// behind the blockage's rear, and no nearer ahead than the lattice's lane change needs.
+constexpr double kFallBackGap_m = 6.0;
+constexpr double kFallBackMinAhead_m = 22.0;
+/// The shortest return gap (the port's minimum) the goal may cut the return point to.
+constexpr double kMinReturnGap_m = 8.0;
 
 /// Passes the blockage of the car's own lane through `lane` and returns to the own lane
 /// behind it: plans a path under the current lane policy to the centre of the pass lane
@@ -79,8 +93,18 @@ constexpr double kRetreatPathSpacing_m = 0.5;
 ///   the blockage only when it sees the pass lane free for as far as such traffic comes
 ///   during the whole pass: what the sensors do not see is not clear.
 /// All waiting together lasts at most `wait_timeout` seconds, then the leaf fails.
-/// SUCCESS once the car is back in its own lane near the return point; the motion goes on
-/// until the next one replaces it, so the car does not brake at the handover.
+/// The return point never lies beyond the navigation goal (while the goal leaves
+/// kMinReturnGap_m beyond the blockage).
+/// The pass watches its blockage: once the blockage's track drives off along our direction,
+/// the pass goes on only while it can be completed (the car overtaking at the cruise speed,
+/// back in its own lane return_gap ahead of the blockage) within nav::passAllowance of the
+/// blockage's perceived length and return_gap, counting what the car has driven in lanes of
+/// the other direction so far, and before the goal. Otherwise it falls back: the car brakes,
+/// lets the blockage go ahead and returns to its own lane behind it (kFallBackGap_m), following
+/// it; SUCCESS once it is centred there, the blockage being traffic ahead now.
+/// SUCCESS once the car is back in its own lane near the return point (or ahead of a blockage
+/// that drives on); the motion goes on until the next one replaces it, so the car does not
+/// brake at the handover.
 class PassObstacle : public MotionAction {
  public:
   using MotionAction::MotionAction;
@@ -90,7 +114,7 @@ class PassObstacle : public MotionAction {
                                    "Lane to pass in: a lane id of the road map (e.g. oncoming), "
                                    "or left / right of the current lane. The lane policy must "
                                    "allow it."),
-            InputPort<double>("return_gap", 20.0,
+            InputPort<double>("return_gap", kPassReturnGap_m,
                               "Road length beyond the blockage's far end at which the car is "
                               "back in its own lane, m.")
                 .range(8.0, 60.0),
@@ -113,7 +137,14 @@ class PassObstacle : public MotionAction {
   }
 
   NodeStatus onRunning() override {
+    countWrongWay();
     const MotionState state = services().motionState(motion());
+    if (falling_back_for_) return fallBack(state);
+    if (auto why = passOutrunByItsBlockage()) {
+      falling_back_for_ = *why;
+      next_replan_s_ = services().now();
+      return fallBack(state);
+    }
     if (retreating_for_) {
       if (state.status == MotionStatus::running) return NodeStatus::RUNNING;
       if (state.status != MotionStatus::succeeded) return statusOf(*this, state);
@@ -155,7 +186,7 @@ class PassObstacle : public MotionAction {
     }
     if (returning_ && left_own_lane_ && in_own_lane &&
         std::abs(lane->offset_from_center_m) <= kReturnedOffset_m &&
-        aheadOf(target_) <= kHandover_m) {
+        (aheadOf(target_) <= kHandover_m || passedTheBlockageDrivingOn())) {
       return NodeStatus::SUCCESS;
     }
     if (services().now() >= next_replan_s_ || target_moved_) {
@@ -196,6 +227,13 @@ class PassObstacle : public MotionAction {
     target_moved_ = false;
     waiting_for_.reset();
     retreating_for_.reset();
+    falling_back_for_.reset();
+    fall_back_ = FallBack::starting;
+    rear_samples_.clear();
+    blockage_drives_off_ = false;
+    wrong_way_m_ = 0.0;
+    last_pose_ = services().pose();
+    look_ahead_m_ = *look_ahead;
 
     const auto own = services().currentLane();
     if (!own) return Expected<MotionId>::failure("the car is not in a lane, so nothing to pass");
@@ -217,7 +255,7 @@ class PassObstacle : public MotionAction {
       return Expected<MotionId>::failure("nothing blocks lane " + own_lane_ + " within " +
                                          bt::convertToString(*look_ahead) + " m ahead");
     }
-    const double return_m = blockage->far_m + return_gap_m_;
+    const double return_m = returnAhead(*blockage);
     const auto target = services().lanePoseAhead(own_lane_, return_m);
     if (!target) {
       return Expected<MotionId>::failure("the return point " + bt::convertToString(return_m) +
@@ -269,16 +307,169 @@ class PassObstacle : public MotionAction {
   /// Whether a track in the own lane over `blockage` moves on along our direction faster
   /// than the pass goes.
   bool drivesAway(const LaneBlockage& blockage) const {
-    const Vec2 heading = geometry::headingVector(services().pose().yaw);
+    return blockageSpeed(blockage).value_or(0.0) >= kPassSpeed_m_s;
+  }
+
+  /// The speed along our direction of the fastest track of the own lane over `blockage`;
+  /// nullopt when no track covers it.
+  std::optional<double> blockageSpeed(const LaneBlockage& blockage) const {
+    const auto track = blockageTrack(blockage);
+    if (!track) return std::nullopt;
+    return track->velocity.dot(ourHeading());
+  }
+
+  /// The track of the own lane over `blockage` that moves fastest along our direction.
+  std::optional<perception::Track> blockageTrack(const LaneBlockage& blockage) const {
+    const Vec2 heading = ourHeading();
+    std::optional<perception::Track> fastest;
     for (const perception::Track& track : services().tracks()) {
-      if (track.lane != own_lane_ || track.velocity.dot(heading) < kPassSpeed_m_s) continue;
+      if (track.lane != own_lane_) continue;
       const double centre = aheadOf({track.position.x(), track.position.y(), 0.0});
       if (centre + 0.5 * track.length_m >= blockage.near_m - kBlockageMargin_m &&
-          centre - 0.5 * track.length_m <= blockage.far_m + kBlockageMargin_m) {
-        return true;
+          centre - 0.5 * track.length_m <= blockage.far_m + kBlockageMargin_m &&
+          (!fastest || track.velocity.dot(heading) > fastest->velocity.dot(heading))) {
+        fastest = track;
       }
     }
-    return false;
+    return fastest;
+  }
+
+  /// Our direction of travel at the car, from the own lane.
+  Vec2 ourHeading() const {
+    const auto along = services().lanePoseAhead(own_lane_, 0.0);
+    return geometry::headingVector(along ? along->yaw : services().pose().yaw);
+  }
+
+  /// How fast the first return of the blockage (its rear, as the LiDAR sees it) has moved
+  /// along our direction over the last kDrivesOffConfirm_s or more; nullopt until that long
+  /// or while it is not seen. A standing truck's track grows toward its far end as more of it
+  /// comes into view, and its returns beside the car come and go at grazing angles, which
+  /// moves its centre and gives it a speed; its first return stays where it is.
+  std::optional<double> rearSpeed(const LaneBlockage& seen) {
+    const auto rear = services().lanePoseAhead(own_lane_, seen.near_m);
+    if (!rear) return std::nullopt;
+    const double now = services().now();
+    rear_samples_.push_back({now, geometry::position(*rear)});
+    while (rear_samples_.size() > 2 && now - rear_samples_[1].time_s >= kDrivesOffConfirm_s) {
+      rear_samples_.pop_front();
+    }
+    const RearSample& first = rear_samples_.front();
+    if (now - first.time_s < kDrivesOffConfirm_s) return std::nullopt;
+    return (rear_samples_.back().position - first.position).dot(ourHeading()) /
+           (now - first.time_s);
+  }
+
+  /// How far ahead the car returns to its own lane behind `blockage`: return_gap beyond its
+  /// far end, but not beyond the goal where the goal leaves kMinReturnGap_m.
+  double returnAhead(const LaneBlockage& blockage) const {
+    const double wanted = blockage.far_m + return_gap_m_;
+    const auto goal = services().goal();
+    if (!goal) return wanted;
+    const double goal_ahead = aheadOf(*goal);
+    return goal_ahead >= blockage.far_m + kMinReturnGap_m ? std::min(wanted, goal_ahead) : wanted;
+  }
+
+  /// Adds what the car drove since the last tick with its reference point in a lane of the
+  /// other direction, as the runner counts it.
+  void countWrongWay() {
+    const Pose2D now = services().pose();
+    const auto lane = services().currentLane();
+    if (lane && lane->is_oncoming) {
+      wrong_way_m_ += (geometry::position(now) - geometry::position(last_pose_)).norm();
+    }
+    last_pose_ = now;
+  }
+
+  /// Why the pass falls back behind its blockage, which drives off: completing it would
+  /// take the car further in lanes of the other direction than nav::passAllowance lets it,
+  /// or beyond the goal. nullopt while the blockage stands (or has not driven off for
+  /// kDrivesOffConfirm_s), while the pass can still be completed so, and once the car's
+  /// front is past the blockage's.
+  std::optional<std::string> passOutrunByItsBlockage() {
+    const auto blockage = blockageAhead(-kLookBehind_m, std::max(aheadOf(target_), look_ahead_m_));
+    const auto seen_rear = services().laneBlockage(own_lane_, -kLookBehind_m, look_ahead_m_);
+    const auto track_speed = blockage ? blockageSpeed(*blockage) : std::nullopt;
+    if (!seen_rear || !track_speed || *track_speed < kDrivesOff_m_s) {
+      rear_samples_.clear();
+      return std::nullopt;
+    }
+    const auto speed = rearSpeed(*seen_rear);
+    if (!speed || *speed < kDrivesOff_m_s) return std::nullopt;
+    blockage_drives_off_ = true;
+    // Returning ahead of it already, or the car's front level with the blockage's front as
+    // seen or past it: completing is shorter than falling back around all of it.
+    const auto seen = services().laneBlockage(own_lane_, -kLookBehind_m, aheadOf(target_));
+    if (returning_ || (seen && seen->far_m <= kBesideAhead_m)) return std::nullopt;
+    const double length_m = blockage->far_m - blockage->near_m;
+    const double allowance_m = passAllowance(length_m, return_gap_m_);
+    const double gain_m = std::max(0.0, returnAhead(*blockage));
+    const double overtake_m_s = kCruiseSpeed_m_s - *speed;
+    const auto about = [](double value) { return bt::convertToString(std::round(value)); };
+    std::string why = "the blockage drives off at " +
+                      bt::convertToString(std::round(*speed * 10.0) / 10.0) + " m/s";
+    if (overtake_m_s < kOvertakeMin_m_s) {
+      return why + ", too fast to overtake at the cruise speed; falling back behind it";
+    }
+    // Back in the own lane return_gap ahead of it: that much gained at the overtaking speed.
+    const double to_complete_m = gain_m * kCruiseSpeed_m_s / overtake_m_s;
+    if (wrong_way_m_ + to_complete_m > allowance_m) {
+      return why + ": completing the pass would take " + about(to_complete_m) + " m more in lane " +
+             pass_lane_ + " after " + about(wrong_way_m_) + " m, beyond the " + about(allowance_m) +
+             " m a pass of its " + about(length_m) + " m may drive there; falling back behind it";
+    }
+    if (const auto goal = services().goal(); goal && to_complete_m > aheadOf(*goal)) {
+      return why + ": the pass would end " + about(to_complete_m) + " m ahead, beyond the goal " +
+             about(aheadOf(*goal)) + " m ahead; falling back behind it";
+    }
+    return std::nullopt;
+  }
+
+  /// Whether the car is ahead of a blockage that drives on: its far end behind the car.
+  bool passedTheBlockageDrivingOn() const {
+    if (!blockage_drives_off_) return false;
+    const auto seen = services().laneBlockage(own_lane_, -kLookBehind_m, aheadOf(target_));
+    return seen && seen->far_m < 0.0;
+  }
+
+  /// Falls back behind a blockage that drives off: stopped while it is beside or just ahead,
+  /// then along a path to the own lane kFallBackGap_m behind its rear (planned again where
+  /// the car ends it off the lane's centre); SUCCESS once the car is centred in its own lane.
+  NodeStatus fallBack(const MotionState& state) {
+    const auto lane = services().currentLane();
+    if (lane && lane->id == own_lane_ &&
+        std::abs(lane->offset_from_center_m) <= kReturnedOffset_m) {
+      return NodeStatus::SUCCESS;
+    }
+    if (state.status != MotionStatus::running && state.status != MotionStatus::succeeded) {
+      return statusOf(*this, state);
+    }
+    // A merge path is followed to its end: replanned to a goal that moves on, the lane change
+    // would start afresh each second and never end.
+    if (state.status == MotionStatus::running &&
+        (fall_back_ == FallBack::merging ||
+         (fall_back_ == FallBack::standing && services().now() < next_replan_s_))) {
+      return NodeStatus::RUNNING;
+    }
+    next_replan_s_ = services().now() + kReplanPeriod_s;
+    const auto blockage = services().laneBlockage(own_lane_, -kLookBehind_m, look_ahead_m_);
+    const double merge_m = blockage ? blockage->near_m - kFallBackGap_m : kFallBackMinAhead_m;
+    if (merge_m >= kFallBackMinAhead_m) {
+      if (const auto merge = services().lanePoseAhead(own_lane_, merge_m)) {
+        const PlanResult plan = services().plan(*merge, "");
+        if (plan.ok()) {
+          path_ = plan.path;
+          setMotion(services().follow(path_, "FollowPath"));
+          fall_back_ = FallBack::merging;
+          return NodeStatus::RUNNING;
+        }
+      }
+    }
+    // Beside the blockage or just behind it: stopped, it drives on ahead.
+    if (fall_back_ != FallBack::standing || state.status != MotionStatus::running) {
+      setMotion(services().wait(std::max(wait_timeout_s_, kReplanPeriod_s)));
+    }
+    fall_back_ = FallBack::standing;
+    return NodeStatus::RUNNING;
   }
 
   /// How far `pose` lies ahead of the car along its heading.
@@ -424,7 +615,7 @@ class PassObstacle : public MotionAction {
         if (aheadOf(beside_) > kHandover_m) returning_ = false;
       }
     }
-    const double wanted = blockage->far_m + return_gap_m_;
+    const double wanted = returnAhead(*blockage);
     if (wanted <= aheadOf(target_) + kTargetUpdate_m) return;
     if (const auto moved = services().lanePoseAhead(own_lane_, wanted)) {
       target_ = *moved;
@@ -503,6 +694,23 @@ class PassObstacle : public MotionAction {
   std::optional<std::string> waiting_for_;
   /// Set while the car backs into its own lane: why it does.
   std::optional<std::string> retreating_for_;
+  /// Set while the car falls back behind a blockage that drives off: why it does.
+  std::optional<std::string> falling_back_for_;
+  /// What the car does while it falls back: it stands while the blockage is beside or just
+  /// ahead, then follows a merge path behind it.
+  enum class FallBack { starting, standing, merging };
+  FallBack fall_back_ = FallBack::starting;
+  /// Where the first return of the blockage was while its track drove off, the oldest first.
+  struct RearSample {
+    double time_s = 0.0;
+    Vec2 position;
+  };
+  std::deque<RearSample> rear_samples_;
+  bool blockage_drives_off_ = false;
+  /// Metres driven in lanes of the other direction since the pass began.
+  double wrong_way_m_ = 0.0;
+  Pose2D last_pose_;
+  double look_ahead_m_ = 0.0;
   Path path_;
   double next_replan_s_ = 0.0;
 };

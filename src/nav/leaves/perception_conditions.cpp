@@ -9,10 +9,6 @@ namespace {
 using bt::InputPort;
 using bt::NodeStatus;
 
-/// The controller's cruise speed (reference_speed of config/mppi.yaml): how fast a manoeuvre
-/// drives when IsLaneClear is not told how long it takes.
-constexpr double kCruiseSpeed_m_s = 8.0;
-
 class IsObstacleAhead : public bt::ConditionNode {
  public:
   IsObstacleAhead(const std::string& name, const bt::NodeConfig& config, ServicesPtr services)
