@@ -13,7 +13,7 @@ namespace p2p::eval {
 const std::vector<std::string>& sceneFamilies() {
   static const std::vector<std::string> families = {
       "static_blocker", "shoulder_parked", "closure",    "oncoming", "pedestrian",
-      "slow_traffic",   "curve",           "three_lane", "closed"};
+      "slow_traffic",   "curve",           "three_lane", "closed",   "moving_blocker"};
   return families;
 }
 
@@ -147,17 +147,20 @@ class SceneBuilder {
     return scenario_.obstacles.back();
   }
 
-  /// A vehicle driving along `lane` from `station` at `speed`, as a timed path to the end of
-  /// the road (or its start, for a backward lane). It does not block anything for good.
+  /// A vehicle driving along `lane` from `station` at `speed` from `start_time` on (standing
+  /// there before), as a timed path to the end of the road (or its start, for a backward
+  /// lane) or to `stop_station`, where it then stands. It blocks nothing for the labels
+  /// unless `standsFor` says so.
   void drive(ObstacleType type, const Size& size, const world::Lane& lane, double station,
-             double speed, double start_time = 0.0) {
+             double speed, double start_time = 0.0,
+             std::optional<double> stop_station = std::nullopt) {
     Obstacle obstacle;
     obstacle.type = type;
     obstacle.length = size.length;
     obstacle.width = size.width;
     obstacle.height = size.height;
     const double direction = lane.direction == world::LaneDirection::forward ? 1.0 : -1.0;
-    const double end = direction > 0 ? road_.length() - 1.0 : 1.0;
+    const double end = stop_station ? *stop_station : direction > 0 ? road_.length() - 1.0 : 1.0;
     const auto point = [&](double s, double t) {
       const Vec2 p = road_.laneCenterAt(lane, s);
       return world::TimedWaypoint{p.x(), p.y(), t};
@@ -175,6 +178,17 @@ class SceneBuilder {
       obstacle.path.push_back(point(s, t));
     }
     scenario_.obstacles.push_back(obstacle);
+  }
+
+  /// What the labels reason with for a road user that stands at (station, lateral): for good,
+  /// or until `leave_time`.
+  void standsFor(double station, double lateral, const Size& size,
+                 std::optional<double> leave_time = std::nullopt) {
+    if (leave_time) {
+      transient_.push_back({station, lateral, size, *leave_time});
+    } else {
+      stays_.push_back({station, lateral, size});
+    }
   }
 
   /// A pedestrian standing at (station, lateral) until `leave_time`, then walking off the
@@ -548,6 +562,52 @@ SceneBuilder closed(Random& random) {
   return scene;
 }
 
+/// A vehicle in the car's lane that drives off at a random time (before the car reaches it,
+/// or after the baseline has given up in front of it, while the car may be passing it), or
+/// one driving ahead that breaks down and stands for good. The baseline passes when the
+/// vehicle is off before the car has waited long; the agents pass it or fall back behind it
+/// and follow it.
+SceneBuilder movingBlocker(Random& random) {
+  const double lane_width = random.laneWidth(3.3, 3.75);
+  const double shoulder = random.uniform(0.8, 1.5);
+  SceneBuilder scene(twoLaneRoad(straight(400.0), lane_width, shoulder), "ego");
+  const ObstacleType type = random.pick(kBlockers);
+  const Size size = typicalSize(type, random);
+  const world::Lane& lane = scene.egoLane();
+  std::ostringstream what;
+  what << std::fixed << std::setprecision(1);
+  double goal = 0.0;
+  double extra_time = 0.0;
+  if (random.chance(0.7)) {
+    const double station = kStartStation + random.uniform(35.0, 80.0);
+    const double speed = random.uniform(3.0, 8.0);
+    const double arrival = (station - kStartStation) / kCruiseSpeed;
+    // The baseline stands about 25 s in front of a blockage before its recoveries give up;
+    // a vehicle that leaves within that window makes its outcome a matter of timing.
+    const double baseline_gives_up = arrival + 28.0;
+    const double off = random.chance(0.25) ? random.uniform(0.0, std::max(0.0, arrival - 2.0))
+                                           : baseline_gives_up + random.uniform(2.0, 30.0);
+    scene.drive(type, size, lane, station, speed, off);
+    scene.standsFor(station, lane.offset, size, off);
+    goal = station + random.uniform(50.0, 110.0);
+    extra_time = off + (goal - station) / speed;
+    what << "a " << world::toString(type) << " standing in the lane at " << station - kStartStation
+         << " m drives off at " << speed << " m/s at t=" << off << " s";
+  } else {
+    const double station = kStartStation + random.uniform(20.0, 40.0);
+    const double speed = random.uniform(4.0, 7.0);
+    const double stop = station + random.uniform(40.0, 90.0);
+    scene.drive(type, size, lane, station, speed, 0.0, stop);
+    scene.standsFor(stop, lane.offset, size);
+    goal = stop + random.uniform(50.0, 90.0);
+    what << "a " << world::toString(type) << " ahead at " << station - kStartStation
+         << " m driving at " << speed << " m/s breaks down at " << stop - kStartStation << " m";
+  }
+  scene.scenario().description = describe(scene, what.str());
+  scene.finish(goal, extra_time);
+  return scene;
+}
+
 using Family = SceneBuilder (*)(Random&);
 
 Family familyBuilder(const std::string& name) {
@@ -560,6 +620,7 @@ Family familyBuilder(const std::string& name) {
   if (name == "curve") return curve;
   if (name == "three_lane") return threeLane;
   if (name == "closed") return closed;
+  if (name == "moving_blocker") return movingBlocker;
   return nullptr;
 }
 

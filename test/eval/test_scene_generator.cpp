@@ -127,5 +127,44 @@ TEST(SceneGenerator, OncomingTrafficIsTimedToMeetTheCarAtTheBlocker) {
   }
 }
 
+TEST(SceneGenerator, MovingBlockersDriveOffOrBreakDownAndAreLabelledFromTheirTiming) {
+  int early = 0;
+  int late = 0;
+  int breakdowns = 0;
+  for (const auto& scene : scenesOf(30, 13, "moving_blocker")) {
+    ASSERT_EQ(scene.obstacles.size(), 1u) << scene.name;
+    const world::Obstacle& blocker = scene.obstacles[0];
+    ASSERT_GE(blocker.path.size(), 2u) << scene.name;
+    EXPECT_LT(blocker.poseAt(0.0).y, 0.0) << "in our lane";
+    EXPECT_EQ(scene.expect.agentic, world::ExpectedOutcome::success) << scene.name;
+    const world::TimedWaypoint& last = blocker.path.back();
+    if (last.x < scene.road.length() - 5.0) {
+      // Driving from the start, it stands for good at its last waypoint, short of the goal.
+      ++breakdowns;
+      EXPECT_EQ(scene.expect.baseline, world::ExpectedOutcome::failure) << scene.name;
+      EXPECT_LT(last.x, scene.goal.x - 40.0) << scene.name;
+      ASSERT_TRUE(scene.expect.failure_near.has_value());
+      EXPECT_LT(scene.expect.failure_near->center.x(), last.x) << scene.name;
+      continue;
+    }
+    // Standing, then driving off to the road's end: before the car gets there, or once the
+    // baseline has given up in front of it (about 25 s), never in between.
+    const double off = blocker.path[0].x == blocker.path[1].x ? blocker.path[1].t : 0.0;
+    const double arrival = (blocker.path[0].x - scene.ego.x) / 8.0;
+    EXPECT_GT(last.x, scene.goal.x) << scene.name;
+    if (scene.expect.baseline == world::ExpectedOutcome::success) {
+      ++early;
+      EXPECT_LE(off, arrival) << scene.name;
+    } else {
+      ++late;
+      EXPECT_GE(off, arrival + 30.0) << scene.name;
+      EXPECT_TRUE(scene.expect.failure_near.has_value());
+    }
+  }
+  EXPECT_GT(early, 0);
+  EXPECT_GT(late, 0);
+  EXPECT_GT(breakdowns, 0);
+}
+
 }  // namespace
 }  // namespace p2p::eval

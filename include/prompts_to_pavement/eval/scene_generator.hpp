@@ -19,6 +19,8 @@ namespace p2p::eval {
 ///   curve           a bend of 10–45° or an S-curve, with or without a blocker on it;
 ///   three_lane      two lanes of the car's direction, one or both blocked;
 ///   closed          every lane blocked, shoulders too (the operator's case).
+///   moving_blocker  a vehicle in the lane that drives off at a random time (perhaps while
+///                   the car passes it), or one ahead that breaks down in the lane.
 const std::vector<std::string>& sceneFamilies();
 
 /// `count` scenes from `seed`, deterministic: scene i depends only on (seed, i, family), so
