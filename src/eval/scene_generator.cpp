@@ -564,7 +564,8 @@ SceneBuilder closed(Random& random) {
 
 /// A vehicle in the car's lane that drives off at a random time (before the car reaches it,
 /// or after the baseline has given up in front of it, while the car may be passing it), or
-/// one driving ahead that breaks down and stands for good. The baseline passes when the
+/// one driving ahead that breaks down and stands for good. One that drives off turns off the
+/// road after a while. The baseline passes when the
 /// vehicle is off before the car has waited long; the agents pass it or fall back behind it
 /// and follow it.
 SceneBuilder movingBlocker(Random& random) {
@@ -587,12 +588,22 @@ SceneBuilder movingBlocker(Random& random) {
     const double baseline_gives_up = arrival + 28.0;
     const double off = random.chance(0.25) ? random.uniform(0.0, std::max(0.0, arrival - 2.0))
                                            : baseline_gives_up + random.uniform(2.0, 30.0);
-    scene.drive(type, size, lane, station, speed, off);
+    // It drives on for a while, then turns off the road to the right (into a driveway): a
+    // vehicle that drove on behind a car stopped at its goal would run into it, as no road
+    // user here brakes for the car.
+    const double turn_off = station + random.uniform(30.0, 70.0);
+    scene.drive(type, size, lane, station, speed, off, turn_off);
+    std::vector<world::TimedWaypoint>& path = scene.scenario().obstacles.back().path;
+    const Vec2 driveway = scene.road().centerline().offsetPoint(
+        turn_off + 15.0, scene.road().edgeRight() - 0.5 * size.width - 3.0);
+    const Vec2 from(path.back().x, path.back().y);
+    path.push_back({driveway.x(), driveway.y(), path.back().t + (driveway - from).norm() / speed});
     scene.standsFor(station, lane.offset, size, off);
     goal = station + random.uniform(50.0, 110.0);
     extra_time = off + (goal - station) / speed;
     what << "a " << world::toString(type) << " standing in the lane at " << station - kStartStation
-         << " m drives off at " << speed << " m/s at t=" << off << " s";
+         << " m drives off at " << speed << " m/s at t=" << off << " s and turns off the road "
+         << turn_off - station << " m on";
   } else {
     const double station = kStartStation + random.uniform(20.0, 40.0);
     const double speed = random.uniform(4.0, 7.0);

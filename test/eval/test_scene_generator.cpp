@@ -138,7 +138,7 @@ TEST(SceneGenerator, MovingBlockersDriveOffOrBreakDownAndAreLabelledFromTheirTim
     EXPECT_LT(blocker.poseAt(0.0).y, 0.0) << "in our lane";
     EXPECT_EQ(scene.expect.agentic, world::ExpectedOutcome::success) << scene.name;
     const world::TimedWaypoint& last = blocker.path.back();
-    if (last.x < scene.road.length() - 5.0) {
+    if (last.y > scene.road.edgeRight()) {
       // Driving from the start, it stands for good at its last waypoint, short of the goal.
       ++breakdowns;
       EXPECT_EQ(scene.expect.baseline, world::ExpectedOutcome::failure) << scene.name;
@@ -147,11 +147,11 @@ TEST(SceneGenerator, MovingBlockersDriveOffOrBreakDownAndAreLabelledFromTheirTim
       EXPECT_LT(scene.expect.failure_near->center.x(), last.x) << scene.name;
       continue;
     }
-    // Standing, then driving off to the road's end: before the car gets there, or once the
-    // baseline has given up in front of it (about 25 s), never in between.
+    // Standing, then driving off and turning off the road: before the car gets there, or once
+    // the baseline has given up in front of it (about 25 s), never in between.
     const double off = blocker.path[0].x == blocker.path[1].x ? blocker.path[1].t : 0.0;
     const double arrival = (blocker.path[0].x - scene.ego.x) / 8.0;
-    EXPECT_GT(last.x, scene.goal.x) << scene.name;
+    EXPECT_LT(last.y, scene.road.edgeRight() - 2.0) << scene.name;
     if (scene.expect.baseline == world::ExpectedOutcome::success) {
       ++early;
       EXPECT_LE(off, arrival) << scene.name;
