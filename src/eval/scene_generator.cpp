@@ -149,11 +149,11 @@ class SceneBuilder {
 
   /// A vehicle driving along `lane` from `station` at `speed` from `start_time` on (standing
   /// there before), as a timed path to the end of the road (or its start, for a backward
-  /// lane) or to `stop_station`, where it then stands. It blocks nothing for the labels
-  /// unless `standsFor` says so.
+  /// lane) or to `stop_station`, where it then stands; at `speed` at once, or reaching it at
+  /// `acceleration`. It blocks nothing for the labels unless `standsFor` says so.
   void drive(ObstacleType type, const Size& size, const world::Lane& lane, double station,
              double speed, double start_time = 0.0,
-             std::optional<double> stop_station = std::nullopt) {
+             std::optional<double> stop_station = std::nullopt, double acceleration = 0.0) {
     Obstacle obstacle;
     obstacle.type = type;
     obstacle.length = size.length;
@@ -168,14 +168,20 @@ class SceneBuilder {
     // A hold shorter than the files' time resolution would repeat the first waypoint's time.
     if (start_time >= 0.05) obstacle.path.push_back(point(station, 0.0));
     if (start_time < 0.05) start_time = 0.0;
+    // With an acceleration it speeds up from standstill (waypoints 1 m apart meanwhile).
+    const double ramp = acceleration > 0.0 ? speed * speed / (2.0 * acceleration) : 0.0;
+    const auto timeAt = [&](double travelled) {
+      if (travelled < ramp) return start_time + std::sqrt(2.0 * travelled / acceleration);
+      return start_time + (acceleration > 0.0 ? speed / acceleration : 0.0) +
+             (travelled - ramp) / speed;
+    };
     double s = station;
-    double t = start_time;
-    obstacle.path.push_back(point(s, t));
+    obstacle.path.push_back(point(s, start_time));
     while (direction * (end - s) > 1e-6) {
-      const double step = std::min(5.0, std::abs(end - s));
+      const double travelled = std::abs(s - station);
+      const double step = std::min(travelled < ramp ? 1.0 : 5.0, std::abs(end - s));
       s += direction * step;
-      t += step / speed;
-      obstacle.path.push_back(point(s, t));
+      obstacle.path.push_back(point(s, timeAt(travelled + step)));
     }
     scenario_.obstacles.push_back(obstacle);
   }
@@ -569,6 +575,7 @@ SceneBuilder closed(Random& random) {
 /// vehicle is off before the car has waited long; the agents pass it or fall back behind it
 /// and follow it.
 SceneBuilder movingBlocker(Random& random) {
+  constexpr double kPullAway_m_s2 = 1.5;
   const double lane_width = random.laneWidth(3.3, 3.75);
   const double shoulder = random.uniform(0.8, 1.5);
   SceneBuilder scene(twoLaneRoad(straight(400.0), lane_width, shoulder), "ego");
@@ -592,7 +599,9 @@ SceneBuilder movingBlocker(Random& random) {
     // vehicle that drove on behind a car stopped at its goal would run into it, as no road
     // user here brakes for the car.
     const double turn_off = station + random.uniform(30.0, 70.0);
-    scene.drive(type, size, lane, station, speed, off, turn_off);
+    // It pulls away as a driver does, so that a car just returning ahead of it is not run
+    // into by a vehicle at full speed within a second.
+    scene.drive(type, size, lane, station, speed, off, turn_off, kPullAway_m_s2);
     std::vector<world::TimedWaypoint>& path = scene.scenario().obstacles.back().path;
     const Vec2 driveway = scene.road().centerline().offsetPoint(
         turn_off + 15.0, scene.road().edgeRight() - 0.5 * size.width - 3.0);

@@ -137,7 +137,8 @@ LaneOccupancy laneOccupancy(const world::Scenario& scenario,
 /// got past it); more than kBeyondGoalTolerance_m fails a run whatever its outcome.
 double beyondGoal(const world::Scenario& scenario,
                   const std::vector<nav::TrajectorySample>& trajectory);
-/// The goal checker's 0.5 m and what braking at it leaves over.
-inline constexpr double kBeyondGoalTolerance_m = 1.0;
+/// Less than a car's length: MPPI's approach may overshoot the goal by about a metre and
+/// back onto it; a car that drives on past its goal goes further.
+inline constexpr double kBeyondGoalTolerance_m = 3.0;
 
 }  // namespace p2p::runner
