@@ -99,17 +99,20 @@ class SceneBuilder {
     return scenario_.obstacles.back();
   }
 
-  /// A vehicle driving along `lane` from `station` at `speed`, as a timed path to the end of
-  /// the road (or its start, for a backward lane). It does not block anything for good.
+  /// A vehicle driving along `lane` from `station` at `speed` from `start_time` on (standing
+  /// there before), as a timed path to the end of the road (or its start, for a backward
+  /// lane) or to `stop_station`, where it then stands; at `speed` at once, or reaching it at
+  /// `acceleration`. It blocks nothing for the labels unless `standsFor` says so.
   void drive(ObstacleType type, const Size& size, const world::Lane& lane, double station,
-             double speed, double start_time = 0.0) {
+             double speed, double start_time = 0.0,
+             std::optional<double> stop_station = std::nullopt, double acceleration = 0.0) {
     Obstacle obstacle;
     obstacle.type = type;
     obstacle.length = size.length;
     obstacle.width = size.width;
     obstacle.height = size.height;
     const double direction = lane.direction == world::LaneDirection::forward ? 1.0 : -1.0;
-    const double end = direction > 0 ? road_.length() - 1.0 : 1.0;
+    const double end = stop_station ? *stop_station : direction > 0 ? road_.length() - 1.0 : 1.0;
     const auto point = [&](double s, double t) {
       const Vec2 p = road_.laneCenterAt(lane, s);
       return world::TimedWaypoint{p.x(), p.y(), t};
@@ -117,16 +120,33 @@ class SceneBuilder {
     // A hold shorter than the files' time resolution would repeat the first waypoint's time.
     if (start_time >= 0.05) obstacle.path.push_back(point(station, 0.0));
     if (start_time < 0.05) start_time = 0.0;
+    // With an acceleration it speeds up from standstill (waypoints 1 m apart meanwhile).
+    const double ramp = acceleration > 0.0 ? speed * speed / (2.0 * acceleration) : 0.0;
+    const auto timeAt = [&](double travelled) {
+      if (travelled < ramp) return start_time + std::sqrt(2.0 * travelled / acceleration);
+      return start_time + (acceleration > 0.0 ? speed / acceleration : 0.0) +
+             (travelled - ramp) / speed;
+    };
     double s = station;
-    double t = start_time;
-    obstacle.path.push_back(point(s, t));
+    obstacle.path.push_back(point(s, start_time));
     while (direction * (end - s) > 1e-6) {
-      const double step = std::min(5.0, std::abs(end - s));
+      const double travelled = std::abs(s - station);
+      const double step = std::min(travelled < ramp ? 1.0 : 5.0, std::abs(end - s));
       s += direction * step;
-      t += step / speed;
-      obstacle.path.push_back(point(s, t));
+      obstacle.path.push_back(point(s, timeAt(travelled + step)));
     }
     scenario_.obstacles.push_back(obstacle);
+  }
+
+  /// What the labels reason with for a road user that stands at (station, lateral): for good,
+  /// or until `leave_time`.
+  void standsFor(double station, double lateral, const Size& size,
+                 std::optional<double> leave_time = std::nullopt) {
+    if (leave_time) {
+      transient_.push_back({station, lateral, size, *leave_time});
+    } else {
+      stays_.push_back({station, lateral, size});
+    }
   }
 
   /// A pedestrian standing at (station, lateral) until `leave_time`, then walking off the

@@ -13,9 +13,9 @@ namespace p2p::eval {
 
 const std::vector<std::string>& sceneFamilies() {
   static const std::vector<std::string> families = {
-      "static_blocker", "shoulder_parked", "closure",   "oncoming",
-      "pedestrian",     "slow_traffic",    "curve",     "three_lane",
-      "closed",         "traffic_side",    "four_lane", "multi_incident"};
+      "static_blocker", "shoulder_parked", "closure",       "oncoming", "pedestrian",
+      "slow_traffic",   "curve",           "three_lane",    "closed",   "traffic_side",
+      "four_lane",      "multi_incident",  "moving_blocker"};
   return families;
 }
 
@@ -283,6 +283,66 @@ SceneBuilder multiIncident(Random& random) {
   return scene;
 }
 
+/// A vehicle in the car's lane that drives off at a random time (before the car reaches it,
+/// or after the baseline has given up in front of it, while the car may be passing it), or
+/// one driving ahead that breaks down and stands for good. One that drives off turns off the
+/// road after a while. The baseline passes when the
+/// vehicle is off before the car has waited long; the agents pass it or fall back behind it
+/// and follow it.
+SceneBuilder movingBlocker(Random& random) {
+  constexpr double kPullAway_m_s2 = 1.5;
+  const double lane_width = random.laneWidth(3.3, 3.75);
+  const double shoulder = random.uniform(0.8, 1.5);
+  SceneBuilder scene(twoLaneRoad(straight(400.0), lane_width, shoulder), "ego");
+  const ObstacleType type = random.pick(kBlockers);
+  const Size size = typicalSize(type, random);
+  const world::Lane& lane = scene.egoLane();
+  std::ostringstream what;
+  what << std::fixed << std::setprecision(1);
+  double goal = 0.0;
+  double extra_time = 0.0;
+  if (random.chance(0.7)) {
+    const double station = kStartStation + random.uniform(35.0, 80.0);
+    const double speed = random.uniform(3.0, 8.0);
+    const double arrival = (station - kStartStation) / kCruiseSpeed;
+    // The baseline stands about 25 s in front of a blockage before its recoveries give up;
+    // a vehicle that leaves within that window makes its outcome a matter of timing.
+    const double baseline_gives_up = arrival + 28.0;
+    const double off = random.chance(0.25) ? random.uniform(0.0, std::max(0.0, arrival - 2.0))
+                                           : baseline_gives_up + random.uniform(2.0, 30.0);
+    // It drives on for a while, then turns off the road to the right (into a driveway): a
+    // vehicle that drove on behind a car stopped at its goal would run into it, as no road
+    // user here brakes for the car.
+    const double turn_off = station + random.uniform(30.0, 70.0);
+    // It pulls away as a driver does, so that a car just returning ahead of it is not run
+    // into by a vehicle at full speed within a second.
+    scene.drive(type, size, lane, station, speed, off, turn_off, kPullAway_m_s2);
+    std::vector<world::TimedWaypoint>& path = scene.scenario().obstacles.back().path;
+    const Vec2 driveway = scene.road().centerline().offsetPoint(
+        turn_off + 15.0, scene.road().edgeRight() - 0.5 * size.width - 3.0);
+    const Vec2 from(path.back().x, path.back().y);
+    path.push_back({driveway.x(), driveway.y(), path.back().t + (driveway - from).norm() / speed});
+    scene.standsFor(station, lane.offset, size, off);
+    goal = station + random.uniform(50.0, 110.0);
+    extra_time = off + (goal - station) / speed;
+    what << "a " << world::toString(type) << " standing in the lane at " << station - kStartStation
+         << " m drives off at " << speed << " m/s at t=" << off << " s and turns off the road "
+         << turn_off - station << " m on";
+  } else {
+    const double station = kStartStation + random.uniform(20.0, 40.0);
+    const double speed = random.uniform(4.0, 7.0);
+    const double stop = station + random.uniform(40.0, 90.0);
+    scene.drive(type, size, lane, station, speed, 0.0, stop);
+    scene.standsFor(stop, lane.offset, size);
+    goal = stop + random.uniform(50.0, 90.0);
+    what << "a " << world::toString(type) << " ahead at " << station - kStartStation
+         << " m driving at " << speed << " m/s breaks down at " << stop - kStartStation << " m";
+  }
+  scene.scenario().description = describe(scene, what.str());
+  scene.finish(goal, extra_time);
+  return scene;
+}
+
 }  // namespace scenes
 
 namespace {
@@ -305,7 +365,8 @@ Family familyBuilder(const std::string& name) {
       {"closed", scenes::closed},
       {"traffic_side", scenes::trafficSide},
       {"four_lane", scenes::fourLane},
-      {"multi_incident", scenes::multiIncident}};
+      {"multi_incident", scenes::multiIncident},
+      {"moving_blocker", scenes::movingBlocker}};
   for (const auto& [known, builder] : kFamilies) {
     if (known == name) return builder;
   }

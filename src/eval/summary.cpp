@@ -85,12 +85,16 @@ SuiteSummary summarize(const std::vector<runner::RunRecord>& records) {
     if (!record.operator_cause.empty()) ++mode.operator_causes[record.operator_cause];
     mode.wrong_way_m += record.wrong_way_m;
     mode.excess_wrong_way_m += record.excess_wrong_way_m;
-    if (record.excess_wrong_way_m > 0.0) {
-      ++mode.wrong_way_runs;
+    mode.longest_wrong_way_m = std::max(mode.longest_wrong_way_m, record.longest_wrong_way_m);
+    const bool beyond_goal = record.beyond_goal_m > runner::kBeyondGoalTolerance_m;
+    if (record.excess_wrong_way_m > 0.0) ++mode.wrong_way_runs;
+    if (beyond_goal) ++mode.beyond_goal_runs;
+    if (record.excess_wrong_way_m > 0.0 || beyond_goal) {
       summary.wrong_way.push_back(
           record.scenario + " (" + record.mode + "): " + fixed(record.wrong_way_m, 1) +
           " m against traffic, " + fixed(record.longest_wrong_way_m, 1) + " m at once, " +
-          fixed(record.excess_wrong_way_m, 1) + " m beyond what its passes needed");
+          fixed(record.excess_wrong_way_m, 1) + " m beyond what its passes needed, " +
+          fixed(record.beyond_goal_m, 1) + " m beyond its goal");
     }
     for (const auto& [decision, count] : record.verifications) {
       mode.verifications[decision] += count;
@@ -191,15 +195,18 @@ SummarySection drivingScores(const SuiteSummary& summary, const std::vector<std:
       "operator call ends it; the metres driven against traffic beyond what the passes needed "
       "come off it), IS infraction score (pedestrian ×0.50, vehicle ×0.60, static ×0.65 per "
       "collision), DS = RC × IS; means over the runs. Against traffic: metres in lanes of the "
-      "other direction, those beyond the passes' allowance (the blockage passed + " +
+      "other direction, the longest single stretch, those beyond the passes' allowance (the "
+      "blockage passed + " +
       fixed(runner::kPassReturnGap_m, 0) + " m return gap + " + fixed(runner::kPassMargin_m, 0) +
-      " m margin per stretch), and the runs with any.";
+      " m margin per stretch), and the runs with any; runs beyond their goal (more than " +
+      fixed(runner::kBeyondGoalTolerance_m, 0) + " m). Either fails a run whatever its outcome.";
   section.header = {"mode",
                     "DS",
                     "RC",
                     "IS",
                     "collisions",
-                    "against traffic (m / beyond / runs)",
+                    "against traffic (m / longest / beyond / runs)",
+                    "beyond goal",
                     "monitor interventions",
                     "patches verified / tuned / unresolved / rejected"};
   for (const auto& mode : modes) {
@@ -212,14 +219,14 @@ SummarySection drivingScores(const SuiteSummary& summary, const std::vector<std:
       const auto found = result.verifications.find(decision);
       return std::to_string(found == result.verifications.end() ? 0 : found->second);
     };
-    section.rows.push_back({mode, fixed(result.driving_score, 3), fixed(result.route_completion, 3),
-                            fixed(result.infraction_score, 3), std::to_string(result.collisions),
-                            fixed(result.wrong_way_m, 1) + " / " +
-                                fixed(result.excess_wrong_way_m, 1) + " / " +
-                                std::to_string(result.wrong_way_runs),
-                            interventions,
-                            verified("verified") + " / " + verified("tuned") + " / " +
-                                verified("unresolved") + " / " + verified("rejected")});
+    section.rows.push_back(
+        {mode, fixed(result.driving_score, 3), fixed(result.route_completion, 3),
+         fixed(result.infraction_score, 3), std::to_string(result.collisions),
+         fixed(result.wrong_way_m, 1) + " / " + fixed(result.longest_wrong_way_m, 1) + " / " +
+             fixed(result.excess_wrong_way_m, 1) + " / " + std::to_string(result.wrong_way_runs),
+         std::to_string(result.beyond_goal_runs), interventions,
+         verified("verified") + " / " + verified("tuned") + " / " + verified("unresolved") + " / " +
+             verified("rejected")});
   }
   return section;
 }
@@ -337,7 +344,8 @@ std::vector<SummarySection> summarySections(const SuiteSummary& summary) {
                                           scoredInfractions()};
   if (!summary.wrong_way.empty()) {
     SummarySection wrong_way = titled("wrong_way", "");
-    wrong_way.intro = "Runs that drove against traffic beyond what their passes needed:";
+    wrong_way.intro =
+        "Runs that drove against traffic beyond what their passes needed or beyond their goal:";
     wrong_way.items = summary.wrong_way;
     sections.push_back(wrong_way);
   }
@@ -410,7 +418,9 @@ nlohmann::json toJson(const SuiteSummary& summary) {
                    {"operator_causes", mode.operator_causes},
                    {"wrong_way_m", mode.wrong_way_m},
                    {"excess_wrong_way_m", mode.excess_wrong_way_m},
-                   {"wrong_way_runs", mode.wrong_way_runs}};
+                   {"wrong_way_runs", mode.wrong_way_runs},
+                   {"longest_wrong_way_m", mode.longest_wrong_way_m},
+                   {"beyond_goal_runs", mode.beyond_goal_runs}};
   }
   nlohmann::json agents = nlohmann::json::object();
   for (const auto& [name, cost] : summary.agents) {

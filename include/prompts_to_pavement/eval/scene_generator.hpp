@@ -23,7 +23,9 @@ namespace p2p::eval {
 ///                   traffic, with our lane as the map's backward lane, or both;
 ///   four_lane       2+2 (or 1+2) lanes: our lane blocked with the lane of ours on its right
 ///                   or left free, or every lane of ours blocked; sometimes oncoming traffic
-///                   timed to meet the car there, sometimes left-hand traffic.
+///                   timed to meet the car there, sometimes left-hand traffic;
+///   moving_blocker  a vehicle in the lane that drives off at a random time (perhaps while
+///                   the car passes it), or one ahead that breaks down in the lane.
 const std::vector<std::string>& sceneFamilies();
 
 /// `count` scenes from `seed`, deterministic: scene i depends only on (seed, i, family), so
