@@ -15,7 +15,7 @@ add_compile_options(-ffp-contract=off)
 
 # Modules of the ROS-free core, in dependency order. Each one lives in cmake/<module>.cmake,
 # which declares its library, its gtest suites and its benchmarks.
-set(P2P_CORE_MODULES package bt monitor geometry world perception sim planning control nav agents offline verify repair runner eval)
+set(P2P_CORE_MODULES package bt monitor geometry world perception sim planning control nav agents offline verify library repair runner eval)
 
 # ROS message/service/action generation must precede catkin_package().
 include(cmake/ros_interfaces.cmake)

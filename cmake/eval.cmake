@@ -2,6 +2,7 @@
 # p2p_run_scenario, results, summaries (pass rates, Table I, driving scores) and plots.
 add_library(p2p_eval STATIC
   src/eval/diff.cpp
+  src/eval/library_summary.cpp
   src/eval/scene_generator.cpp
   src/eval/scores.cpp
   src/eval/summary.cpp

@@ -20,6 +20,8 @@
   <arg name="agents_config" default="$(find prompts_to_pavement)/config/agents.yaml"
        doc="the agents' configuration (endpoint, budgets, verification), as the headless
             runner's --agents-config"/>
+  <arg name="patch_library" default=""
+       doc="a SQLite library of verified patches, looked up before the agents (docs/patch_library.md); empty: none"/>
   <arg name="verify" default=""
        doc="true: verify each patch before the swap; false: do not; empty: as agents_config says"/>
   <arg name="offline_agents" default="true" doc="start the rule-based offline backend"/>
@@ -95,6 +97,7 @@
     <param if="$(arg offline_agents)" name="base_url_param" value="/offline_agents/base_url"/>
     <param name="model" value="$(arg model)"/>
     <param name="verify" type="str" value="$(arg verify)"/>
+    <param name="patch_library" value="$(arg patch_library)"/>
   </node>
 
   <node if="$(arg offline_agents)" pkg="prompts_to_pavement" type="offline_agents"

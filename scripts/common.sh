@@ -18,6 +18,7 @@ P2P_APT_PACKAGES=(
   libompl-dev libopencv-dev libeigen3-dev nlohmann-json3-dev libcurl4-openssl-dev
   libtinyxml2-dev libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev
   libcpp-httplib-dev clang libclang-rt-14-dev libzmq3-dev cppzmq-dev
+  libsqlite3-dev
 )
 
 p2p_log() { printf '\033[1m[p2p]\033[0m %s\n' "$*"; }

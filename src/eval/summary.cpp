@@ -142,6 +142,7 @@ SuiteSummary summarize(const std::vector<runner::RunRecord>& records) {
     summary.agents[agent].time_s = describe(values);
     summary.agents[agent].tokens = describe(tokens[agent]);
   }
+  summary.library = summarizeLibrary(records);
   return summary;
 }
 
@@ -286,6 +287,7 @@ std::string toMarkdown(const SuiteSummary& summary) {
         << (total ? fixed(kPaperTotalTokens, 0) : "—") << " |\n";
   }
   if (summary.pipeline_scenes == 0) out << "\nThe pipeline ran in no scene.\n";
+  out << toMarkdown(summary.library);
   out << "\n## Collision monitor interventions\n\n"
       << "Runs in which the monitor between the commands and the car stopped, slowed or capped "
          "a command.\n\n";
@@ -340,7 +342,8 @@ nlohmann::json toJson(const SuiteSummary& summary) {
             {"paper", {{"total_time_s", kPaperTotalTimeS}, {"total_tokens", kPaperTotalTokens}}}}},
           {"not_passed", summary.not_passed},
           {"intervened", summary.intervened},
-          {"unusable", summary.unusable}};
+          {"unusable", summary.unusable},
+          {"library", toJson(summary.library)}};
 }
 
 std::string toJUnitXml(const std::vector<runner::RunRecord>& records, const std::string& suite) {

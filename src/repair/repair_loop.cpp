@@ -1,5 +1,7 @@
 #include "prompts_to_pavement/repair/repair_loop.hpp"
 
+#include "prompts_to_pavement/library/scene_signature.hpp"
+
 #include <iomanip>
 #include <sstream>
 #include <utility>
@@ -13,7 +15,33 @@ std::string formatMs(double ms) {
   return out.str();
 }
 
+/// The failure of a context (FailureContext::toJson) in the library's terms, with the
+/// scene the car perceives.
+library::SceneSignature signatureFor(const nlohmann::json& failure_context,
+                                     const verify::PerceivedWorld& world) {
+  return library::signatureOf(world, failure_context.value("failed_node_path", std::string()),
+                              failure_context.value("reason", std::string()));
+}
+
+/// What a library entry keeps of the verification that accepted it.
+nlohmann::json acceptedVerification(const verify::Verification& verification) {
+  return {{"decision", verify::toString(verification.decision)},
+          {"copies", static_cast<int>(verification.verdict.copies.size())},
+          {"passed", verification.verdict.passedCount()},
+          {"seed", verification.seed},
+          {"chosen", verification.chosen}};
+}
+
+bool verifiesForReuse(verify::Decision decision) {
+  // An unresolved patch is swapped as unverified: never from the library.
+  return decision == verify::Decision::verified || decision == verify::Decision::tuned;
+}
+
 }  // namespace
+
+const char* toString(PatchSource source) {
+  return source == PatchSource::library ? "library" : "agents";
+}
 
 const char* toString(OperatorCause cause) {
   switch (cause) {
@@ -90,6 +118,106 @@ nlohmann::json toJson(const OperatorCall& call) {
   return {{"cause", toString(call.cause)}, {"message", call.message}};
 }
 
+void RepairLoop::useLibrary(LibrarySettings settings) {
+  library_ = std::move(settings);
+}
+
+std::optional<RepairOutcome> RepairLoop::reuseFromLibrary(const RepairRequest& request,
+                                                          const PerceiveWorld& perceive,
+                                                          const verify::VerifierSettings& verifying,
+                                                          RepairListener& listener) const {
+  if (!verifier_.enabled) {
+    listener.progress(
+        "patch library: not used while verification is off (a reused patch is "
+        "never swapped unverified)");
+    return std::nullopt;
+  }
+  const std::optional<verify::PerceivedWorld> world = perceive();
+  if (!world) return std::nullopt;
+  const library::SceneSignature signature = signatureFor(request.failure_context, *world);
+  const auto found = library_.library->nearest(signature, library_.candidates,
+                                               library_.max_distance, request.library_excluded);
+  if (!found) {
+    listener.progress("patch library: " + found.error() + "; asking the agents");
+    return std::nullopt;
+  }
+  if (found->empty()) {
+    listener.progress("patch library: no entry within distance " +
+                      std::to_string(static_cast<int>(library_.max_distance)) +
+                      "; asking the agents");
+    return std::nullopt;
+  }
+  for (const library::Candidate& candidate : found.value()) {
+    const auto entry = library_.library->get(candidate.id);
+    if (!entry) {
+      listener.progress("patch library: " + entry.error());
+      continue;
+    }
+    LibraryCandidateResult tried;
+    tried.entry = candidate.id;
+    tried.distance = candidate.distance;
+    std::ostringstream label;
+    label << "patch library: entry #" << candidate.id << " (distance " << std::fixed
+          << std::setprecision(2) << candidate.distance << ")";
+    tried.report = {{"source", toString(PatchSource::library)},
+                    {"library",
+                     {{"entry", candidate.id},
+                      {"distance", candidate.distance},
+                      {"catalog_version", entry->catalog_version},
+                      {"current_catalog_version", library_.catalog_version},
+                      {"tokens_saved", entry->generation_tokens},
+                      {"generation_ms_saved", entry->generation_ms}}}};
+    const std::vector<agents::ValidationProblem> problems =
+        library_.validate ? library_.validate(entry->patch_xml)
+                          : std::vector<agents::ValidationProblem>{};
+    if (!problems.empty()) {
+      tried.report["library"]["validation"] = problems.front().describe();
+      listener.progress(label.str() +
+                        " is invalid against the current catalog: " + problems.front().describe());
+      listener.libraryCandidateFinished(tried);
+      continue;
+    }
+    listener.progress(label.str() + ": verifying in the world at hand");
+    tried.verification = verify::verifyAndTune(*world, entry->patch_xml, factory_, verifying);
+    tried.report["verification"] = tried.verification->toJson();
+    listener.progress(tried.verification->summary());
+    tried.swapped = verifiesForReuse(tried.verification->decision);
+    tried.report["library"]["swapped"] = tried.swapped;
+    listener.libraryCandidateFinished(tried);
+    if (!tried.swapped) continue;
+    RepairOutcome outcome;
+    outcome.patch_xml = tried.verification->xml;
+    outcome.source = PatchSource::library;
+    outcome.library_entry = candidate.id;
+    outcome.tokens_saved = entry->generation_tokens;
+    outcome.generation_ms_saved = entry->generation_ms;
+    listener.progress(label.str() + " swapped with no model call");
+    return outcome;
+  }
+  listener.progress("patch library: no entry verifies in the world at hand; asking the agents");
+  return std::nullopt;
+}
+
+RepairLoop::LibraryUpdate RepairLoop::patchEnded(const RepairOutcome& outcome,
+                                                 library::ReuseEnding ending,
+                                                 const std::string& detail) const {
+  if (!library_.library) return {};
+  if (outcome.source == PatchSource::library && outcome.library_entry) {
+    const auto recorded = library_.library->recordReuse(*outcome.library_entry, ending, detail);
+    if (!recorded) return {"patch library: warning: " + recorded.error(), std::nullopt};
+    return {"patch library: entry #" + std::to_string(*outcome.library_entry) + " reuse ended " +
+                library::toString(ending) +
+                (ending == library::ReuseEnding::succeeded ? "" : ": demoted"),
+            std::nullopt};
+  }
+  if (!outcome.to_store || ending != library::ReuseEnding::succeeded) return {};
+  const auto stored = library_.library->store(*outcome.to_store);
+  if (!stored)
+    return {"patch library: warning: the patch is not stored: " + stored.error(), std::nullopt};
+  return {"patch library: stored the agents' patch as entry #" + std::to_string(stored.value()),
+          stored.value()};
+}
+
 RepairOutcome RepairLoop::run(const RepairRequest& request, const PerceiveWorld& perceive,
                               RepairListener& listener) const {
   RepairOutcome outcome;
@@ -103,6 +231,12 @@ RepairOutcome RepairLoop::run(const RepairRequest& request, const PerceiveWorld&
   input.operator_instruction = request.operator_instruction;
   verify::VerifierSettings verifying = verifier_;
   verifying.progress = [&listener](const std::string& line) { listener.progress(line); };
+  // An operator's instruction asks for something new: the library holds repairs of failures.
+  if (library_.library && request.operator_instruction.empty()) {
+    if (auto reused = reuseFromLibrary(request, perceive, verifying, listener)) return *reused;
+  }
+  int generation_tokens = 0;
+  double generation_ms = 0.0;
   // The attempt's report, with the operator call it ended in, if any, goes to the listener.
   const auto finishAttempt = [&](RepairAttempt& attempt, std::optional<OperatorCall> call) {
     if (call) attempt.report["operator_call"] = toJson(*call);
@@ -117,6 +251,9 @@ RepairOutcome RepairLoop::run(const RepairRequest& request, const PerceiveWorld&
     attempt.pipeline = pipeline_.run(input);
     const agents::PipelineResult& result = attempt.pipeline;
     attempt.report = result.report.toJson();
+    attempt.report["source"] = toString(PatchSource::agents);
+    generation_tokens += result.report.totalTokens();
+    generation_ms += result.report.total_ms;
     for (const agents::AgentCall& call : result.report.calls) {
       listener.progress(describeAgentCall(call));
     }
@@ -150,6 +287,19 @@ RepairOutcome RepairLoop::run(const RepairRequest& request, const PerceiveWorld&
     if (verification.decision != verify::Decision::rejected) {
       finishAttempt(attempt, std::nullopt);
       outcome.patch_xml = verification.xml;
+      // An operator's instruction is no repair of a failure the library could meet again.
+      if (library_.library && request.operator_instruction.empty() &&
+          verifiesForReuse(verification.decision)) {
+        library::NewEntry entry;
+        entry.patch_xml = verification.xml;
+        entry.catalog_version = library_.catalog_version;
+        entry.signature = signatureFor(request.failure_context, *world);
+        entry.reason = request.failure_context.value("reason", std::string());
+        entry.verification = acceptedVerification(verification);
+        entry.generation_tokens = generation_tokens;
+        entry.generation_ms = generation_ms;
+        outcome.to_store = std::move(entry);
+      }
       return outcome;
     }
     if (outcome.pipeline_runs >= request.pipeline_runs_left) {

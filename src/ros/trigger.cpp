@@ -62,13 +62,18 @@ class TriggerListener final : public repair::RepairListener {
  public:
   explicit TriggerListener(const ros::Publisher& report_pub) : report_pub_(report_pub) {}
   void progress(const std::string& line) override { ROS_INFO("trigger: %s", line.c_str()); }
-  void attemptFinished(const repair::RepairAttempt& attempt) override {
-    std_msgs::String message;
-    message.data = attempt.report.dump();
-    report_pub_.publish(message);
+  void attemptFinished(const repair::RepairAttempt& attempt) override { publish(attempt.report); }
+  void libraryCandidateFinished(const repair::LibraryCandidateResult& candidate) override {
+    publish(candidate.report);
   }
 
  private:
+  void publish(const nlohmann::json& report) {
+    std_msgs::String message;
+    message.data = report.dump();
+    report_pub_.publish(message);
+  }
+
   const ros::Publisher& report_pub_;
 };
 
@@ -96,6 +101,7 @@ TriggerSettings TriggerSettings::fromParams(const ros::NodeHandle& private_nh) {
     settings.verify = verify_text == "true";
   }
   private_nh.param<std::string>("navigator", settings.navigator, settings.navigator);
+  private_nh.param<std::string>("patch_library", settings.patch_library, "");
   private_nh.param<std::string>(
       "tree", settings.tree_path,
       settings.package_root + "/trees/navigate_to_pose_w_replanning_and_recovery.xml");
@@ -154,9 +160,10 @@ Trigger::Trigger(ros::NodeHandle nh, ros::NodeHandle private_nh)
   const std::string catalog((std::istreambuf_iterator<char>(catalog_file)), {});
   // Registration records node models only; the validator never builds a node.
   nav::registerNodes(factory_, nullptr);
+  const agents::TreeValidator validator =
+      agents::makeBtValidator(factory_, nav::patchValidatorOptions());
   auto pipeline =
-      agents::Pipeline::create(config.value(), std::move(prompts).value(), catalog,
-                               agents::makeBtValidator(factory_, nav::patchValidatorOptions()));
+      agents::Pipeline::create(config.value(), std::move(prompts).value(), catalog, validator);
   if (!pipeline) throw std::runtime_error(pipeline.error().describe());
   pipeline_ = std::make_unique<agents::Pipeline>(std::move(pipeline).value());
   verify::VerifierSettings verifier;
@@ -169,6 +176,20 @@ Trigger::Trigger(ros::NodeHandle nh, ros::NodeHandle private_nh)
   }
   verifier.enabled = config->verification.verify;
   repair_ = std::make_unique<repair::RepairLoop>(*pipeline_, factory_, verifier);
+  if (!settings_.patch_library.empty()) {
+    library::PatchLibrary::Opened opened = library::PatchLibrary::open(settings_.patch_library);
+    if (!opened.notice.empty()) ROS_INFO("trigger: %s", opened.notice.c_str());
+    if (opened.library) {
+      library_ = std::move(opened.library);
+      repair::LibrarySettings use;
+      use.library = library_.get();
+      use.validate = validator;
+      use.catalog_version = library::catalogVersion(catalog);
+      repair_->useLibrary(std::move(use));
+    } else {
+      ROS_WARN("trigger: %s; running without the patch library", opened.warning.c_str());
+    }
+  }
 
   report_pub_ = nh_.advertise<std_msgs::String>("agents/report", 5);
   operator_pub_ = nh_.advertise<std_msgs::String>("bt/request_operator", 1);
@@ -250,6 +271,13 @@ void Trigger::onFailure(const ros::MessageEvent<const prompts_to_pavement::BtFai
   }
   const Incident incident{fromPose2DMsg(failure.goal), fromPose2DMsg(failure.pose)};
   std::lock_guard<std::mutex> lock(mutex_);
+  // A failure inside the patch's slot is the patch's; one elsewhere comes after its part.
+  if (failure.failed_node_path.find(std::string("/") + agents::kAgentPatchTreeId) !=
+      std::string::npos) {
+    endPendingPatch(library::ReuseEnding::patch_failed, failure.reason);
+  } else {
+    endPendingPatch(library::ReuseEnding::succeeded, "the car went on past the incident");
+  }
   nlohmann::json context = failureContext(failure, *perception_).toJson();
   last_failure_ = context;
   admit(gate_.offerFailure(incident, ros::Time::now().toSec()),
@@ -272,6 +300,7 @@ void Trigger::onStatus(const ros::MessageEvent<const std_msgs::String>& event) {
   if (event.getPublisherName() != navigator_name_) return;
   if (event.getConstMessage()->data.rfind(kGoalReachedStatus, 0) != 0) return;
   std::lock_guard<std::mutex> lock(mutex_);
+  endPendingPatch(library::ReuseEnding::succeeded, "the goal was reached");
   gate_.reset();
   last_failure_.reset();
 }
@@ -350,6 +379,10 @@ int Trigger::run(const Request& request) {
       repair_request, [this] { return perceivedWorld(); }, listener);
   if (outcome.operator_call) {
     const repair::OperatorCall& call = *outcome.operator_call;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      endPendingPatch(library::ReuseEnding::operator_called, call.message);
+    }
     ROS_WARN("trigger: no patch (%s): %s", repair::toString(call.cause), call.message.c_str());
     // An instruction's run that brings no patch is reported, not escalated: the operator
     // who sent it is there. A patch that was refused is escalated either way.
@@ -358,26 +391,37 @@ int Trigger::run(const Request& request) {
     if (request.from_failure || patch_refused) requestOperator(call.message);
     return outcome.pipeline_runs;
   }
-  load(outcome.patch_xml, request);
+  if (load(outcome.patch_xml, request)) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    pending_ = outcome;
+  }
   return outcome.pipeline_runs;
 }
 
-void Trigger::load(const std::string& xml, const Request& request) {
+void Trigger::endPendingPatch(library::ReuseEnding ending, const std::string& detail) {
+  if (!pending_) return;
+  const repair::RepairLoop::LibraryUpdate update = repair_->patchEnded(*pending_, ending, detail);
+  pending_.reset();
+  if (!update.line.empty()) ROS_INFO("trigger: %s", update.line.c_str());
+}
+
+bool Trigger::load(const std::string& xml, const Request& request) {
   prompts_to_pavement::LoadSubtree load;
   load.request.slot = agents::kAgentPatchTreeId;
   load.request.xml = xml;
   load.request.instruction = request.instruction;
   if (!load_client_.waitForExistence(ros::Duration(5.0)) || !load_client_.call(load)) {
     ROS_ERROR("trigger: %s is not reachable", load_client_.getService().c_str());
-    return;
+    return false;
   }
   if (!load.response.ok) {
     std::string errors;
     for (const auto& error : load.response.errors) errors += "\n  " + error;
     ROS_ERROR("trigger: the navigator rejected the subtree:%s", errors.c_str());
-    return;
+    return false;
   }
   ROS_INFO("trigger: subtree swapped in");
+  return true;
 }
 
 void Trigger::requestOperator(const std::string& message) {

@@ -55,6 +55,14 @@ nlohmann::json toJson(const RunRecord& record) {
                                    {"pose", repair::poseJson(event.pose)},
                                    {"reason", event.reason}});
   }
+  nlohmann::json repairs = nlohmann::json::array();
+  for (const RepairRecord& repair : record.repairs) {
+    repairs.push_back({{"source", repair.source},
+                       {"repair_ms", repair.repair_ms},
+                       {"tokens", repair.tokens},
+                       {"tokens_saved", repair.tokens_saved},
+                       {"ms_saved", repair.ms_saved}});
+  }
   return {{"scenario", record.scenario},
           {"family", record.family},
           {"file", record.file},
@@ -84,6 +92,9 @@ nlohmann::json toJson(const RunRecord& record) {
           {"agents", agents},
           {"pipeline_ms", record.pipeline_ms},
           {"failures", failures},
+          {"repairs", repairs},
+          {"library_lookups", record.library_lookups},
+          {"library_stored", record.library_stored},
           {"run_dir", record.run_dir}};
 }
 
@@ -137,6 +148,15 @@ RunRecord runRecordFromJson(const nlohmann::json& json) {
                                    : FailureSource::baseline,
                                failure.at("reason").get<std::string>()});
   }
+  // Records written before the patch library have no repairs.
+  for (const auto& repair : json.value("repairs", nlohmann::json::array())) {
+    record.repairs.push_back({repair.at("source").get<std::string>(),
+                              repair.at("repair_ms").get<double>(), repair.at("tokens").get<int>(),
+                              repair.at("tokens_saved").get<int>(),
+                              repair.at("ms_saved").get<double>()});
+  }
+  record.library_lookups = json.value("library_lookups", 0);
+  record.library_stored = json.value("library_stored", 0);
   record.run_dir = json.at("run_dir").get<std::string>();
   return record;
 }

@@ -239,10 +239,10 @@ RunRecord toRunRecord(const RunSummary& summary) {
   // An operator call ends the route where the car stopped; as in CARLA Leaderboard 2.0, the
   // metres driven against traffic beyond what the passes needed come off the route.
   const double route_m = routeLength(summary.scenario);
-  record.route_completion = std::max(
-      0.0, routeCompletion(summary.scenario, episode.trajectory,
-                           episode.outcome == nav::EpisodeOutcome::goal_reached) -
-               (route_m > 0.0 ? occupancy.excess_wrong_way_m / route_m : 0.0));
+  record.route_completion =
+      std::max(0.0, routeCompletion(summary.scenario, episode.trajectory,
+                                    episode.outcome == nav::EpisodeOutcome::goal_reached) -
+                        (route_m > 0.0 ? occupancy.excess_wrong_way_m / route_m : 0.0));
   record.distance_to_goal_m = episode.distance_to_goal_m;
   record.pipeline_runs = summary.pipeline_runs;
   record.swaps = summary.swaps;
@@ -265,6 +265,9 @@ RunRecord toRunRecord(const RunSummary& summary) {
   }
   record.pipeline_ms = summary.pipeline_ms;
   record.failures = summary.failures;
+  record.repairs = summary.repairs;
+  record.library_lookups = summary.library_lookups;
+  record.library_stored = summary.library_stored;
   record.run_dir = summary.run_dir;
   return record;
 }
@@ -276,6 +279,8 @@ namespace {
 struct Agents {
   std::unique_ptr<Endpoint> endpoint;
   std::unique_ptr<agents::Pipeline> pipeline;
+  std::unique_ptr<library::PatchLibrary> library;
+  std::string library_warning;
   std::unique_ptr<repair::RepairLoop> loop;
 };
 
@@ -294,9 +299,10 @@ world::Result<Agents> startAgents(const RunnerSettings& settings, nav::Episode& 
   std::ifstream catalog_file(underRoot(settings.package_root, config->pipeline.catalog));
   if (!catalog_file) return world::Error{"cannot read the catalog " + config->pipeline.catalog};
   const std::string catalog((std::istreambuf_iterator<char>(catalog_file)), {});
-  auto pipeline = agents::Pipeline::create(
-      config.value(), std::move(prompts.value()), catalog,
-      agents::makeBtValidator(episode.factory(), nav::patchValidatorOptions()));
+  const agents::TreeValidator validator =
+      agents::makeBtValidator(episode.factory(), nav::patchValidatorOptions());
+  auto pipeline =
+      agents::Pipeline::create(config.value(), std::move(prompts.value()), catalog, validator);
   if (!pipeline) return world::Error{pipeline.error().describe()};
   started.pipeline = std::make_unique<agents::Pipeline>(std::move(pipeline.value()));
   verify::VerifierSettings verifier =
@@ -305,6 +311,21 @@ world::Result<Agents> startAgents(const RunnerSettings& settings, nav::Episode& 
   if (settings.audit_screen) verifier.audit_screen = true;
   started.loop =
       std::make_unique<repair::RepairLoop>(*started.pipeline, episode.factory(), verifier);
+  if (!settings.patch_library.empty()) {
+    library::PatchLibrary::Opened opened = library::PatchLibrary::open(settings.patch_library);
+    if (!opened.notice.empty()) log << opened.notice << '\n';
+    if (opened.library) {
+      started.library = std::move(opened.library);
+      repair::LibrarySettings use;
+      use.library = started.library.get();
+      use.validate = validator;
+      use.catalog_version = library::catalogVersion(catalog);
+      started.loop->useLibrary(std::move(use));
+    } else {
+      started.library_warning = opened.warning + "; running without the patch library";
+      log << "warning: " << started.library_warning << '\n';
+    }
+  }
   return started;
 }
 
@@ -341,6 +362,7 @@ class ScenarioRun final : public repair::RepairListener {
       summary_.operator_cause = repair::OperatorCause::planned;
     }
     catchUp();
+    if (agents_) endPatchAtEpisodeEnd();
     const auto& simulation = episode_.services().simulation();
     for (const auto& event : simulation.collisionEvents()) {
       summary_.collisions.emplace_back(
@@ -371,6 +393,10 @@ class ScenarioRun final : public repair::RepairListener {
     summary_.frames.push_back(name);
   }
 
+  void libraryCandidateFinished(const repair::LibraryCandidateResult& candidate) override {
+    reports_.push_back(candidate.report);
+  }
+
   void attemptFinished(const repair::RepairAttempt& attempt) override {
     const agents::RunReport& report = attempt.pipeline.report;
     summary_.agent_calls.insert(summary_.agent_calls.end(), report.calls.begin(),
@@ -393,13 +419,20 @@ class ScenarioRun final : public repair::RepairListener {
     events_.push_back({failure.time_s, failure.pose, tag + " " + toString(source) + " FAILURE"});
     timeline_.add(failure.time_s, std::string(toString(source)) + " FAILURE: " + failure.reason);
     if (!agents_) return nav::FailureResponse::end_episode;
+    // The patch in the slot did not get the car through.
+    endPendingPatch(library::ReuseEnding::patch_failed, failure.reason);
 
-    budget_.enter({running.scenario().goal, failure.pose});
+    const repair::Incident incident{running.scenario().goal, failure.pose};
+    if (!budget_.sameIncident(incident)) library_excluded_.clear();
+    budget_.enter(incident);
     repair::RepairRequest request;
     request.frame_bgr = running.services().simulation().renderCamera();
     request.failure_context = failureContext(running, failure).toJson();
     request.pipeline_runs_spent = budget_.spent();
     request.pipeline_runs_left = budget_.runsLeft();
+    request.library_excluded = library_excluded_;
+    if (agents_->loop->usesLibrary()) ++summary_.library_lookups;
+    const std::size_t calls_before = summary_.agent_calls.size();
     // What the car perceives now; the scenario gives only the costmap's cell size.
     const repair::PerceiveWorld perceive = [&running] {
       return std::optional<verify::PerceivedWorld>(verify::perceiveWorld(
@@ -423,6 +456,8 @@ class ScenarioRun final : public repair::RepairListener {
       return nav::FailureResponse::end_episode;
     }
     ++summary_.swaps;
+    pending_ = repaired;
+    collisions_at_swap_ = running.services().simulation().collisionEvents().size();
     startBtlog("patch", running.services().now());
     writeText(run_dir_ / ("patched_tree_" + std::to_string(summary_.swaps) + ".xml"),
               running.tree().toXml());
@@ -431,6 +466,16 @@ class ScenarioRun final : public repair::RepairListener {
     summary_.failure_to_swap_ms.push_back(
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - failed_at)
             .count());
+    RepairRecord record;
+    record.source = repair::toString(repaired.source);
+    record.repair_ms = summary_.failure_to_swap_ms.back();
+    for (std::size_t k = calls_before; k < summary_.agent_calls.size(); ++k) {
+      record.tokens +=
+          summary_.agent_calls[k].prompt_tokens + summary_.agent_calls[k].completion_tokens;
+    }
+    record.tokens_saved = repaired.tokens_saved;
+    record.ms_saved = repaired.generation_ms_saved;
+    summary_.repairs.push_back(record);
     timeline_.add(*summary_.swap_time_s, "swap: AgentPatch loaded, resuming toward the goal");
     return nav::FailureResponse::resume;
   }
@@ -459,6 +504,11 @@ class ScenarioRun final : public repair::RepairListener {
   void retireDonePatch() {
     const std::optional<double> done_at = slot_.done();
     if (!done_at) return;
+    const bool collided =
+        episode_.services().simulation().collisionEvents().size() > collisions_at_swap_;
+    endPendingPatch(collided ? library::ReuseEnding::collision : library::ReuseEnding::succeeded,
+                    collided ? "a collision while the patch drove" : "its part succeeded",
+                    *done_at);
     const bt::Result<bool> restored = slot_.restoreDefault();
     if (restored) startBtlog("default", *done_at);
     timeline_.add(*done_at, restored ? std::string(kSlotTreeId) +
@@ -466,6 +516,40 @@ class ScenarioRun final : public repair::RepairListener {
                                            "default"
                                      : "the default of " + std::string(kSlotTreeId) +
                                            " does not load again: " + restored.errorText());
+  }
+
+  /// The swapped patch ended so: the library counts a reuse or stores the agents' patch.
+  void endPendingPatch(library::ReuseEnding ending, const std::string& detail,
+                       std::optional<double> at_s = std::nullopt) {
+    if (!pending_) return;
+    const repair::RepairOutcome ended = std::move(*pending_);
+    pending_.reset();
+    if (ended.source == repair::PatchSource::library && ending != library::ReuseEnding::succeeded &&
+        ended.library_entry) {
+      library_excluded_.push_back(*ended.library_entry);
+    }
+    const repair::RepairLoop::LibraryUpdate update =
+        agents_->loop->patchEnded(ended, ending, detail);
+    if (update.stored) ++summary_.library_stored;
+    if (!update.line.empty()) timeline_.add(at_s.value_or(episode_.services().now()), update.line);
+  }
+
+  /// How the run ended, for a patch still in its slot.
+  void endPatchAtEpisodeEnd() {
+    const nav::EpisodeResult& result = summary_.episode;
+    const bool collided =
+        episode_.services().simulation().collisionEvents().size() > collisions_at_swap_;
+    if (collided) {
+      endPendingPatch(library::ReuseEnding::collision, "a collision after the swap");
+    } else if (result.outcome == nav::EpisodeOutcome::goal_reached) {
+      endPendingPatch(library::ReuseEnding::succeeded, "the goal was reached");
+    } else if (!result.operator_message.empty() ||
+               result.outcome == nav::EpisodeOutcome::operator_requested) {
+      endPendingPatch(library::ReuseEnding::operator_called, result.operator_message);
+    } else {
+      endPendingPatch(library::ReuseEnding::patch_failed,
+                      std::string("the run ended ") + nav::toString(result.outcome));
+    }
   }
 
   /// The next .btlog of the run folder (tree_<n>_<kind>.btlog), for the tree as it is now.
@@ -524,6 +608,11 @@ class ScenarioRun final : public repair::RepairListener {
   std::vector<TopDownEvent> events_;
   std::size_t interventions_shown_ = 0;
   double failure_time_s_ = 0.0;  ///< the sim time of the failure being repaired
+  /// The repair of the patch in the slot until it ends, and the collisions before its swap.
+  std::optional<repair::RepairOutcome> pending_;
+  std::size_t collisions_at_swap_ = 0;
+  /// Library entries whose reuse ended badly in the current incident.
+  std::vector<std::int64_t> library_excluded_;
 };
 
 }  // namespace
@@ -573,6 +662,7 @@ world::Result<RunSummary> runScenario(const std::string& scenario_path,
                  : "baseline only")
       << '\n';
 
+  if (agents) summary.library_warning = agents->library_warning;
   ScenarioRun run(episode, settings, agents ? &*agents : nullptr, std::move(summary), log);
   RunSummary finished = run.execute();
   finished.wall_time_s =

@@ -48,6 +48,9 @@ int usage() {
                "                             agents configuration says\n"
                "  --audit-screen             also verify each patch without the screen; a run\n"
                "                             fails where that decides otherwise\n"
+               "  --patch-library FILE       every run looks failures up in this library of\n"
+               "                             verified patches first and adds to it (off by\n"
+               "                             default, so the suite's figures stay comparable)\n"
                "  --junit FILE               also write a JUnit XML report\n"
                "  --compare DIR              then print what changed against DIR's results,\n"
                "                             run for run (as p2p_eval diff DIR OUT)\n"
@@ -207,6 +210,9 @@ int main(int argc, char** argv) {
         options.runner_args.push_back(package::fromWorkingFolder(args[++i]));
       } else if (arg == package::kPackageRootFlag && has_value) {
         options.runner_args.push_back(package::kPackageRootFlag);
+        options.runner_args.push_back(package::fromWorkingFolder(args[++i]));
+      } else if (arg == "--patch-library" && has_value) {
+        options.runner_args.push_back("--patch-library");
         options.runner_args.push_back(package::fromWorkingFolder(args[++i]));
       } else if (arg == "--verify" || arg == "--no-verify" || arg == "--audit-screen") {
         options.runner_args.push_back(arg);

@@ -21,7 +21,7 @@ int usage(const char* program) {
   std::cerr << "usage: " << program
             << " <scenario.yaml> [--baseline-only] [--out DIR] [--agents-config FILE]"
                " [--verify | --no-verify] [--audit-screen] [--record FILE]"
-               " [--package-root DIR]\n"
+               " [--package-root DIR] [--patch-library FILE]\n"
                "  Runs the scenario with the baseline tree and, on its FAILURE, the agents.\n"
                "  --agents-config FILE  default: config/agents.yaml of the package root\n"
                "  --verify, --no-verify  verify patches before the swap, or not, whatever the\n"
@@ -29,6 +29,9 @@ int usage(const char* program) {
                "  --audit-screen also verify each patch without the screen; the run fails\n"
                "                 where that decides otherwise\n"
                "  --record FILE  writes the run's result as one JSON line (p2p_eval reads it)\n"
+               "  --patch-library FILE  look failures up in this library of verified patches\n"
+               "                 before the agents, and store the agents' patches that reach\n"
+               "                 their goal (created when missing; docs/patch_library.md)\n"
                "  --package-root DIR  where config/, prompts/ and trees/ are (default: the\n"
                "                 package's source folder, whatever the working folder)\n"
                "  Exit code: 0 the outcome matches the scenario's `expect`, 1 another outcome,\n"
@@ -59,6 +62,8 @@ int main(int argc, char** argv) {
       settings.verify = arg == "--verify";
     } else if (arg == "--audit-screen") {
       settings.audit_screen = true;
+    } else if (arg == "--patch-library" && i + 1 < argc) {
+      settings.patch_library = p2p::package::fromWorkingFolder(argv[++i]);
     } else if (arg == "-h" || arg == "--help" || !scenario_path.empty() || arg[0] == '-') {
       return usage(argv[0]);
     } else {
@@ -88,6 +93,14 @@ int main(int argc, char** argv) {
   }
   std::cout << "  agent pipeline runs: " << summary.pipeline_runs << ", swaps: " << summary.swaps
             << ", collisions: " << episode.collision_count << '\n';
+  for (const auto& repair : summary.repairs) {
+    if (repair.source != "library") continue;
+    std::cout << "  swap from the patch library: " << repair.repair_ms << " ms, saved "
+              << repair.tokens_saved << " tokens and " << repair.ms_saved << " ms of agents\n";
+  }
+  if (!summary.library_warning.empty()) {
+    std::cout << "  warning: " << summary.library_warning << '\n';
+  }
   if (summary.operator_cause) {
     std::cout << "  operator called (" << p2p::repair::toString(*summary.operator_cause)
               << "): " << episode.operator_message << '\n';

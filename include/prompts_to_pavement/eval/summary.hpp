@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "prompts_to_pavement/eval/library_summary.hpp"
 #include "prompts_to_pavement/runner/run_record.hpp"
 
 namespace p2p::eval {
@@ -79,6 +80,8 @@ struct SuiteSummary {
   /// load, a car that starts in an obstacle): they say nothing of the stack, so pass rates,
   /// scores and Table I leave them out.
   std::vector<std::string> unusable;
+  /// The patch library's reuses (--patch-library); unused without one.
+  LibraryUse library;
   std::vector<std::string> families() const;
 };
 

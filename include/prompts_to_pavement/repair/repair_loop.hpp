@@ -6,6 +6,7 @@
 /// The headless runner and the ROS trigger keep only their I/O: where the frame, the failure
 /// and the perceived world come from, and where progress, reports and the patch go.
 
+#include <cstdint>
 #include <functional>
 #include <optional>
 #include <string>
@@ -15,7 +16,9 @@
 
 #include "prompts_to_pavement/agents/config.hpp"
 #include "prompts_to_pavement/agents/pipeline.hpp"
+#include "prompts_to_pavement/agents/subtree.hpp"
 #include "prompts_to_pavement/bt/factory.hpp"
+#include "prompts_to_pavement/library/patch_library.hpp"
 #include "prompts_to_pavement/nav/in_process_services.hpp"
 #include "prompts_to_pavement/verify/perceived_world.hpp"
 #include "prompts_to_pavement/verify/verifier.hpp"
@@ -60,7 +63,13 @@ struct RepairRequest {
   /// The incident's budget (IncidentBudget): runs used before this request, and left.
   int pipeline_runs_spent = 0;
   int pipeline_runs_left = 0;
+  /// Library entries not to try again: their reuse ended badly in this incident.
+  std::vector<std::int64_t> library_excluded;
 };
+
+/// Where a swapped patch came from: the agents, or the library of verified patches.
+enum class PatchSource { agents, library };
+const char* toString(PatchSource source);
 
 /// One pipeline run and, when it returned a patch and verification is on, its verification.
 struct RepairAttempt {
@@ -76,8 +85,26 @@ struct RepairOutcome {
   std::string patch_xml;
   std::optional<OperatorCall> operator_call;
   int pipeline_runs = 0;
+  PatchSource source = PatchSource::agents;
+  /// The library entry swapped (source library), with what generating it had cost.
+  std::optional<std::int64_t> library_entry;
+  int tokens_saved = 0;
+  double generation_ms_saved = 0.0;
+  /// The agents' verified patch, stored in the library once it has reached its goal
+  /// (RepairLoop::patchEnded); unset without a library or for an unresolved patch.
+  std::optional<library::NewEntry> to_store;
 
   bool patched() const { return !patch_xml.empty(); }
+};
+
+/// One library entry tried before the agents: its verification in the world at hand.
+struct LibraryCandidateResult {
+  std::int64_t entry = 0;
+  double distance = 0.0;
+  std::optional<verify::Verification> verification;  ///< unset: invalid against the catalog
+  bool swapped = false;
+  /// {"source": "library", "library": {entry, distance, ...}, "verification": ...}
+  nlohmann::json report;
 };
 
 /// Where the loop's progress goes: the runner's timeline and run folder, the trigger's log
@@ -92,6 +119,19 @@ class RepairListener {
   virtual void pipelineRunStarting(const cv::Mat& /*frame*/) {}
   /// After each pipeline run and its verification.
   virtual void attemptFinished(const RepairAttempt& /*attempt*/) {}
+  /// After each library entry tried, swapped or not.
+  virtual void libraryCandidateFinished(const LibraryCandidateResult& /*candidate*/) {}
+};
+
+/// The library of verified patches as the loop uses it (docs/patch_library.md).
+struct LibrarySettings {
+  library::PatchLibrary* library = nullptr;  ///< not owned; null: no library
+  /// The current catalog's validator (the pipeline's), and its version.
+  agents::TreeValidator validate;
+  std::string catalog_version;
+  /// The nearest entries verified at most, and how far a candidate may be.
+  int candidates = 3;
+  double max_distance = 40.0;
 };
 
 /// What the car perceives now, for a verification; nullopt when it cannot be known.
@@ -114,15 +154,43 @@ class RepairLoop {
   /// Runs the pipeline up to `request.pipeline_runs_left` times: a patch that verification
   /// rejects sends its findings (`verification_findings` in the failure context) to the next
   /// run; a run without a patch ends the loop.
+  /// With a library (useLibrary), a failure first tries the nearest entries, each
+  /// validated against the current catalog and verified in the perceived world as a
+  /// generated patch is; the first that verifies is swapped with no pipeline run.
   RepairOutcome run(const RepairRequest& request, const PerceiveWorld& perceive,
                     RepairListener& listener) const;
+
+  /// Looks patches up in `settings.library` before the agents and stores the agents'
+  /// verified patches that reach their goal. Never used while verification is off: a
+  /// reused patch is never swapped unverified.
+  void useLibrary(LibrarySettings settings);
+  bool usesLibrary() const { return library_.library != nullptr; }
+
+  /// What patchEnded did: a line for the log (empty when the library had nothing to do with
+  /// the patch) and the entry it stored, if any.
+  struct LibraryUpdate {
+    std::string line;
+    std::optional<std::int64_t> stored;
+  };
+  /// How the patch `outcome` swapped ended: a reuse is counted (a bad ending demotes the
+  /// entry, repeated ones retire it), an agents' patch that succeeded is stored. A library
+  /// that cannot be written gives a warning line and loses nothing it held.
+  LibraryUpdate patchEnded(const RepairOutcome& outcome, library::ReuseEnding ending,
+                           const std::string& detail) const;
 
   bool verifies() const { return verifier_.enabled; }
 
  private:
+  /// The library's answer to the request, or nullopt when no entry verifies.
+  std::optional<RepairOutcome> reuseFromLibrary(const RepairRequest& request,
+                                                const PerceiveWorld& perceive,
+                                                const verify::VerifierSettings& verifying,
+                                                RepairListener& listener) const;
+
   const agents::Pipeline& pipeline_;
   const bt::BehaviorTreeFactory& factory_;
   verify::VerifierSettings verifier_;
+  LibrarySettings library_;
 };
 
 /// The verifier as the `verification:` block of the agents configuration sets it, rolling

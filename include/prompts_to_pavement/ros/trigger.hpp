@@ -39,6 +39,8 @@ struct TriggerSettings {
   /// ~verify ("true" or "false"; empty: the agents config's verification.verify).
   std::optional<bool> verify;
   std::string navigator = "bt_navigator";  ///< ~navigator: serves load_subtree, publishes failures
+  /// ~patch_library: the library of verified patches (docs/patch_library.md); empty: none.
+  std::string patch_library;
   /// ~tree: the navigator's tree, which verification rolls out with each candidate patch in
   /// its slot (default <package_root>/trees/navigate_to_pose_w_replanning_and_recovery.xml)
   std::string tree_path;
@@ -103,15 +105,19 @@ class Trigger {
   void work(Request request);
   /// Runs the repair loop for `request`; returns the pipeline runs it used.
   int run(const Request& request);
-  /// Hands `xml` to the navigator's load_subtree.
-  void load(const std::string& xml, const Request& request);
+  /// Hands `xml` to the navigator's load_subtree; true when it was swapped in.
+  bool load(const std::string& xml, const Request& request);
+  /// The swapped patch ended so: the library counts its reuse or stores it (caller holds
+  /// mutex_).
+  void endPendingPatch(library::ReuseEnding ending, const std::string& detail);
   void requestOperator(const std::string& message);
 
   ros::NodeHandle nh_;
   TriggerSettings settings_;
   bt::BehaviorTreeFactory factory_;  ///< node models for the validator; outlives pipeline_
   std::unique_ptr<agents::Pipeline> pipeline_;
-  std::unique_ptr<repair::RepairLoop> repair_;  ///< the pipeline, verification and re-asks
+  std::unique_ptr<library::PatchLibrary> library_;  ///< null without ~patch_library
+  std::unique_ptr<repair::RepairLoop> repair_;      ///< the pipeline, verification and re-asks
 
   std::string navigator_name_;  ///< the navigator's resolved node name, e.g. /bt_navigator
   ros::Subscriber failure_sub_, replan_sub_, image_sub_, scan_sub_, status_sub_, goal_sub_,
@@ -132,6 +138,8 @@ class Trigger {
   std::optional<nlohmann::json> last_failure_;
   IncidentGate gate_;                 ///< guarded by mutex_
   std::optional<Request> follow_up_;  ///< the gate's follow-up; guarded by mutex_
+  /// The repair of the patch in the navigator's slot until it ends; guarded by mutex_.
+  std::optional<repair::RepairOutcome> pending_;
   std::thread worker_;
   StepReporter step_reporter_;  ///< used by the worker thread and its ClockHold
 };

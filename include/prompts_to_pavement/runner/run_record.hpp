@@ -31,6 +31,17 @@ struct InterventionRecord {
   std::string reason;
 };
 
+/// One swap's repair: where its patch came from and what it cost, from the root FAILURE to
+/// the swap.
+struct RepairRecord {
+  std::string source;  ///< "agents" | "library"
+  double repair_ms = 0.0;
+  int tokens = 0;
+  /// A library patch: what generating it had cost the agents, which this reuse saved.
+  int tokens_saved = 0;
+  double ms_saved = 0.0;
+};
+
 /// One agent's share of a run: every call it made, summed.
 struct AgentUsage {
   int calls = 0;
@@ -89,6 +100,11 @@ struct RunRecord {
   /// Wall milliseconds of each pipeline run.
   std::vector<double> pipeline_ms;
   std::vector<FailureRecord> failures;
+  /// Every swap's repair, in order (agents or library, --patch-library).
+  std::vector<RepairRecord> repairs;
+  /// Failures for which the library was looked up, and patches it stored after their goal.
+  int library_lookups = 0;
+  int library_stored = 0;
   std::string run_dir;
 
   int collisionCount() const;

@@ -35,6 +35,10 @@ struct RunnerSettings {
   bool use_agents = true;
   /// Pipeline runs per incident before the runner raises RequestOperator.
   repair::BudgetSettings budget;
+  /// The library of verified patches (docs/patch_library.md), looked up before the agents
+  /// and given the agents' patches that reach their goal; empty: none. A file that cannot
+  /// be used is warned about and the run goes on without it.
+  std::string patch_library;
 };
 
 /// One line of the timeline the runner prints.
@@ -90,6 +94,13 @@ struct RunSummary {
   std::string run_dir;
   /// The Descriptor frames written, one per pipeline run (descriptor_frame_<k>.png).
   std::vector<std::string> frames;
+  /// Every swap's repair: agents or library, its wall time and tokens.
+  std::vector<RepairRecord> repairs;
+  /// Failures the library was looked up for, and patches it stored.
+  int library_lookups = 0;
+  int library_stored = 0;
+  /// Why the library given was not used; empty when it was, or none was given.
+  std::string library_warning;
 };
 
 /// The record of a run for results.jsonl (`p2p_run_scenario --record`, `p2p_eval`).

@@ -1,0 +1,22 @@
+# library: the library of verified patches (p2p_library): a SQLite file of patches that
+# passed verification and reached their goal, looked up by scene signature before the agents.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SQLITE3 REQUIRED IMPORTED_TARGET sqlite3)
+
+add_library(p2p_library STATIC
+  src/library/scene_signature.cpp
+  src/library/patch_library.cpp)
+target_link_libraries(p2p_library PUBLIC p2p_verify nlohmann_json::nlohmann_json PkgConfig::SQLITE3)
+
+p2p_add_gtest(test_library SOURCES test/library/test_library.cpp LIBS p2p_library gtest_main)
+
+p2p_add_benchmark(bench_library SOURCES bench/library/bench_library.cpp LIBS p2p_repair)
+
+# Headless runs with a library: the runner is declared after this module, and CMake resolves
+# the target by name.
+p2p_add_gtest(test_library_runs SOURCES test/library/test_library_runs.cpp test/agents/fake_server.cpp
+  LIBS p2p_runner PkgConfig::CPP_HTTPLIB gtest_main)
+
+add_executable(p2p_patches src/tools/patches_main.cpp)
+target_link_libraries(p2p_patches p2p_library)
+install(TARGETS p2p_patches RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
