@@ -85,11 +85,14 @@ int main(int argc, char** argv) {
             << "  " << summary.verdict << '\n'
             << "  scenario time " << episode.end_time_s << " s sim, " << summary.wall_time_s
             << " s wall (" << episode.end_time_s / summary.wall_time_s << "x real time)\n";
-  const char* const swap_parts = summary.verifications.empty()
-                                     ? "agents + validation + swap"
-                                     : "agents + validation + verification + swap";
-  for (const double ms : summary.failure_to_swap_ms) {
-    std::cout << "  failure -> swap: " << ms << " ms wall (" << swap_parts << ")\n";
+  const char* const agents_parts = summary.verifications.empty()
+                                       ? "agents + validation + swap"
+                                       : "agents + validation + verification + swap";
+  for (std::size_t k = 0; k < summary.failure_to_swap_ms.size(); ++k) {
+    const bool reused = k < summary.repairs.size() && summary.repairs[k].source == "library";
+    std::cout << "  failure -> swap: " << summary.failure_to_swap_ms[k] << " ms wall ("
+              << (reused ? "library lookup + validation + verification + swap" : agents_parts)
+              << ")\n";
   }
   std::cout << "  agent pipeline runs: " << summary.pipeline_runs << ", swaps: " << summary.swaps
             << ", collisions: " << episode.collision_count << '\n';
