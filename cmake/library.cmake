@@ -10,7 +10,7 @@ target_link_libraries(p2p_library PUBLIC p2p_verify nlohmann_json::nlohmann_json
 
 p2p_add_gtest(test_library SOURCES test/library/test_library.cpp LIBS p2p_library gtest_main)
 
-p2p_add_benchmark(bench_library SOURCES bench/library/bench_library.cpp LIBS p2p_repair)
+p2p_add_benchmark(bench_library SOURCES bench/library/bench_library.cpp LIBS p2p_repair p2p_agents_bt)
 
 # Headless runs with a library: the runner is declared after this module, and CMake resolves
 # the target by name.

@@ -1,7 +1,9 @@
-// The library of verified patches (docs/patch_library.md).
+// The library of verified patches (docs/patch_library.md); the entry is the offline backend's
+// fire-truck patch (back up, pass in the oncoming lane), as the first run stores it.
 // BM_LibraryLookup10000: the nearest 3 of 10,000 entries to a fire-truck signature, with the
 // library's signatures in memory (/0, as the stacks look up: the file unchanged since the last
-// lookup) and read again from the file (/1, after another process wrote it). Target: 5 ms.
+// lookup) and with the file opened and every signature read again (/1, as after another
+// process wrote it). Target: 5 ms.
 // BM_LibraryReuseToSwap: from the root FAILURE of the fire-truck scene to the patch to swap
 // through RepairLoop::run with the library: lookup, validation against the current catalog
 // and the verification of the entry in 16 copies of the perceived world (config/agents.yaml's
@@ -29,6 +31,7 @@ const std::string kRoot = P2P_SOURCE_DIR;
 const std::string kBaselineTree = kRoot + "/trees/navigate_to_pose_w_replanning_and_recovery.xml";
 const std::string kPatch =
     "<root BTCPP_format=\"4\"><BehaviorTree ID=\"AgentPatch\"><Sequence>"
+    "<BackUp backup_dist=\"8.0\" backup_speed=\"1.5\"/>"
     "<SetLanePolicy policy=\"allow_oncoming\"/>"
     "<PassObstacle lane=\"oncoming\" assumed_length=\"10.0\" wait_timeout=\"60.0\"/>"
     "<SetLanePolicy policy=\"keep_lane\"/></Sequence></BehaviorTree></root>";
@@ -90,10 +93,9 @@ void BM_LibraryLookup10000(benchmark::State& state) {
   const bool reread = state.range(0) == 1;
   for (auto _ : state) {
     if (reread) {
-      state.PauseTiming();
+      // Opening reads every signature again, as a lookup does after another process wrote.
       opened.library.reset();
       opened = library::PatchLibrary::open(path.string(), limits);
-      state.ResumeTiming();
     }
     auto found = opened.library->nearest(signature, 3, 40.0);
     benchmark::DoNotOptimize(found);
@@ -104,10 +106,11 @@ void BM_LibraryLookup10000(benchmark::State& state) {
 }
 BENCHMARK(BM_LibraryLookup10000)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-/// Answers nothing: the loop must not call the agents.
-class SilentListener final : public repair::RepairListener {
+/// Keeps the loop's latest line, to say why an entry was not reused.
+class LastLineListener final : public repair::RepairListener {
  public:
-  void progress(const std::string&) override {}
+  void progress(const std::string& line) override { last = line; }
+  std::string last;
 };
 
 void BM_LibraryReuseToSwap(benchmark::State& state) {
@@ -160,7 +163,7 @@ void BM_LibraryReuseToSwap(benchmark::State& state) {
   repair::RepairRequest request;
   request.failure_context = {{"failed_node_path", kFailedNode}, {"reason", kReason}};
   request.pipeline_runs_left = 2;
-  SilentListener listener;
+  LastLineListener listener;
   int reused = 0;
   for (auto _ : state) {
     const repair::RepairOutcome outcome = loop.run(
@@ -168,7 +171,7 @@ void BM_LibraryReuseToSwap(benchmark::State& state) {
     reused += outcome.source == repair::PatchSource::library && outcome.patched() ? 1 : 0;
   }
   if (reused != static_cast<int>(state.iterations()))
-    state.SkipWithError("the entry was not reused");
+    state.SkipWithError((std::string("the entry was not reused: ") + listener.last).c_str());
   state.counters["threads"] = static_cast<double>(std::thread::hardware_concurrency());
   opened.library.reset();
   fs::remove(path);
