@@ -146,6 +146,7 @@ SuiteSummary summarize(const std::vector<runner::RunRecord>& records) {
     summary.agents[agent].time_s = describe(values);
     summary.agents[agent].tokens = describe(tokens[agent]);
   }
+  summary.library = summarizeLibrary(records);
   return summary;
 }
 
@@ -351,6 +352,7 @@ std::vector<SummarySection> summarySections(const SuiteSummary& summary) {
   }
   sections.push_back(operatorCauses(summary, modes));
   sections.push_back(tableOne(summary));
+  if (summary.library.used()) sections.push_back(librarySection(summary.library));
   sections.push_back(runList("interventions", "Collision monitor interventions",
                              "Runs in which the monitor between the commands and the car stopped, "
                              "slowed or capped a command.",
@@ -436,7 +438,8 @@ nlohmann::json toJson(const SuiteSummary& summary) {
             {"paper", {{"total_time_s", kPaperTotalTimeS}, {"total_tokens", kPaperTotalTokens}}}}},
           {"not_passed", summary.not_passed},
           {"intervened", summary.intervened},
-          {"unusable", summary.unusable}};
+          {"unusable", summary.unusable},
+          {"library", toJson(summary.library)}};
 }
 
 std::string toJUnitXml(const std::vector<runner::RunRecord>& records, const std::string& suite) {
