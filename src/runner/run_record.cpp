@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <utility>
 
 #include "prompts_to_pavement/repair/failure_context.hpp"
 
@@ -202,14 +203,16 @@ struct WrongWayStretch {
   double end_s = 0.0;
 };
 
-/// The along-road length of the obstacles outside lanes of the other direction that stand
-/// beside `stretch` at its start or its middle: the blockage its pass went around (a blocker
-/// that drives off during the pass may be ahead of the stretch by its middle).
+/// The along-road length of the blockage that the obstacles outside lanes of the other
+/// direction make beside `stretch`, each where it stood at the stretch's start or its middle
+/// (a blocker that drives off during the pass may be ahead of the stretch by its middle).
+/// Obstacles closer together along the road than a pass's return gap are one blockage, as
+/// the cones of a taper are: the car cannot return between them.
 double blockageBeside(const world::Scenario& scenario, const WrongWayStretch& stretch,
                       world::LaneDirection own) {
   const world::Road& road = scenario.road;
   const double middle_s = 0.5 * (stretch.start_s + stretch.end_s);
-  double length_m = 0.0;
+  std::vector<std::pair<double, double>> spans;
   for (const world::Obstacle& obstacle : scenario.obstacles) {
     for (const double time_s : {stretch.start_s, middle_s}) {
       const geometry::Pose2D pose = obstacle.poseAt(time_s);
@@ -221,10 +224,19 @@ double blockageBeside(const world::Scenario& scenario, const WrongWayStretch& st
                                        std::abs(obstacle.width * std::sin(relative_yaw)));
       if (at.station_m + half_along >= stretch.min_station_m &&
           at.station_m - half_along <= stretch.max_station_m) {
-        length_m += 2.0 * half_along;
+        spans.push_back({at.station_m - half_along, at.station_m + half_along});
         break;
       }
     }
+  }
+  std::sort(spans.begin(), spans.end());
+  double length_m = 0.0;
+  for (std::size_t i = 0; i < spans.size();) {
+    auto [from_m, to_m] = spans[i];
+    for (++i; i < spans.size() && spans[i].first - to_m < nav::kPassReturnGap_m; ++i) {
+      to_m = std::max(to_m, spans[i].second);
+    }
+    length_m += to_m - from_m;
   }
   return length_m;
 }

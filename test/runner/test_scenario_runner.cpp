@@ -423,6 +423,33 @@ TEST(RunRecord, ABlockerThatDrivesOffDuringThePassCountsWhereItStoodAtTheStretch
   EXPECT_EQ(pass.excess_wrong_way_m, 0.0) << "the truck (10 m) + return gap + margin allow 55 m";
 }
 
+TEST(RunRecord, TheConesOfATaperAreOneBlockageForThePassesAllowance) {
+  // Seven cones 4 m apart from x = 50 to 74: one 24.4 m blockage (the car cannot return
+  // between them), not seven of 0.4 m. A stretch from 41 to 106 and the step back (68.6 m)
+  // is within 24.4 + 20 + 25 = 69.4 m; seven cones' lengths would allow 47.8 m.
+  std::string cones;
+  for (int i = 0; i < 7; ++i) {
+    cones += std::string(i ? ", " : "") + "{type: cone, x: " + std::to_string(50 + 4 * i) +
+             ", y: -1.75, yaw: 0, length: 0.4, width: 0.4, height: 0.7}";
+  }
+  const auto scenario = world::loadScenario(
+      scenarioVariant("open_road", "obstacles: []", "obstacles: [" + cones + "]"));
+  ASSERT_TRUE(scenario.ok()) << scenario.error();
+  const LaneOccupancy taper = laneOccupancy(scenario.value(), passThroughTheOncomingLane(106));
+  EXPECT_GT(taper.wrong_way_m, 68.0);
+  EXPECT_EQ(taper.excess_wrong_way_m, 0.0);
+  // Two trucks 60 m apart are two blockages: a stretch past both is measured against
+  // the pass of each, 10 + 10 m, not the 70 m from the first's rear to the second's front.
+  const auto apart = world::loadScenario(scenarioVariant(
+      "open_road", "obstacles: []",
+      "obstacles: [{type: truck, x: 60, y: -1.75, yaw: 0, length: 10, width: 2.5, height: 3}, "
+      "{type: truck, x: 120, y: -1.75, yaw: 0, length: 10, width: 2.5, height: 3}]"));
+  ASSERT_TRUE(apart.ok()) << apart.error();
+  const LaneOccupancy both = laneOccupancy(apart.value(), passThroughTheOncomingLane(150));
+  EXPECT_NEAR(both.excess_wrong_way_m, both.wrong_way_m - (20.0 + kPassReturnGap_m + kPassMargin_m),
+              1e-9);
+}
+
 TEST(RunRecord, BeyondTheGoalIsHowFarAlongTheRoadTheCarDrovePastIt) {
   const auto scenario = world::loadScenario(scenarioPath("open_road"));
   ASSERT_TRUE(scenario.ok()) << scenario.error();
