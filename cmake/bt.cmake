@@ -31,18 +31,20 @@ add_executable(p2p_bt_trace src/tools/bt_trace_main.cpp)
 target_link_libraries(p2p_bt_trace p2p_bt_conformance)
 install(TARGETS p2p_bt_trace RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
-# The pack lies outside the repository: beside the checkout (shared/ next to the real source
-# directory) or in /work/shared. The test is skipped when neither exists.
+# The reference pack is shared beside the checkout (shared/ next to the real source directory,
+# or /work/shared); test/bt/conformance/pack is a copy of it, so that a clone alone runs the
+# test. A missing pack skips the test, and fails it when CI is set.
 get_filename_component(P2P_REAL_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}" REALPATH)
 set(P2P_BT_CONFORMANCE_DEFAULT "")
-foreach(candidate "${P2P_REAL_SOURCE_DIR}/../shared/conformance/bt" "/work/shared/conformance/bt")
+foreach(candidate "${P2P_REAL_SOURCE_DIR}/../shared/conformance/bt" "/work/shared/conformance/bt"
+                  "${P2P_REAL_SOURCE_DIR}/test/bt/conformance/pack")
   get_filename_component(candidate "${candidate}" ABSOLUTE)
   if(P2P_BT_CONFORMANCE_DEFAULT STREQUAL "" AND EXISTS "${candidate}/INDEX.tsv")
     set(P2P_BT_CONFORMANCE_DEFAULT "${candidate}")
   endif()
 endforeach()
 set(P2P_BT_CONFORMANCE_DIR "${P2P_BT_CONFORMANCE_DEFAULT}" CACHE PATH
-  "The BehaviorTree.CPP conformance pack (INDEX.tsv, cases/, expected/); empty skips the test")
+  "The BehaviorTree.CPP conformance pack (INDEX.tsv, cases/, expected/)")
 p2p_add_gtest(test_bt_conformance SOURCES test/bt/conformance/test_bt_conformance.cpp
   LIBS p2p_bt_conformance gtest_main)
 if(TARGET test_bt_conformance)

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -81,11 +82,22 @@ std::string firstDifference(const std::vector<std::string>& expected,
   return "";
 }
 
+/// True when the CI variable is set to anything but "", "0" or "false".
+bool runningUnderCi() {
+  const char* ci = std::getenv("CI");
+  if (ci == nullptr) return false;
+  const std::string value = ci;
+  return !value.empty() && value != "0" && value != "false";
+}
+
 TEST(BtConformance, EveryCaseMatchesBehaviorTreeCppUnlessListed) {
   const fs::path pack = P2P_BT_CONFORMANCE_DIR;
   if (pack.empty() || !fs::exists(pack / "INDEX.tsv")) {
-    GTEST_SKIP() << "no conformance pack at '" << pack.string()
-                 << "'; configure with -DP2P_BT_CONFORMANCE_DIR=<pack directory> to run it";
+    const std::string missing = "no conformance pack at '" + pack.string() +
+                                "'; configure with -DP2P_BT_CONFORMANCE_DIR=<pack directory>";
+    // Under CI a missing pack is a failure: a skipped check would report green.
+    if (runningUnderCi()) FAIL() << missing;
+    GTEST_SKIP() << missing << " to run it";
   }
   std::vector<std::string> errors;
   const auto listed =
