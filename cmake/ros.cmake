@@ -31,7 +31,7 @@ add_dependencies(p2p_ros ${PROJECT_NAME}_generate_messages_cpp)
 add_library(p2p_ros_trigger_policy src/ros/trigger_policy.cpp)
 target_link_libraries(p2p_ros_trigger_policy PUBLIC p2p_repair)
 
-p2p_add_ros_node(sim SOURCES src/ros/sim.cpp)
+p2p_add_ros_node(sim SOURCES src/ros/sim.cpp LIBS p2p_nav_in_process)
 p2p_add_ros_node(planner_server SOURCES src/ros/planner_server.cpp)
 p2p_add_ros_node(controller_server SOURCES src/ros/controller_server.cpp LIBS p2p_control)
 p2p_add_ros_node(collision_monitor SOURCES src/ros/collision_monitor.cpp LIBS p2p_control)

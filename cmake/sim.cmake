@@ -3,6 +3,7 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 add_library(p2p_sim STATIC
   src/sim/bicycle_model.cpp
   src/sim/lidar.cpp
+  src/sim/localisation_error.cpp
   src/sim/camera.cpp
   src/sim/renderer.cpp
   src/sim/simulation.cpp

@@ -20,6 +20,8 @@
   <node pkg="prompts_to_pavement" type="sim" name="sim" output="screen" required="true">
     <param name="scenario" value="$(arg scenario_file)"/>
     <param name="vehicle" value="$(find prompts_to_pavement)/config/vehicle.yaml"/>
+    <!-- its sensing_noise: the LiDAR and localisation noise the stack is given -->
+    <param name="perception" value="$(find prompts_to_pavement)/config/perception.yaml"/>
     <param name="real_time_factor" value="$(arg real_time_factor)"/>
     <param name="lockstep_wait_for" value="$(arg lockstep_wait_for)"/>
     <param name="lockstep_timeout" value="$(arg lockstep_timeout)"/>

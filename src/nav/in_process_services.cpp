@@ -109,7 +109,9 @@ struct InProcessServices::Impl {
         perception(sim.scenario().road, ownDirection(sim.scenario(), s), s.vehicle,
                    shoulderInset(global_costmap), s.perception) {}
 
-  Pose2D pose() const { return sim.vehicle().pose; }
+  /// What the stack knows of the car: its estimated state, never the simulator's truth.
+  sim::VehicleState vehicle() const { return sim.estimatedVehicle(); }
+  Pose2D pose() const { return vehicle().pose; }
 
   MotionId start(Motion motion) {
     if (current && current->state.status == MotionStatus::running) {
@@ -284,6 +286,17 @@ struct InProcessServices::Impl {
   std::optional<OperatorRequest> operator_request;
 };
 
+sim::SimulationConfig withSensingNoise(sim::SimulationConfig simulation,
+                                       const SensingNoise& noise) {
+  const bool on = noise.enabled;
+  simulation.lidar.noise_std_m = on ? noise.range_std_m : 0.0;
+  simulation.lidar.dropout_probability = on ? noise.dropout_probability : 0.0;
+  simulation.localisation.position_std_m = on ? noise.position_std_m : 0.0;
+  simulation.localisation.heading_std_rad = on ? noise.heading_std_rad : 0.0;
+  simulation.localisation.correlation_time_s = noise.correlation_time_s;
+  return simulation;
+}
+
 world::Result<InProcessSettings> loadInProcessSettings(const std::string& config_dir) {
   auto vehicle = world::loadVehicleParams(config_dir + "/vehicle.yaml");
   if (!vehicle) return world::Error{vehicle.error()};
@@ -302,6 +315,7 @@ world::Result<InProcessSettings> loadInProcessSettings(const std::string& config
   settings.mppi = mppi.value();
   settings.collision_monitor = monitor.value();
   settings.perception = perception.value();
+  settings.simulation = withSensingNoise(settings.simulation, settings.perception.sensing_noise);
   return settings;
 }
 

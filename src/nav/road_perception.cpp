@@ -28,9 +28,10 @@ constexpr double kStandingSpeed_m_s = 0.5;
 constexpr double kSingleReturnExtent_m = 0.1;
 
 PerceptionSettings readPerception(const YAML::Node& document) {
-  const world::yaml_reader::MapReader top(document, "", 1,
-                                          {"curb_margin", "corridor_margin", "obstacle_decay",
-                                           "moving_speed", "moving_hits", "tracker"});
+  const world::yaml_reader::MapReader top(
+      document, "", 1,
+      {"curb_margin", "corridor_margin", "obstacle_decay", "moving_speed", "moving_hits", "tracker",
+       "sensing_noise"});
   PerceptionSettings settings;
   settings.curb_margin_m = top.nonNegativeNumber("curb_margin", settings.curb_margin_m);
   settings.corridor_margin_m = top.nonNegativeNumber("corridor_margin", settings.corridor_margin_m);
@@ -44,6 +45,20 @@ PerceptionSettings readPerception(const YAML::Node& document) {
     t.hits_to_confirm = tracker->positiveInteger("hits_to_confirm", t.hits_to_confirm);
     t.misses_to_delete = tracker->positiveInteger("misses_to_delete", t.misses_to_delete);
     t.gate_max_m = tracker->positiveNumber("gate", t.gate_max_m);
+  }
+  if (const auto noise = top.section(
+          "sensing_noise",
+          {"enabled", "range_std", "dropout", "position_std", "heading_std", "correlation_time"})) {
+    SensingNoise& n = settings.sensing_noise;
+    n.enabled = noise->boolean("enabled", true);
+    n.range_std_m = noise->nonNegativeNumber("range_std", n.range_std_m);
+    n.dropout_probability = noise->numberWithin("dropout", n.dropout_probability, 0.0, 1.0,
+                                                "a probability from 0 to 1");
+    n.position_std_m = noise->nonNegativeNumber("position_std", n.position_std_m);
+    constexpr double kRadPerDegree = geometry::kPi / 180.0;  // the file gives degrees
+    n.heading_std_rad =
+        noise->nonNegativeNumber("heading_std", n.heading_std_rad / kRadPerDegree) * kRadPerDegree;
+    n.correlation_time_s = noise->positiveNumber("correlation_time", n.correlation_time_s);
   }
   return settings;
 }

@@ -15,6 +15,7 @@
 #include <std_msgs/Int32.h>
 #include <tf2_msgs/TFMessage.h>
 
+#include "prompts_to_pavement/nav/in_process_services.hpp"
 #include "prompts_to_pavement/ros/convert.hpp"
 #include "prompts_to_pavement/ros/lockstep.hpp"
 #include "prompts_to_pavement/ros/node_support.hpp"
@@ -53,8 +54,11 @@ SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle private_nh)
       private_nh_(private_nh),
       settings_(SimNodeSettings::fromParams(private_nh)),
       gate_(settings_.lockstep_wait_for) {
-  sim_ = std::make_unique<sim::Simulation>(loadScenarioParam(private_nh),
-                                           loadVehicleParam(private_nh));
+  // The LiDAR and localisation noise of the perception file, as in the headless runner.
+  const nav::SensingNoise noise = loadPerceptionParam(private_nh).sensing_noise;
+  sim_ =
+      std::make_unique<sim::Simulation>(loadScenarioParam(private_nh), loadVehicleParam(private_nh),
+                                        nav::withSensingNoise({}, noise));
 
   clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10);
   tf_pub_ = nh_.advertise<tf2_msgs::TFMessage>("/tf", 100);
@@ -266,7 +270,8 @@ void SimNode::publishClock() {
 }
 
 void SimNode::publishState() {
-  const auto& state = sim_->vehicle();
+  // The stack's pose estimate; the footprint marker and the collision log show the truth.
+  const sim::VehicleState state = sim_->estimatedVehicle();
   const ros::Time now = stamp();
   tf2_msgs::TFMessage transforms;
   transforms.transforms.push_back(toTransform({}, now, kMapFrame, kOdomFrame));

@@ -644,6 +644,12 @@ world::Result<RunSummary> runScenario(const std::string& scenario_path,
   if (!loaded) return world::Error{loaded.error()};
   nav::EpisodeSettings episode_settings = loaded.value();
   episode_settings.tree_path = underRoot(settings.package_root, kBaselineTree);
+  if (settings.sensing_noise) {
+    nav::InProcessSettings& services = episode_settings.services;
+    services.perception.sensing_noise.enabled = *settings.sensing_noise;
+    services.simulation =
+        nav::withSensingNoise(services.simulation, services.perception.sensing_noise);
+  }
   auto created = nav::Episode::create(scenario.value(), episode_settings);
   if (!created) return world::Error{created.error()};
   nav::Episode& episode = *created.value();

@@ -74,6 +74,7 @@ LidarScan Lidar::scan(const geometry::Pose2D& sensor_pose, const world::Road& ro
   scan.ranges.resize(static_cast<std::size_t>(beams));
 
   std::normal_distribution<double> noise(0.0, config_.noise_std_m);
+  std::bernoulli_distribution dropped(std::clamp(config_.dropout_probability, 0.0, 1.0));
   for (int i = 0; i < beams; ++i) {
     const Vec2 direction = geometry::headingVector(sensor_pose.yaw + scan.angle_min_rad +
                                                    i * scan.angle_increment_rad);
@@ -96,6 +97,9 @@ LidarScan Lidar::scan(const geometry::Pose2D& sensor_pose, const world::Road& ro
     }
     if (std::isfinite(nearest) && config_.noise_std_m > 0.0) {
       nearest = std::clamp(nearest + noise(rng_), 0.0, max_range);
+    }
+    if (std::isfinite(nearest) && config_.dropout_probability > 0.0 && dropped(rng_)) {
+      nearest = std::numeric_limits<double>::infinity();
     }
     scan.ranges[static_cast<std::size_t>(i)] = static_cast<float>(nearest);
   }

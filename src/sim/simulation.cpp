@@ -4,6 +4,14 @@
 #include <cmath>
 
 namespace p2p::sim {
+namespace {
+
+/// The localisation error's own stream: it must not shift the LiDAR's noise.
+std::uint64_t localisationSeed(std::uint64_t seed) {
+  return seed ^ 0x9e3779b97f4a7c15ull;
+}
+
+}  // namespace
 
 Simulation::Simulation(world::Scenario scenario, const world::VehicleParams& vehicle,
                        const SimulationConfig& config)
@@ -11,6 +19,7 @@ Simulation::Simulation(world::Scenario scenario, const world::VehicleParams& veh
       config_(config),
       model_(vehicle),
       lidar_(config.lidar, config.seed),
+      localisation_(config.localisation, localisationSeed(config.seed)),
       renderer_(config.camera) {
   reset();
 }
@@ -18,6 +27,7 @@ Simulation::Simulation(world::Scenario scenario, const world::VehicleParams& veh
 void Simulation::reset() {
   obstacles_ = scenario_.obstacles;
   lidar_ = Lidar(config_.lidar, config_.seed);
+  localisation_ = LocalisationError(config_.localisation, localisationSeed(config_.seed));
   state_ = VehicleState{scenario_.ego, scenario_.ego_speed_m_s, 0.0};
   command_ = VelocityCommand{};
   time_s_ = 0.0;
@@ -33,6 +43,7 @@ void Simulation::reset() {
 
 void Simulation::step() {
   state_ = model_.step(state_, command_, config_.dt_s);
+  localisation_.advance(config_.dt_s);
   ++step_count_;
   // Time from the step count so long runs do not accumulate rounding.
   time_s_ = static_cast<double>(step_count_) * config_.dt_s;
@@ -78,10 +89,18 @@ std::vector<geometry::OrientedBox> Simulation::obstacleFootprints() const {
   return footprints;
 }
 
+VehicleState Simulation::estimatedVehicle() const {
+  VehicleState estimated = state_;
+  estimated.pose = localisation_.estimate(state_.pose);
+  return estimated;
+}
+
 LidarScan Simulation::scanNow() {
-  const geometry::Pose2D sensor_pose =
-      geometry::offsetPose(state_.pose, config_.lidar.mount_forward_m);
-  return lidar_.scan(sensor_pose, scenario_.road, obstacleFootprints(), time_s_);
+  const double mount = config_.lidar.mount_forward_m;
+  LidarScan scan = lidar_.scan(geometry::offsetPose(state_.pose, mount), scenario_.road,
+                               obstacleFootprints(), time_s_);
+  scan.sensor_pose = geometry::offsetPose(localisation_.estimate(state_.pose), mount);
+  return scan;
 }
 
 cv::Mat Simulation::renderCamera() const {

@@ -46,6 +46,8 @@ int usage() {
                "                             the package's source folder, from any folder)\n"
                "  --verify, --no-verify      verify patches before the swap, or not, whatever the\n"
                "                             agents configuration says\n"
+               "  --sensing-noise, --no-sensing-noise  LiDAR and localisation noise on or off,\n"
+               "                             whatever config/perception.yaml says\n"
                "  --audit-screen             also verify each patch without the screen; a run\n"
                "                             fails where that decides otherwise\n"
                "  --patch-library FILE       every run looks failures up in this library of\n"
@@ -214,7 +216,8 @@ int main(int argc, char** argv) {
       } else if (arg == "--patch-library" && has_value) {
         options.runner_args.push_back("--patch-library");
         options.runner_args.push_back(package::fromWorkingFolder(args[++i]));
-      } else if (arg == "--verify" || arg == "--no-verify" || arg == "--audit-screen") {
+      } else if (arg == "--verify" || arg == "--no-verify" || arg == "--audit-screen" ||
+                 arg == "--sensing-noise" || arg == "--no-sensing-noise") {
         options.runner_args.push_back(arg);
       } else if (arg == "--junit" && has_value) {
         junit_path = args[++i];

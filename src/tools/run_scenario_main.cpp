@@ -20,12 +20,15 @@ constexpr int kUnusableInput = 2;
 int usage(const char* program) {
   std::cerr << "usage: " << program
             << " <scenario.yaml> [--baseline-only] [--out DIR] [--agents-config FILE]"
-               " [--verify | --no-verify] [--audit-screen] [--record FILE]"
+               " [--verify | --no-verify] [--sensing-noise | --no-sensing-noise]"
+               " [--audit-screen] [--record FILE]"
                " [--package-root DIR] [--patch-library FILE]\n"
                "  Runs the scenario with the baseline tree and, on its FAILURE, the agents.\n"
                "  --agents-config FILE  default: config/agents.yaml of the package root\n"
                "  --verify, --no-verify  verify patches before the swap, or not, whatever the\n"
                "                 agents configuration's verification.verify says\n"
+               "  --sensing-noise, --no-sensing-noise  LiDAR and localisation noise on or off,\n"
+               "                 whatever config/perception.yaml's sensing_noise.enabled says\n"
                "  --audit-screen also verify each patch without the screen; the run fails\n"
                "                 where that decides otherwise\n"
                "  --record FILE  writes the run's result as one JSON line (p2p_eval reads it)\n"
@@ -60,6 +63,8 @@ int main(int argc, char** argv) {
       settings.package_root = p2p::package::fromWorkingFolder(argv[++i]);
     } else if (arg == "--verify" || arg == "--no-verify") {
       settings.verify = arg == "--verify";
+    } else if (arg == "--sensing-noise" || arg == "--no-sensing-noise") {
+      settings.sensing_noise = arg == "--sensing-noise";
     } else if (arg == "--audit-screen") {
       settings.audit_screen = true;
     } else if (arg == "--patch-library" && i + 1 < argc) {

@@ -2,6 +2,9 @@
 // car in either direction of travel, the corridor ahead and behind, and the shoulder pose.
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <string>
+
 #include "../planning/two_lane_road.hpp"
 #include "prompts_to_pavement/geometry/angles.hpp"
 #include "prompts_to_pavement/nav/road_perception.hpp"
@@ -282,6 +285,37 @@ TEST(RoadPerception, SeesALaneFreeUpToWhatHidesItOrTheSensorsRange) {
   ASSERT_TRUE(to_car.has_value());
   EXPECT_NEAR(*to_car, 60.0, 1.0);
   EXPECT_EQ(perception.laneSeenFree("no_such_lane", 0.0, 150.0, car), std::nullopt);
+}
+
+TEST(PerceptionSettings, TheShippedFileTurnsOnTheDocumentedSensingNoise) {
+  const auto settings =
+      loadPerceptionSettings(std::string(P2P_SOURCE_DIR) + "/config/perception.yaml");
+  ASSERT_TRUE(settings) << settings.error();
+  const SensingNoise& noise = settings->sensing_noise;
+  EXPECT_TRUE(noise.enabled);
+  EXPECT_DOUBLE_EQ(noise.range_std_m, 0.025);
+  EXPECT_DOUBLE_EQ(noise.dropout_probability, 0.01);
+  EXPECT_DOUBLE_EQ(noise.position_std_m, 0.05);
+  EXPECT_NEAR(noise.heading_std_rad, 0.5 * geometry::kPi / 180.0, 1e-12);
+  EXPECT_DOUBLE_EQ(noise.correlation_time_s, 2.0);
+}
+
+TEST(PerceptionSettings, ADropoutThatIsNoProbabilityIsRefusedWithItsLine) {
+  const std::string path = ::testing::TempDir() + "/perception_bad_dropout.yaml";
+  std::ofstream(path) << "curb_margin: 0.3\nsensing_noise:\n  enabled: true\n  dropout: 1.5\n";
+  const auto settings = loadPerceptionSettings(path);
+  ASSERT_FALSE(settings);
+  EXPECT_NE(settings.error().find(path + ":4"), std::string::npos) << settings.error();
+  EXPECT_NE(settings.error().find("a probability from 0 to 1"), std::string::npos)
+      << settings.error();
+}
+
+TEST(PerceptionSettings, WithoutASensingNoiseSectionSensingIsExact) {
+  const std::string path = ::testing::TempDir() + "/perception_exact.yaml";
+  std::ofstream(path) << "curb_margin: 0.3\n";
+  const auto settings = loadPerceptionSettings(path);
+  ASSERT_TRUE(settings) << settings.error();
+  EXPECT_FALSE(settings->sensing_noise.enabled);
 }
 
 }  // namespace

@@ -1,7 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
+#include "prompts_to_pavement/geometry/angles.hpp"
 #include "prompts_to_pavement/sim/simulation.hpp"
 
 namespace p2p::sim {
@@ -116,6 +118,59 @@ TEST(Simulation, CameraFrameHasTheConfiguredSize) {
   const cv::Mat frame = sim.renderCamera();
   EXPECT_EQ(frame.cols, 1280);
   EXPECT_EQ(frame.rows, 720);
+}
+
+TEST(Simulation, TheStackIsGivenThePoseWithTheLocalisationErrorAndTheScanPlacedByIt) {
+  SimulationConfig config;
+  config.localisation = {0.05, 0.5 * geometry::kPi / 180.0, 2.0};
+  config.seed = 7;
+  Simulation noisy(fireTruck(), world::VehicleParams{}, config);
+  Simulation exact(fireTruck(), world::VehicleParams{});
+  double largest_m = 0.0, smallest_m = 1.0;
+  for (int second = 0; second < 30; ++second) {
+    for (Simulation* sim : {&noisy, &exact}) {
+      sim->setCommand({5.0, 0.0});
+      sim->advance(1.0);
+    }
+    EXPECT_EQ(noisy.vehicle().pose.x, exact.vehicle().pose.x) << "the truth has no error";
+    const geometry::Pose2D estimate = noisy.estimatedVehicle().pose;
+    const double error_m =
+        std::hypot(estimate.x - exact.vehicle().pose.x, estimate.y - exact.vehicle().pose.y);
+    largest_m = std::max(largest_m, error_m);
+    smallest_m = std::min(smallest_m, error_m);
+    EXPECT_LT(std::abs(estimate.yaw - exact.vehicle().pose.yaw), 4 * 0.5 * geometry::kPi / 180.0);
+    const geometry::Pose2D sensor = noisy.latestScan()->sensor_pose;
+    EXPECT_NEAR(sensor.yaw, estimate.yaw, 0.02) << "the scan is placed where the stack thinks";
+  }
+  EXPECT_GT(largest_m, 0.02) << "the estimate is off by a localiser's few centimetres";
+  EXPECT_LT(largest_m, 0.25) << "and never by a lane's width";
+  EXPECT_GT(largest_m - smallest_m, 0.01) << "the error drifts";
+  EXPECT_EQ(exact.estimatedVehicle().pose.x, exact.vehicle().pose.x) << "no noise, no error";
+}
+
+TEST(Simulation, DroppedReturnsAreLostBeamsOfAnOtherwiseEqualScan) {
+  SimulationConfig config;
+  config.lidar.dropout_probability = 0.25;
+  Simulation dropping(fireTruck(), world::VehicleParams{}, config);
+  const Simulation exact(fireTruck(), world::VehicleParams{});
+  const auto& lossy = dropping.latestScan()->ranges;
+  const auto& full = exact.latestScan()->ranges;
+  ASSERT_EQ(lossy.size(), full.size());
+  int returned = 0, lost = 0;
+  for (std::size_t i = 0; i < full.size(); ++i) {
+    if (!std::isfinite(full[i])) {
+      EXPECT_FALSE(std::isfinite(lossy[i])) << "a beam that met nothing stays empty";
+      continue;
+    }
+    ++returned;
+    if (std::isfinite(lossy[i])) {
+      EXPECT_EQ(lossy[i], full[i]) << "a kept return is unchanged without range noise";
+    } else {
+      ++lost;
+    }
+  }
+  ASSERT_GT(returned, 100);
+  EXPECT_NEAR(static_cast<double>(lost) / returned, 0.25, 0.08);
 }
 
 }  // namespace

@@ -25,6 +25,9 @@ inline sim::SimulationConfig inProcessSimulationConfig() {
   return config;
 }
 
+/// `simulation` with the LiDAR and localisation noise of `noise` (none when it is disabled).
+sim::SimulationConfig withSensingNoise(sim::SimulationConfig simulation, const SensingNoise& noise);
+
 struct InProcessSettings {
   world::VehicleParams vehicle;
   sim::SimulationConfig simulation = inProcessSimulationConfig();

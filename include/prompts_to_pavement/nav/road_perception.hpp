@@ -14,6 +14,20 @@
 
 namespace p2p::nav {
 
+/// Imperfect sensing of the simulated car: LiDAR range noise and dropped returns, and an
+/// error on the pose the stack is given. Both stacks, the tracker, the costmaps, the
+/// collision monitor, the grounded context and verification's copies see only the noisy
+/// data; the simulator keeps the truth for contacts and the run's record. Off unless a
+/// perception file turns it on.
+struct SensingNoise {
+  bool enabled = false;
+  double range_std_m = 0.0;          ///< Gaussian LiDAR range noise
+  double dropout_probability = 0.0;  ///< chance that a return is lost
+  double position_std_m = 0.0;       ///< localisation error along and across the car
+  double heading_std_rad = 0.0;      ///< localisation heading error
+  double correlation_time_s = 2.0;   ///< how slowly the pose error drifts
+};
+
 struct PerceptionSettings {
   /// LiDAR returns closer than this to the road edge are the curb, not an object.
   double curb_margin_m = 0.3;
@@ -32,6 +46,7 @@ struct PerceptionSettings {
   /// clusters whose first few scans look like 10-15 m/s; a real car keeps its returns.
   int moving_hits = 8;
   perception::TrackerSettings tracker;
+  SensingNoise sensing_noise;
 };
 
 /// The settings of a perception file (config/perception.yaml); errors name the file, line

@@ -25,6 +25,9 @@ struct RunnerSettings {
   std::string agents_config = "config/agents.yaml";
   /// Set: verify patches before the swap (true) or not, whatever the configuration says.
   std::optional<bool> verify;
+  /// Set: LiDAR and localisation noise on (true) or off, whatever config/perception.yaml's
+  /// `sensing_noise.enabled` says.
+  std::optional<bool> sensing_noise;
   /// true: also verify each patch without the screen, and fail the run where that decides
   /// otherwise, whatever the configuration says (verification.audit_screen).
   bool audit_screen = false;

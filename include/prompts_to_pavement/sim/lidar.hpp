@@ -18,6 +18,8 @@ struct LidarConfig {
   /// 180 m.
   double max_range_m = 250.0;
   double noise_std_m = 0.0;  ///< Gaussian range noise, seeded
+  /// Chance that a beam which met something returns nothing (a dropped return), seeded.
+  double dropout_probability = 0.0;
   double rate_hz = 10.0;
   double mount_forward_m = 1.5;  ///< ahead of the rear axle
 };

@@ -9,6 +9,7 @@
 #include "prompts_to_pavement/sim/bicycle_model.hpp"
 #include "prompts_to_pavement/sim/camera.hpp"
 #include "prompts_to_pavement/sim/lidar.hpp"
+#include "prompts_to_pavement/sim/localisation_error.hpp"
 #include "prompts_to_pavement/sim/renderer.hpp"
 #include "prompts_to_pavement/world/collision.hpp"
 #include "prompts_to_pavement/world/scenario.hpp"
@@ -20,7 +21,10 @@ struct SimulationConfig {
   double dt_s = 0.02;  ///< fixed integration step
   LidarConfig lidar;
   CameraModel camera;
-  std::uint64_t seed = 0;  ///< LiDAR noise; equal seeds give equal runs
+  /// The error of the pose the stack is given (estimatedVehicle(), the scans' sensor pose);
+  /// contacts and the run's record use the true pose.
+  LocalisationNoise localisation;
+  std::uint64_t seed = 0;  ///< LiDAR and localisation noise; equal seeds give equal runs
 };
 
 /// The simulated world: a scenario, the car in it and its sensors. Time advances in fixed
@@ -38,7 +42,7 @@ class Simulation {
   const SimulationConfig& config() const { return config_; }
 
   /// Back to t = 0: ego at the scenario start, spawned obstacles removed, no collisions, the
-  /// LiDAR noise re-seeded; then the t = 0 scan is taken.
+  /// LiDAR and localisation noise re-seeded; then the t = 0 scan is taken.
   void reset();
 
   /// Held until the next call; the model applies its limits.
@@ -51,7 +55,10 @@ class Simulation {
   void advance(double duration_s);
 
   double time() const { return time_s_; }
+  /// The car's true state.
   const VehicleState& vehicle() const { return state_; }
+  /// The car's state as the stack is given it: the true one with the localisation error.
+  VehicleState estimatedVehicle() const;
   /// Teleports the car (tests, `~reset`); contacts are re-evaluated.
   void setVehicleState(const VehicleState& state);
   geometry::OrientedBox vehicleFootprint() const;
@@ -67,7 +74,9 @@ class Simulation {
   const std::vector<world::Obstacle>& obstacles() const { return obstacles_; }
   std::vector<geometry::OrientedBox> obstacleFootprints() const;
 
-  /// The newest LiDAR scan (scans are taken at t = k / rate_hz, the first at t = 0).
+  /// The newest LiDAR scan (scans are taken at t = k / rate_hz, the first at t = 0). Its
+  /// beams are cast from the true sensor pose; its sensor_pose is the estimated one, so the
+  /// stack places the returns as its pose estimate says.
   /// scanCount() tells consumers whether a new one has arrived.
   const std::optional<LidarScan>& latestScan() const { return latest_scan_; }
   std::uint64_t scanCount() const { return scan_count_; }
@@ -96,6 +105,7 @@ class Simulation {
   SimulationConfig config_;
   BicycleModel model_;
   Lidar lidar_;
+  LocalisationError localisation_;
   CameraRenderer renderer_;
   VehicleState state_;
   VelocityCommand command_;
