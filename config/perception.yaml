@@ -1,6 +1,7 @@
 # LiDAR perception of both stacks (nav::loadPerceptionSettings; unknown keys are errors):
 # the costmaps' obstacle layer and the obstacle tracker. Metres, seconds.
 curb_margin: 0.3        # returns this close to the road edge are the curb, not an object
+                        # (plus 3 heading_std of sensing_noise per metre of range)
 corridor_margin: 0.3    # added to the car's half-width for IsObstacleAhead and straight drives
 obstacle_decay: 3.0     # costmap obstacle cells no beam has hit for this long are forgotten
                         # (cells in a LiDAR shadow are never cleared by a beam)

@@ -102,10 +102,13 @@ EpisodeResult Episode::run(const FailureHandler& on_failure, const TickObserver&
       s.settings.time_limit_s > 0.0 ? s.settings.time_limit_s : s.scenario.time_limit_s;
   const double tick_period_s = 1.0 / s.settings.tick_rate_hz;
   EpisodeResult result;
+  // The record and the outcome are judged on the car's true pose; the tree and the services
+  // work with the stack's estimate of it.
+  const auto true_pose = [&] { return s.services->simulation().vehicle().pose; };
   auto finish = [&](EpisodeOutcome outcome) {
     result.outcome = outcome;
     result.end_time_s = s.services->now();
-    result.distance_to_goal_m = geometry::planarDistance(s.services->pose(), s.scenario.goal);
+    result.distance_to_goal_m = geometry::planarDistance(true_pose(), s.scenario.goal);
     result.collision_count = s.services->simulation().collisionCount();
     result.interventions = s.services->interventions();
     if (const auto request = s.services->operatorRequest()) {
@@ -116,12 +119,11 @@ EpisodeResult Episode::run(const FailureHandler& on_failure, const TickObserver&
 
   while (true) {
     const bt::NodeStatus status = s.tree.tickOnce();
-    result.trajectory.push_back(
-        {s.services->now(), s.services->pose(), s.services->velocity().speed_m_s});
+    result.trajectory.push_back({s.services->now(), true_pose(), s.services->velocity().speed_m_s});
     if (s.services->operatorRequest()) return finish(EpisodeOutcome::operator_requested);
     if (status == bt::NodeStatus::SUCCESS) {
-      const bool at_goal = geometry::planarDistance(s.services->pose(), s.scenario.goal) <=
-                           s.settings.goal_tolerance_m;
+      const bool at_goal =
+          geometry::planarDistance(true_pose(), s.scenario.goal) <= s.settings.goal_tolerance_m;
       return finish(at_goal ? EpisodeOutcome::goal_reached : EpisodeOutcome::finished_off_goal);
     }
     if (status == bt::NodeStatus::FAILURE) {

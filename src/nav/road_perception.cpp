@@ -117,6 +117,14 @@ world::Result<PerceptionSettings> loadPerceptionSettings(const std::string& path
   return world::yaml_reader::readDocument<PerceptionSettings>(*text, path, readPerception);
 }
 
+perception::CurbMargin curbMargin(const PerceptionSettings& settings) {
+  // Three standard deviations of the heading error: curb returns far ahead stay the curb
+  // however the pose estimate drifts.
+  const SensingNoise& noise = settings.sensing_noise;
+  const double heading_error = noise.enabled ? 3.0 * noise.heading_std_rad : 0.0;
+  return {settings.curb_margin_m, std::tan(heading_error)};
+}
+
 planning::CostmapSettings costmapSettings(const PerceptionSettings& settings) {
   planning::CostmapSettings costmap;
   costmap.obstacle_decay_s = settings.obstacle_decay_s;
@@ -162,7 +170,7 @@ double RoadPerception::ownShoulderLateral() const {
 
 void RoadPerception::setScanHits(const Vec2& sensor, const std::vector<Vec2>& hits, double stamp_s,
                                  double range_m) {
-  obstacle_points_ = perception::carriagewayReturns(road_, hits, settings_.curb_margin_m);
+  obstacle_points_ = perception::carriagewayReturns(road_, sensor, hits, curbMargin(settings_));
   sensor_ = sensor;
   range_m_ = range_m;
   // A clock that went back is a restarted simulation (the sim node's ~reset): its tracks

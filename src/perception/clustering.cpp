@@ -105,14 +105,15 @@ bool isOneSurface(const Cluster& a, const Cluster& b, const SensorOnRoad& sensor
 
 }  // namespace
 
-std::vector<Vec2> carriagewayReturns(const world::Road& road, const std::vector<Vec2>& points,
-                                     double curb_margin_m) {
+std::vector<Vec2> carriagewayReturns(const world::Road& road, const Vec2& sensor,
+                                     const std::vector<Vec2>& points,
+                                     const CurbMargin& curb_margin) {
   std::vector<Vec2> kept;
   for (const Vec2& point : points) {
     const auto at = road.locate(point);
     if (at.station_m <= 0.0 || at.station_m >= road.length()) continue;
-    if (at.lateral_m > road.edgeRight() + curb_margin_m &&
-        at.lateral_m < road.edgeLeft() - curb_margin_m) {
+    const double margin = curb_margin.at_sensor_m + curb_margin.per_metre * (point - sensor).norm();
+    if (at.lateral_m > road.edgeRight() + margin && at.lateral_m < road.edgeLeft() - margin) {
       kept.push_back(point);
     }
   }

@@ -40,7 +40,8 @@ inline world::Scenario twoLaneScene(double length_m, double ego_x, double ego_y,
 /// them), in beam order.
 inline std::vector<geometry::Vec2> objectReturns(const sim::LidarScan& scan,
                                                  const world::Road& road) {
-  return carriagewayReturns(road, scan.hitPoints(), 0.3);
+  return carriagewayReturns(road, geometry::position(scan.sensor_pose), scan.hitPoints(),
+                            {0.3, 0.0});
 }
 
 /// The project's simulator with its LiDAR feeding a tracker on every scan; the car drives

@@ -1,7 +1,9 @@
 #include <algorithm>
+#include <cmath>
 
 #include <gtest/gtest.h>
 
+#include "prompts_to_pavement/geometry/angles.hpp"
 #include "prompts_to_pavement/perception/clustering.hpp"
 #include "prompts_to_pavement/sim/lidar.hpp"
 #include "scan_world.hpp"
@@ -121,6 +123,26 @@ TEST(Clustering, RejectsANonPositiveGap) {
     EXPECT_STREQ(error.what(),
                  "ClusterSettings: gap_m must be positive and beam_spacing_rad not negative");
   }
+}
+
+TEST(CarriagewayReturns, TheCurbMarginGrowsWithRangeAsAHeadingErrorMovesFarReturnsSideways) {
+  const world::Scenario scene = test::twoLaneScene(200.0, 20.0, -1.75, {});
+  const world::Road& road = scene.road;
+  const Vec2 sensor(21.5, -1.75);
+  // 0.6 m inside the right edge: near the car an object, 80 m ahead where a curb return lands
+  // under a heading error of 1 degree.
+  const Vec2 near_edge(31.5, road.edgeRight() + 0.6);
+  const Vec2 far_edge(101.5, road.edgeRight() + 0.6);
+  const Vec2 far_lane(101.5, -1.75);
+  const std::vector<Vec2> points{near_edge, far_edge, far_lane};
+
+  EXPECT_EQ(carriagewayReturns(road, sensor, points, {0.3, 0.0}), points)
+      << "with an exact pose, only the fixed margin counts";
+  const std::vector<Vec2> kept =
+      carriagewayReturns(road, sensor, points, {0.3, std::tan(1.5 * geometry::kPi / 180.0)});
+  ASSERT_EQ(kept.size(), 2u);
+  EXPECT_EQ(kept[0], near_edge) << "10 m away the margin is 0.56 m";
+  EXPECT_EQ(kept[1], far_lane) << "a return in the lane's middle stays an object at any range";
 }
 
 }  // namespace

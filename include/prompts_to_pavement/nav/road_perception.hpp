@@ -53,6 +53,10 @@ struct PerceptionSettings {
 /// and field.
 world::Result<PerceptionSettings> loadPerceptionSettings(const std::string& path);
 
+/// How close to the road's edges a return is the curb: `curb_margin`, growing with range by
+/// the heading error the pose estimate may have (sensing_noise).
+perception::CurbMargin curbMargin(const PerceptionSettings& settings);
+
 /// The costmap settings of both stacks under `settings` (the obstacle decay).
 planning::CostmapSettings costmapSettings(const PerceptionSettings& settings);
 

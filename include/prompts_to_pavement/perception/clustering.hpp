@@ -34,11 +34,20 @@ struct Cluster {
   double width_m() const { return lateral_max_m - lateral_min_m; }
 };
 
-/// The points of `points` on the carriageway, in order: within the road's ends and more than
-/// `curb_margin_m` inside its edges (closer ones are the curb or the verge, not an object).
+/// How close to the road's edges a return is taken for the curb or the verge, not an object:
+/// `at_sensor_m` plus `per_metre` for each metre from the sensor, since a heading error of
+/// the car's pose estimate moves a return sideways in proportion to its range.
+struct CurbMargin {
+  double at_sensor_m = 0.0;
+  double per_metre = 0.0;
+};
+
+/// The points of `points` (returns seen from `sensor`) on the carriageway, in order: within
+/// the road's ends and more than the curb margin inside its edges.
 std::vector<geometry::Vec2> carriagewayReturns(const world::Road& road,
+                                               const geometry::Vec2& sensor,
                                                const std::vector<geometry::Vec2>& points,
-                                               double curb_margin_m);
+                                               const CurbMargin& curb_margin);
 
 /// Groups world points (one scan's returns from `sensor`) into clusters in the road's frame;
 /// clusters are ordered by their lowest station, then lateral offset. Throws std::invalid_argument
