@@ -112,13 +112,28 @@ Result<Plan> parsePlan(const nlohmann::json& content, int max_subgoals) {
 Result<ChatRequest> buildGeneratorRequest(const AgentPrompt& prompt, const std::string& model,
                                           const AgentSettings& settings,
                                           const std::string& catalog_text,
-                                          const std::string& subgoal) {
+                                          const std::string& subgoal,
+                                          const std::vector<std::string>& patch_examples) {
   auto system = fillTemplate(prompt.system_template, {{"catalog", catalog_text}});
   if (!system.ok()) return system.error();
   auto user = fillTemplate(prompt.user_template, {{"subgoal", subgoal}});
   if (!user.ok()) return user.error();
+  std::string listed;
+  std::size_t shown = 0;
+  for (const std::string& xml : patch_examples) {
+    if (shown == kMaxPatchExamples) break;
+    if (xml.size() > kMaxPatchExampleBytes) continue;
+    listed += "Patch " + std::to_string(++shown) + ":\n" + xml + "\n";
+  }
+  std::string text = user.value();
+  if (!listed.empty() && !prompt.library_template.empty()) {
+    listed.pop_back();
+    auto library = fillTemplate(prompt.library_template, {{"patches", listed}});
+    if (!library.ok()) return library.error();
+    text = library.value() + "\n\n" + text;
+  }
   ChatRequest request = baseRequest(prompt, model, settings, system.value());
-  request.messages.push_back(ChatMessage{"user", user.value(), {}});
+  request.messages.push_back(ChatMessage{"user", text, {}});
   return request;
 }
 

@@ -159,8 +159,9 @@ CheckedAnswer Pipeline::checkSubtree(const std::string& raw_content, int index) 
   return answer;
 }
 
-Result<std::vector<std::string>> Pipeline::generateAll(const std::vector<std::string>& subgoals,
-                                                       Run& run, RunReport& report) const {
+Result<std::vector<std::string>> Pipeline::generateAll(
+    const std::vector<std::string>& subgoals, const std::vector<std::string>& patch_examples,
+    Run& run, RunReport& report) const {
   const size_t count = subgoals.size();
   std::vector<std::optional<Result<std::string>>> roots(count);
   std::vector<RunReport> parts(count);
@@ -172,7 +173,7 @@ Result<std::vector<std::string>> Pipeline::generateAll(const std::vector<std::st
       const std::string label = "sub-goal " + std::to_string(index + 1);
       auto request = buildGeneratorRequest(prompts_.generator, config_.modelFor(config_.generator),
                                            config_.generator, catalogTextFor(subgoals[index]),
-                                           subgoals[index]);
+                                           subgoals[index], patch_examples);
       if (!request.ok()) {
         roots[index] = request.error();
       } else {
@@ -279,7 +280,7 @@ PipelineResult Pipeline::run(const PipelineInput& input) const {
   if (!plan.ok()) return fail("planner", plan.error());
   report.plan = plan_json.value();
 
-  auto roots = generateAll(plan->subgoals, run, report);
+  auto roots = generateAll(plan->subgoals, input.patch_examples, run, report);
   if (!roots.ok()) return fail("generator", roots.error());
 
   const std::string joined_xml = joinSubtrees(roots.value());

@@ -7,6 +7,7 @@ namespace p2p::agents {
 namespace {
 
 constexpr char kUserMarker[] = "<!-- user -->";
+constexpr char kLibraryMarker[] = "<!-- library -->";
 constexpr char kRepairMarker[] = "<!-- repair -->";
 
 Result<std::string> readFile(const std::string& path) {
@@ -40,6 +41,7 @@ Result<AgentPrompt> loadAgent(const std::string& directory, const std::string& n
   if (!markdown.ok()) return markdown.error();
   std::string text = markdown.value();
   prompt.repair_template = splitAt(text, kRepairMarker);
+  prompt.library_template = splitAt(text, kLibraryMarker);
   prompt.user_template = splitAt(text, kUserMarker);
   prompt.system_template = trimNewlines(text);
   if (prompt.user_template.empty()) {

@@ -122,30 +122,31 @@ void RepairLoop::useLibrary(LibrarySettings settings) {
   library_ = std::move(settings);
 }
 
-std::optional<RepairOutcome> RepairLoop::reuseFromLibrary(const RepairRequest& request,
-                                                          const PerceiveWorld& perceive,
-                                                          const verify::VerifierSettings& verifying,
-                                                          RepairListener& listener) const {
+RepairLoop::LibraryLookup RepairLoop::reuseFromLibrary(const RepairRequest& request,
+                                                       const PerceiveWorld& perceive,
+                                                       const verify::VerifierSettings& verifying,
+                                                       RepairListener& listener) const {
+  LibraryLookup lookup;
   if (!verifier_.enabled) {
     listener.progress(
         "patch library: not used while verification is off (a reused patch is "
         "never swapped unverified)");
-    return std::nullopt;
+    return lookup;
   }
   const std::optional<verify::PerceivedWorld> world = perceive();
-  if (!world) return std::nullopt;
+  if (!world) return lookup;
   const library::SceneSignature signature = signatureFor(request.failure_context, *world);
   const auto found = library_.library->nearest(signature, library_.candidates,
                                                library_.max_distance, request.library_excluded);
   if (!found) {
     listener.progress("patch library: " + found.error() + "; asking the agents");
-    return std::nullopt;
+    return lookup;
   }
   if (found->empty()) {
     listener.progress("patch library: no entry within distance " +
                       std::to_string(static_cast<int>(library_.max_distance)) +
                       "; asking the agents");
-    return std::nullopt;
+    return lookup;
   }
   for (const library::Candidate& candidate : found.value()) {
     const auto entry = library_.library->get(candidate.id);
@@ -184,7 +185,11 @@ std::optional<RepairOutcome> RepairLoop::reuseFromLibrary(const RepairRequest& r
     tried.swapped = verifiesForReuse(tried.verification->decision);
     tried.report["library"]["swapped"] = tried.swapped;
     listener.libraryCandidateFinished(tried);
-    if (!tried.swapped) continue;
+    if (!tried.swapped) {
+      lookup.example_entries.push_back(candidate.id);
+      lookup.examples.push_back(entry->patch_xml);
+      continue;
+    }
     RepairOutcome outcome;
     outcome.patch_xml = tried.verification->xml;
     outcome.source = PatchSource::library;
@@ -192,10 +197,15 @@ std::optional<RepairOutcome> RepairLoop::reuseFromLibrary(const RepairRequest& r
     outcome.tokens_saved = entry->generation_tokens;
     outcome.generation_ms_saved = entry->generation_ms;
     listener.progress(label.str() + " swapped with no model call");
-    return outcome;
+    lookup.reused = std::move(outcome);
+    return lookup;
   }
-  listener.progress("patch library: no entry verifies in the world at hand; asking the agents");
-  return std::nullopt;
+  listener.progress("patch library: no entry verifies in the world at hand; asking the agents" +
+                    std::string(lookup.examples.empty()
+                                    ? ""
+                                    : ", with " + std::to_string(lookup.examples.size()) +
+                                          " of them as the Generator's examples"));
+  return lookup;
 }
 
 RepairLoop::LibraryUpdate RepairLoop::patchEnded(const RepairOutcome& outcome,
@@ -232,8 +242,12 @@ RepairOutcome RepairLoop::run(const RepairRequest& request, const PerceiveWorld&
   verify::VerifierSettings verifying = verifier_;
   verifying.progress = [&listener](const std::string& line) { listener.progress(line); };
   // An operator's instruction asks for something new: the library holds repairs of failures.
+  std::vector<std::int64_t> example_entries;
   if (library_.library && request.operator_instruction.empty()) {
-    if (auto reused = reuseFromLibrary(request, perceive, verifying, listener)) return *reused;
+    LibraryLookup lookup = reuseFromLibrary(request, perceive, verifying, listener);
+    if (lookup.reused) return std::move(*lookup.reused);
+    input.patch_examples = std::move(lookup.examples);
+    example_entries = std::move(lookup.example_entries);
   }
   int generation_tokens = 0;
   double generation_ms = 0.0;
@@ -252,6 +266,7 @@ RepairOutcome RepairLoop::run(const RepairRequest& request, const PerceiveWorld&
     const agents::PipelineResult& result = attempt.pipeline;
     attempt.report = result.report.toJson();
     attempt.report["source"] = toString(PatchSource::agents);
+    if (!example_entries.empty()) attempt.report["library_examples"] = example_entries;
     generation_tokens += result.report.totalTokens();
     generation_ms += result.report.total_ms;
     for (const agents::AgentCall& call : result.report.calls) {

@@ -2,6 +2,7 @@
 
 #include <fstream>
 
+#include "prompts_to_pavement/agents/agents.hpp"
 #include "prompts_to_pavement/agents/catalog_text.hpp"
 #include "prompts_to_pavement/agents/config.hpp"
 #include "prompts_to_pavement/agents/image.hpp"
@@ -137,6 +138,41 @@ TEST(Prompts, ShippedPromptsLoadWithTheirSchemasAndExamples) {
   EXPECT_EQ(library->descriptor.schema["required"].size(), 7u);
   EXPECT_FALSE(library->generator.examples.empty());
   EXPECT_EQ(library->generator.examples.back().role, "assistant");
+}
+
+TEST(Prompts, GeneratorShowsAtMostThreeEarlierPatchesOfBoundedSizeBeforeTheSubgoal) {
+  const auto library = PromptLibrary::load(kSourceDir + "/prompts");
+  ASSERT_TRUE(library.ok()) << library.error().describe();
+  const AgentPrompt& generator = library->generator;
+  ASSERT_FALSE(generator.library_template.empty());
+  EXPECT_EQ(generator.user_template.find("Patches that repaired"), std::string::npos);
+  EXPECT_EQ(generator.repair_template.find("Patches that repaired"), std::string::npos);
+  const AgentSettings settings;
+  const auto plain = buildGeneratorRequest(generator, "m", settings, "Wait(wait_duration:double)",
+                                           "Wait 2 seconds.");
+  ASSERT_TRUE(plain.ok());
+  const std::string plain_user = plain->messages.back().text;
+  EXPECT_EQ(plain_user, "Sub-goal: Wait 2 seconds.\nReply with the JSON object.");
+
+  const auto patch = [](int k) {
+    return "<root BTCPP_format=\"4\"><BehaviorTree ID=\"AgentPatch\"><Wait wait_duration=\"" +
+           std::to_string(k) + "\"/></BehaviorTree></root>";
+  };
+  const std::string oversized = "<root>" + std::string(kMaxPatchExampleBytes, ' ') + "</root>";
+  const auto shown =
+      buildGeneratorRequest(generator, "m", settings, "Wait(wait_duration:double)",
+                            "Wait 2 seconds.", {patch(1), oversized, patch(2), patch(3), patch(4)});
+  ASSERT_TRUE(shown.ok());
+  ASSERT_EQ(shown->messages.size(), plain->messages.size());
+  const std::string user = shown->messages.back().text;
+  EXPECT_EQ(user.rfind("Patches that repaired similar failures", 0), 0u) << user;
+  EXPECT_NE(user.find("Patch 1:\n" + patch(1) + "\nPatch 2:\n" + patch(2) + "\nPatch 3:\n" +
+                      patch(3) + "\n\n" + plain_user),
+            std::string::npos)
+      << user;
+  EXPECT_EQ(user.find(patch(4)), std::string::npos) << "at most three";
+  EXPECT_EQ(user.find("<root> "), std::string::npos) << "a patch over the byte bound is left out";
+  EXPECT_EQ(user.substr(user.size() - plain_user.size()), plain_user);
 }
 
 TEST(Prompts, MissingFolderNamesTheFile) {

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -53,11 +54,19 @@ Result<ChatRequest> buildPlannerRequest(const AgentPrompt& prompt, const std::st
 /// A Planner answer that passed checkJsonAnswer; a plan needs 1..max_subgoals non-empty steps.
 Result<Plan> parsePlan(const nlohmann::json& content, int max_subgoals);
 
+/// The most earlier patches one Generator request shows, and the most bytes of each (a
+/// larger one is left out): the examples add at most 3 x 2 KiB (about 1,500 tokens).
+constexpr std::size_t kMaxPatchExamples = 3;
+constexpr std::size_t kMaxPatchExampleBytes = 2048;
+
 /// Generator request for one sub-goal; `catalog_text` is renderCatalogText's output.
+/// `patch_examples` (patch XML, nearest first) go in the prompt's library section before
+/// the sub-goal, within the bounds above; none: the request is the same as without them.
 Result<ChatRequest> buildGeneratorRequest(const AgentPrompt& prompt, const std::string& model,
                                           const AgentSettings& settings,
                                           const std::string& catalog_text,
-                                          const std::string& subgoal);
+                                          const std::string& subgoal,
+                                          const std::vector<std::string>& patch_examples = {});
 /// Continues an agent's conversation after a rejected answer: the answer as the assistant
 /// turn, then the problems (one per line) in the prompt's repair section as the next user turn.
 Result<ChatRequest> appendRepairTurn(const AgentPrompt& prompt, ChatRequest request,

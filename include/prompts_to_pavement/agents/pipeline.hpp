@@ -26,6 +26,9 @@ struct PipelineInput {
   cv::Mat frame_bgr;
   nlohmann::json failure_context = nlohmann::json::object();
   std::string operator_instruction;
+  /// Patches of similar earlier failures (the library's nearest entries that did not verify
+  /// here), nearest first: the Generator's examples (buildGeneratorRequest bounds them).
+  std::vector<std::string> patch_examples;
 };
 
 /// The outcome: a validated AgentPatch document (kPatched only), or why there is none.
@@ -77,8 +80,9 @@ class Pipeline {
   /// The checked Generator answer for one sub-goal: its validated root element.
   CheckedAnswer checkSubtree(const std::string& raw_content, int index) const;
   /// The validated root elements of all sub-goals, in plan order.
-  Result<std::vector<std::string>> generateAll(const std::vector<std::string>& subgoals, Run& run,
-                                               RunReport& report) const;
+  Result<std::vector<std::string>> generateAll(const std::vector<std::string>& subgoals,
+                                               const std::vector<std::string>& patch_examples,
+                                               Run& run, RunReport& report) const;
 
   AgentsConfig config_;
   PromptLibrary prompts_;

@@ -10,14 +10,18 @@
 
 namespace p2p::agents {
 
-/// One agent's prompt files: `<name>.md` (system text, then sections after `<!-- user -->`
-/// and `<!-- repair -->` markers), `<name>.examples.json` (few-shot turns) and
+/// One agent's prompt files: `<name>.md` (system text, then sections after `<!-- user -->`,
+/// an optional `<!-- library -->` and `<!-- repair -->` markers, in that order),
+/// `<name>.examples.json` (few-shot turns) and
 /// `<name>.schema.json` (the answer's JSON Schema).
 struct AgentPrompt {
   std::string name;
   std::string system_template;
   std::string user_template;
   std::string repair_template;  ///< empty for agents without a repair turn
+  /// Put before the user turn when the request carries earlier patches (the Generator's
+  /// `{{patches}}`); empty for agents that are never shown any.
+  std::string library_template;
   std::vector<ChatMessage> examples;
   nlohmann::json schema;
 };

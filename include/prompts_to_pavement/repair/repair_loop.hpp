@@ -156,7 +156,9 @@ class RepairLoop {
   /// run; a run without a patch ends the loop.
   /// With a library (useLibrary), a failure first tries the nearest entries, each
   /// validated against the current catalog and verified in the perceived world as a
-  /// generated patch is; the first that verifies is swapped with no pipeline run.
+  /// generated patch is; the first that verifies is swapped with no pipeline run. When none
+  /// does, the valid ones go to the Generator as examples (`library_examples` in the
+  /// attempts' reports).
   RepairOutcome run(const RepairRequest& request, const PerceiveWorld& perceive,
                     RepairListener& listener) const;
 
@@ -181,11 +183,16 @@ class RepairLoop {
   bool verifies() const { return verifier_.enabled; }
 
  private:
-  /// The library's answer to the request, or nullopt when no entry verifies.
-  std::optional<RepairOutcome> reuseFromLibrary(const RepairRequest& request,
-                                                const PerceiveWorld& perceive,
-                                                const verify::VerifierSettings& verifying,
-                                                RepairListener& listener) const;
+  /// What the library made of a failure: the entry to swap, or the entries that were tried
+  /// and did not verify (valid against the catalog), nearest first: the Generator's examples.
+  struct LibraryLookup {
+    std::optional<RepairOutcome> reused;
+    std::vector<std::int64_t> example_entries;
+    std::vector<std::string> examples;
+  };
+  LibraryLookup reuseFromLibrary(const RepairRequest& request, const PerceiveWorld& perceive,
+                                 const verify::VerifierSettings& verifying,
+                                 RepairListener& listener) const;
 
   const agents::Pipeline& pipeline_;
   const bt::BehaviorTreeFactory& factory_;
