@@ -20,3 +20,10 @@ p2p_add_gtest(test_library_runs SOURCES test/library/test_library_runs.cpp test/
 add_executable(p2p_patches src/tools/patches_main.cpp)
 target_link_libraries(p2p_patches p2p_library)
 install(TARGETS p2p_patches RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
+p2p_add_gtest(test_patches_command SOURCES test/tools/test_patches_command.cpp
+  LIBS p2p_library gtest_main)
+if(TARGET test_patches_command)
+  add_dependencies(test_patches_command p2p_patches)
+  target_compile_definitions(test_patches_command PRIVATE P2P_PATCHES="$<TARGET_FILE:p2p_patches>")
+endif()

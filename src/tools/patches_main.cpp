@@ -87,6 +87,9 @@ int main(int argc, char** argv) {
       (!takes_argument && command != "list")) {
     return usage();
   }
+  // Before the library is opened: bad arguments create no file.
+  std::int64_t id = 0;
+  if ((command == "show" || command == "rm") && !parseId(args[2], id)) return usage();
   p2p::library::PatchLibrary::Opened opened = p2p::library::PatchLibrary::open(args[0]);
   if (!opened.library) return fail(opened.warning);
   if (!opened.notice.empty()) std::cerr << "p2p_patches: " << opened.notice << '\n';
@@ -94,8 +97,6 @@ int main(int argc, char** argv) {
 
   if (command == "list") return list(library);
   if (command == "show" || command == "rm") {
-    std::int64_t id = 0;
-    if (!parseId(args[2], id)) return usage();
     if (command == "show") {
       const auto entry = library.get(id);
       if (!entry) return fail(entry.error());
