@@ -17,6 +17,7 @@
 #include <sstream>
 #include <thread>
 
+#include "../fixtures/fire_truck.hpp"
 #include "prompts_to_pavement/agents/bt_validator.hpp"
 #include "prompts_to_pavement/library/patch_library.hpp"
 #include "prompts_to_pavement/nav/register_nodes.hpp"
@@ -27,24 +28,11 @@ namespace {
 using namespace p2p;
 namespace fs = std::filesystem;
 
-const std::string kRoot = P2P_SOURCE_DIR;
-const std::string kBaselineTree = kRoot + "/trees/navigate_to_pose_w_replanning_and_recovery.xml";
-const std::string kPatch =
-    "<root BTCPP_format=\"4\"><BehaviorTree ID=\"AgentPatch\"><Sequence>"
-    "<BackUp backup_dist=\"8.0\" backup_speed=\"1.5\"/>"
-    "<SetLanePolicy policy=\"allow_oncoming\"/>"
-    "<PassObstacle lane=\"oncoming\" assumed_length=\"10.0\" wait_timeout=\"60.0\"/>"
-    "<SetLanePolicy policy=\"keep_lane\"/></Sequence></BehaviorTree></root>";
+using bench::fireTruckWorld;
+using bench::kBaselineTree;
+using bench::kRoot;
 constexpr const char* kFailedNode = "/MainTree/NavigateWithReplanning/FollowPath";
 constexpr const char* kReason = "blocked for 5.0 s";
-
-std::optional<verify::PerceivedWorld> fireTruckWorld(nav::InProcessSettings& full) {
-  auto scenario = world::loadScenario(kRoot + "/config/scenarios/fire_truck_blockage.yaml");
-  auto loaded = nav::loadInProcessSettings(kRoot + "/config");
-  if (!scenario || !loaded) return std::nullopt;
-  full = loaded.value();
-  return verify::perceivedWorldAtFailure(scenario.value(), kBaselineTree, full);
-}
 
 /// `count` entries of varied blockers, as JSON lines, the fire truck's own among them.
 std::string entriesAround(const library::SceneSignature& near, int count) {
@@ -53,7 +41,7 @@ std::string entriesAround(const library::SceneSignature& near, int count) {
   std::ostringstream lines;
   for (int k = 0; k < count; ++k) {
     library::Entry entry;
-    entry.patch_xml = kPatch;
+    entry.patch_xml = bench::kFireTruckPatch;
     entry.catalog_version = "0000000000000000";
     entry.signature = near;
     for (library::BlockerSignature& blocker : entry.signature.blockers) {
@@ -144,7 +132,7 @@ void BM_LibraryReuseToSwap(benchmark::State& state) {
     return;
   }
   library::NewEntry entry;
-  entry.patch_xml = kPatch;
+  entry.patch_xml = bench::kFireTruckPatch;
   entry.catalog_version = library::catalogVersion(catalog);
   entry.signature = library::signatureOf(*world, kFailedNode, kReason);
   entry.verification = {{"decision", "verified"}};

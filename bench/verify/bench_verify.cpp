@@ -11,44 +11,28 @@
 #include <string>
 #include <thread>
 
-#include "prompts_to_pavement/nav/in_process_services.hpp"
-#include "prompts_to_pavement/verify/perceived_world.hpp"
+#include "../fixtures/fire_truck.hpp"
 #include "prompts_to_pavement/verify/verifier.hpp"
 
 namespace {
 
 using namespace p2p;
-
-const std::string kRoot = P2P_SOURCE_DIR;
-const std::string kBaselineTree = kRoot + "/trees/navigate_to_pose_w_replanning_and_recovery.xml";
-
-const std::string kPatch =
-    "<root BTCPP_format=\"4\"><BehaviorTree ID=\"AgentPatch\"><Sequence>"
-    "<BackUp backup_dist=\"8.0\" backup_speed=\"1.5\"/>"
-    "<SetLanePolicy policy=\"allow_oncoming\"/>"
-    "<PassObstacle lane=\"oncoming\" assumed_length=\"10.0\" wait_timeout=\"60.0\"/>"
-    "<SetLanePolicy policy=\"keep_lane\"/></Sequence></BehaviorTree></root>";
+using bench::kBaselineTree;
 
 void BM_VerifyPatch(benchmark::State& state) {
-  auto scenario = world::loadScenario(kRoot + "/config/scenarios/fire_truck_blockage.yaml");
-  auto full = nav::loadInProcessSettings(kRoot + "/config");
-  if (!scenario || !full) {
-    state.SkipWithError("the scenario or the configuration does not load");
-    return;
-  }
-  const std::optional<verify::PerceivedWorld> world =
-      verify::perceivedWorldAtFailure(scenario.value(), kBaselineTree, full.value());
+  nav::InProcessSettings full;
+  const std::optional<verify::PerceivedWorld> world = bench::fireTruckWorld(full);
   if (!world) {
-    state.SkipWithError("the baseline tree does not fail in the fire-truck scene");
+    state.SkipWithError("the files do not load or the baseline does not fail at the fire truck");
     return;
   }
 
   verify::VerifierSettings settings;
   settings.copies.copies = static_cast<int>(state.range(0));
   // As the runner sets it: unseen traffic starts beyond what this LiDAR sees.
-  settings.copies.sensor_range_m = full->simulation.lidar.max_range_m;
+  settings.copies.sensor_range_m = full.simulation.lidar.max_range_m;
   settings.rollout.tree_path = kBaselineTree;
-  settings.rollout.services = verify::rolloutServices(full.value());
+  settings.rollout.services = verify::rolloutServices(full);
   settings.screen_batch_size = static_cast<int>(state.range(1));
   double wall_ms = 0.0;
   int passed = 0;
@@ -56,7 +40,7 @@ void BM_VerifyPatch(benchmark::State& state) {
   double simulated_s = 0.0;
   for (auto _ : state) {
     const auto start = std::chrono::steady_clock::now();
-    const verify::Verdict verdict = verify::verifyPatch(*world, kPatch, settings);
+    const verify::Verdict verdict = verify::verifyPatch(*world, bench::kFireTruckPatch, settings);
     wall_ms +=
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     passed += verdict.passedCount();
