@@ -7,7 +7,8 @@
 // BM_LibraryReuseToSwap: from the root FAILURE of the fire-truck scene to the patch to swap
 // through RepairLoop::run with the library: lookup, validation against the current catalog
 // and the verification of the entry in 16 copies of the perceived world (config/agents.yaml's
-// verifier), no model call. Target: 1.5 s.
+// verifier), no model call. Target: 1.5 s. verification_ms is the verification's own wall
+// time, other_ms the rest of the reuse (signature, lookup, reading and validating the entry).
 #include <benchmark/benchmark.h>
 
 #include <chrono>
@@ -94,11 +95,16 @@ void BM_LibraryLookup10000(benchmark::State& state) {
 }
 BENCHMARK(BM_LibraryLookup10000)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-/// Keeps the loop's latest line, to say why an entry was not reused.
-class LastLineListener final : public repair::RepairListener {
+/// Keeps the loop's latest line, to say why an entry was not reused, and the wall time of
+/// the verifications of the entries tried.
+class ReuseListener final : public repair::RepairListener {
  public:
   void progress(const std::string& line) override { last = line; }
+  void libraryCandidateFinished(const repair::LibraryCandidateResult& candidate) override {
+    if (candidate.verification) verification_ms += candidate.verification->wall_ms;
+  }
   std::string last;
+  double verification_ms = 0.0;
 };
 
 void BM_LibraryReuseToSwap(benchmark::State& state) {
@@ -151,15 +157,24 @@ void BM_LibraryReuseToSwap(benchmark::State& state) {
   repair::RepairRequest request;
   request.failure_context = {{"failed_node_path", kFailedNode}, {"reason", kReason}};
   request.pipeline_runs_left = 2;
-  LastLineListener listener;
+  ReuseListener listener;
   int reused = 0;
+  double wall_ms = 0.0;
   for (auto _ : state) {
+    const auto start = std::chrono::steady_clock::now();
     const repair::RepairOutcome outcome = loop.run(
         request, [&world] { return world; }, listener);
+    wall_ms +=
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     reused += outcome.source == repair::PatchSource::library && outcome.patched() ? 1 : 0;
   }
   if (reused != static_cast<int>(state.iterations()))
     state.SkipWithError((std::string("the entry was not reused: ") + listener.last).c_str());
+  // Where the time goes: the verification's rollouts, and everything else of the reuse
+  // (lookup, reading the entry, validation, the copies' set-up).
+  const double iterations = static_cast<double>(state.iterations());
+  state.counters["verification_ms"] = listener.verification_ms / iterations;
+  state.counters["other_ms"] = (wall_ms - listener.verification_ms) / iterations;
   state.counters["threads"] = static_cast<double>(std::thread::hardware_concurrency());
   opened.library.reset();
   fs::remove(path);
