@@ -62,7 +62,7 @@ if(CATKIN_ENABLE_TESTING)
     add_dependencies(${name} ${PROJECT_NAME}_generate_messages_cpp)
     add_dependencies(tests ${name})
   endfunction()
-  p2p_add_rostest_executable(test_stack_outcome LIBS p2p_world nlohmann_json::nlohmann_json)
+  p2p_add_rostest_executable(test_stack_outcome LIBS p2p_world p2p_library nlohmann_json::nlohmann_json)
   # Two offline backends side by side, each on a free port.
   p2p_add_rostest_executable(test_offline_endpoints
                              LIBS PkgConfig::CPP_HTTPLIB nlohmann_json::nlohmann_json)
@@ -75,7 +75,8 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/ros/planner_state.test DEPENDENCIES test_planner_state planner_server_node)
   foreach(test fire_truck_blockage open_road replan_pull_over closed_endpoint untrusted_inputs
                three_goals server_respawn replan_flood oncoming_meets_at_truck sim_reset
-               instruction_keeps_driving fire_truck_verified three_incidents)
+               instruction_keeps_driving fire_truck_verified three_incidents
+               fire_truck_from_library)
     add_rostest(test/ros/${test}.test DEPENDENCIES test_stack_outcome)
   endforeach()
 endif()

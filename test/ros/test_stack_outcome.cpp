@@ -36,6 +36,11 @@
 //                         with a text that starts with ~expect_move_base_text
 //   ~min_speed_at_patch_end  the car's speed (m/s) when a patch leaves the AgentPatch slot
 //                         must be at least this: the patch ended with the car still moving
+//   ~library_import       a p2p_patches export (JSON lines) imported into the library
+//                         ~library (the trigger's ~patch_library) before the goal is sent
+//                         (launch with auto_goal false and set ~move_base_goal), as a
+//                         library an earlier drive left
+//   ~expect_source        every /agents/report says this "source" (library | agents)
 // In every test /clock must never go back.
 //   ~refused_goals        "x,y,yaw;...": once the scenario ends as expected, each is sent
 //                         through the move_base action and must be aborted with a reason
@@ -51,6 +56,7 @@
 #include <atomic>
 #include <cctype>
 #include <cmath>
+#include <fstream>
 #include <functional>
 #include <mutex>
 #include <optional>
@@ -77,6 +83,7 @@
 #include "param_list.hpp"
 #include "prompts_to_pavement/BtFailure.h"
 #include "prompts_to_pavement/MovingObstacles.h"
+#include "prompts_to_pavement/library/patch_library.hpp"
 #include "prompts_to_pavement/world/scenario.hpp"
 #include "prompts_to_pavement/world/vehicle.hpp"
 
@@ -168,6 +175,7 @@ struct Observed {
   std::string patch = kDefaultPatch;  // the AgentPatch of the latest /bt/tree
   int reports = 0;
   std::vector<std::string> verification_decisions;  // of each report ("" without the section)
+  std::vector<std::string> sources;                 // of each report ("" without one)
   double last_failure_clock_s = 0.0;                // /clock when the latest failure came
   double longest_pipeline_clock_s = 0.0;  // most sim time from a failure to the report after it
   std::string status;                     // the first line of the latest /bt/status
@@ -220,6 +228,8 @@ class StackOutcome : public ::testing::Test {
           report.is_object() && report.contains("verification")
               ? report["verification"].value("decision", std::string("(no decision)"))
               : std::string());
+      seen_.sources.push_back(report.is_object() ? report.value("source", std::string())
+                                                 : std::string());
       if (seen_.bt_failures > 0) {
         seen_.longest_pipeline_clock_s = std::max(seen_.longest_pipeline_clock_s,
                                                   seen_.last_clock_s - seen_.last_failure_clock_s);
@@ -313,6 +323,9 @@ struct Expectations {
   std::string expect_move_base;
   std::string expect_move_base_text;
   double min_speed_at_patch_end = -1.0;
+  std::string library_import;
+  std::string library;
+  std::string expect_source;
   double limit_s = 0.0;
   /// Where a pulled-over car's centre must end: right of the start lane's edge by more than
   /// half the car's width (stopped_on_shoulder only).
@@ -347,6 +360,13 @@ struct Expectations {
     want.expect_move_base = private_nh.param<std::string>("expect_move_base", "");
     want.expect_move_base_text = private_nh.param<std::string>("expect_move_base_text", "");
     want.min_speed_at_patch_end = private_nh.param("min_speed_at_patch_end", -1.0);
+    want.library_import = private_nh.param<std::string>("library_import", "");
+    want.library = private_nh.param<std::string>("library", "");
+    want.expect_source = private_nh.param<std::string>("expect_source", "");
+    if (!want.library_import.empty() && (want.library.empty() || !want.move_base_goal)) {
+      ADD_FAILURE() << "~library_import needs ~library and ~move_base_goal (the import must come "
+                       "before the drive)";
+    }
     want.limit_s = private_nh.param("time_limit", scenario.time_limit_s);
     if (want.expect == "stopped_on_shoulder") {
       std::string vehicle_path;
@@ -463,8 +483,7 @@ class StackOutcomeRun : public StackOutcome {
       // A clean stop stays one: no failure, no operator, no motion a while later.
       ros::Duration(5.0).sleep();
       std::lock_guard<std::mutex> lock(seen_.mutex);
-      EXPECT_EQ(seen_.status.rfind("STOPPED (operator instruction done: ", 0), 0u)
-          << seen_.status;
+      EXPECT_EQ(seen_.status.rfind("STOPPED (operator instruction done: ", 0), 0u) << seen_.status;
       EXPECT_LT(std::abs(seen_.odom->twist.twist.linear.x), 0.05);
       EXPECT_LT(seen_.odom->pose.pose.position.y, want.shoulder_line_y);
     }
@@ -548,6 +567,12 @@ class StackOutcomeRun : public StackOutcome {
         // The trigger starts holding the clock a few steps after the failure, by wall time.
         EXPECT_LE(seen_.longest_pipeline_clock_s, 2.0)
             << "sim time ran on while the agents and the verification worked";
+      }
+      if (!want.expect_source.empty()) {
+        EXPECT_GE(seen_.sources.size(), 1u) << "no /agents/report";
+        for (const std::string& source : seen_.sources) {
+          EXPECT_EQ(source, want.expect_source);
+        }
       }
       EXPECT_EQ(seen_.operator_request.has_value(), want.expect == "operator");
       if (ending.finished) {
@@ -642,6 +667,15 @@ TEST_F(StackOutcomeRun, EndsAsTheScenarioExpects) {
   ASSERT_TRUE(scenario.ok()) << scenario.error();
   const Expectations want = Expectations::read(private_nh, scenario.value());
   ASSERT_FALSE(HasFailure());
+  if (!want.library_import.empty()) {
+    std::ifstream lines(want.library_import);
+    ASSERT_TRUE(lines) << "cannot read " << want.library_import;
+    p2p::library::PatchLibrary::Opened opened = p2p::library::PatchLibrary::open(want.library);
+    ASSERT_TRUE(opened.library) << opened.warning;
+    const auto imported = opened.library->importJsonLines(lines);
+    ASSERT_TRUE(imported.ok()) << want.library_import << ": " << imported.error();
+    ASSERT_GE(imported.value(), 1);
+  }
   MoveBaseClient move_base("move_base", true);
   const DriveEnding ending = drive(want, scenario.value(), move_base);
   if (HasFatalFailure()) return;
