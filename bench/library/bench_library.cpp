@@ -7,7 +7,8 @@
 // BM_LibraryReuseToSwap: from the root FAILURE of the fire-truck scene to the patch to swap
 // through RepairLoop::run with the library: lookup, validation against the current catalog
 // and the verification of the entry in 16 copies of the perceived world (config/agents.yaml's
-// verifier), no model call. Target: 1.5 s.
+// verifier), no model call. Target: 1.5 s. verification_ms is the verification's own wall
+// time, other_ms the rest of the reuse (signature, lookup, reading and validating the entry).
 #include <benchmark/benchmark.h>
 
 #include <chrono>
@@ -17,6 +18,7 @@
 #include <sstream>
 #include <thread>
 
+#include "../fixtures/fire_truck.hpp"
 #include "prompts_to_pavement/agents/bt_validator.hpp"
 #include "prompts_to_pavement/library/patch_library.hpp"
 #include "prompts_to_pavement/nav/register_nodes.hpp"
@@ -27,24 +29,11 @@ namespace {
 using namespace p2p;
 namespace fs = std::filesystem;
 
-const std::string kRoot = P2P_SOURCE_DIR;
-const std::string kBaselineTree = kRoot + "/trees/navigate_to_pose_w_replanning_and_recovery.xml";
-const std::string kPatch =
-    "<root BTCPP_format=\"4\"><BehaviorTree ID=\"AgentPatch\"><Sequence>"
-    "<BackUp backup_dist=\"8.0\" backup_speed=\"1.5\"/>"
-    "<SetLanePolicy policy=\"allow_oncoming\"/>"
-    "<PassObstacle lane=\"oncoming\" assumed_length=\"10.0\" wait_timeout=\"60.0\"/>"
-    "<SetLanePolicy policy=\"keep_lane\"/></Sequence></BehaviorTree></root>";
+using bench::fireTruckWorld;
+using bench::kBaselineTree;
+using bench::kRoot;
 constexpr const char* kFailedNode = "/MainTree/NavigateWithReplanning/FollowPath";
 constexpr const char* kReason = "blocked for 5.0 s";
-
-std::optional<verify::PerceivedWorld> fireTruckWorld(nav::InProcessSettings& full) {
-  auto scenario = world::loadScenario(kRoot + "/config/scenarios/fire_truck_blockage.yaml");
-  auto loaded = nav::loadInProcessSettings(kRoot + "/config");
-  if (!scenario || !loaded) return std::nullopt;
-  full = loaded.value();
-  return verify::perceivedWorldAtFailure(scenario.value(), kBaselineTree, full);
-}
 
 /// `count` entries of varied blockers, as JSON lines, the fire truck's own among them.
 std::string entriesAround(const library::SceneSignature& near, int count) {
@@ -53,7 +42,7 @@ std::string entriesAround(const library::SceneSignature& near, int count) {
   std::ostringstream lines;
   for (int k = 0; k < count; ++k) {
     library::Entry entry;
-    entry.patch_xml = kPatch;
+    entry.patch_xml = bench::kFireTruckPatch;
     entry.catalog_version = "0000000000000000";
     entry.signature = near;
     for (library::BlockerSignature& blocker : entry.signature.blockers) {
@@ -106,11 +95,16 @@ void BM_LibraryLookup10000(benchmark::State& state) {
 }
 BENCHMARK(BM_LibraryLookup10000)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-/// Keeps the loop's latest line, to say why an entry was not reused.
-class LastLineListener final : public repair::RepairListener {
+/// Keeps the loop's latest line, to say why an entry was not reused, and the wall time of
+/// the verifications of the entries tried.
+class ReuseListener final : public repair::RepairListener {
  public:
   void progress(const std::string& line) override { last = line; }
+  void libraryCandidateFinished(const repair::LibraryCandidateResult& candidate) override {
+    if (candidate.verification) verification_ms += candidate.verification->wall_ms;
+  }
   std::string last;
+  double verification_ms = 0.0;
 };
 
 void BM_LibraryReuseToSwap(benchmark::State& state) {
@@ -144,7 +138,7 @@ void BM_LibraryReuseToSwap(benchmark::State& state) {
     return;
   }
   library::NewEntry entry;
-  entry.patch_xml = kPatch;
+  entry.patch_xml = bench::kFireTruckPatch;
   entry.catalog_version = library::catalogVersion(catalog);
   entry.signature = library::signatureOf(*world, kFailedNode, kReason);
   entry.verification = {{"decision", "verified"}};
@@ -163,15 +157,24 @@ void BM_LibraryReuseToSwap(benchmark::State& state) {
   repair::RepairRequest request;
   request.failure_context = {{"failed_node_path", kFailedNode}, {"reason", kReason}};
   request.pipeline_runs_left = 2;
-  LastLineListener listener;
+  ReuseListener listener;
   int reused = 0;
+  double wall_ms = 0.0;
   for (auto _ : state) {
+    const auto start = std::chrono::steady_clock::now();
     const repair::RepairOutcome outcome = loop.run(
         request, [&world] { return world; }, listener);
+    wall_ms +=
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     reused += outcome.source == repair::PatchSource::library && outcome.patched() ? 1 : 0;
   }
   if (reused != static_cast<int>(state.iterations()))
     state.SkipWithError((std::string("the entry was not reused: ") + listener.last).c_str());
+  // Where the time goes: the verification's rollouts, and everything else of the reuse
+  // (lookup, reading the entry, validation, the copies' set-up).
+  const double iterations = static_cast<double>(state.iterations());
+  state.counters["verification_ms"] = listener.verification_ms / iterations;
+  state.counters["other_ms"] = (wall_ms - listener.verification_ms) / iterations;
   state.counters["threads"] = static_cast<double>(std::thread::hardware_concurrency());
   opened.library.reset();
   fs::remove(path);
