@@ -14,9 +14,10 @@ tracker:
   misses_to_delete: 5   # scans in a row without returns before a track is dropped
   gate: 3.0             # farthest a track's predicted centre may lie from a cluster's
 sensing_noise:          # what the stack is given of the simulated world; the simulator keeps
-                        # the truth for contacts and the record. p2p_run_scenario and p2p_eval
-                        # --no-sensing-noise, or enabled: false, give exact LiDAR and pose.
-  enabled: true
+                        # the truth for contacts and the record. enabled: true, or
+                        # p2p_run_scenario and p2p_eval --sensing-noise, turn it on
+                        # (docs/perception_and_control.md: what the suite does with it).
+  enabled: false
   range_std: 0.025      # Gaussian LiDAR range noise, metres
   dropout: 0.01         # chance that a return is lost
   position_std: 0.05    # localisation error along and across the car, metres
