@@ -22,8 +22,9 @@ goal: {weight: 6.0, overshoot_weight: 30.0, activation_distance: 15.0}
 goal_angle: {weight: 4.0, activation_distance: 3.0}
 obstacle: {weight: 20.0, collision_cost: 10000.0, repulsion_distance: 0.6, near_goal_distance: 8.0,
            step_stride: 3}
-# Moving road users (Controller::setMovingObstacles), predicted at constant velocity.
-dynamic_obstacle: {weight: 20.0, collision_cost: 10000.0, repulsion_distance: 1.0, step_stride: 3}
+# Moving road users (Controller::setMovingObstacles), predicted at constant speed and turn
+# rate (along the road's bends).
+dynamic_obstacle: {weight: 60.0, collision_cost: 10000.0, repulsion_distance: 1.5, step_stride: 3}
 constraint: {speed_weight: 10.0, lateral_accel_weight: 5.0, max_lateral_accel: 3.0}
 prefer_forward: {weight: 10.0}
 checks:

@@ -251,11 +251,9 @@ std::optional<CollisionMonitor::Contact> CollisionMonitor::firstContact(
 
   for (std::size_t i = 0; i < input.moving_obstacles.size(); ++i) {
     const MovingObstacle& obstacle = input.moving_obstacles[i];
-    const Vec2 position = geometry::toLocal(input.pose, obstacle.position);
-    const Vec2 velocity = geometry::toLocal({0.0, 0.0, input.pose.yaw}, obstacle.velocity);
-    const double yaw = obstacle.yaw_rad - input.pose.yaw;
     const auto boxAt = [&](double t_s) {
-      return geometry::OrientedBox{position + t_s * velocity, yaw, obstacle.length_m,
+      return geometry::OrientedBox{geometry::toLocal(input.pose, obstacle.predictedPosition(t_s)),
+                                   obstacle.predictedYaw(t_s) - input.pose.yaw, obstacle.length_m,
                                    obstacle.width_m};
     };
     if (geometry::overlaps(carAt(poses[0]), boxAt(0.0))) continue;

@@ -294,5 +294,8 @@ SceneBuilder threeLane(Random& random);
 SceneBuilder closed(Random& random);
 SceneBuilder trafficSide(Random& random);
 SceneBuilder fourLane(Random& random);
+SceneBuilder invadingOncoming(Random& random);
+SceneBuilder cyclistGroup(Random& random);
+SceneBuilder endOnVehicles(Random& random);
 
 }  // namespace p2p::eval::scenes

@@ -26,6 +26,9 @@ constexpr double kStandingSpeed_m_s = 0.5;
 /// gap; each is its own cluster, and their sequence looks like a fast object. A vehicle close
 /// enough to matter to the controller gives several returns.
 constexpr double kSingleReturnExtent_m = 0.1;
+/// Half the stretch of road over which a moving road user's turn rate is taken from the
+/// road's change of heading.
+constexpr double kCurvatureSpan_m = 3.0;
 
 PerceptionSettings readPerception(const YAML::Node& document) {
   const world::yaml_reader::MapReader top(document, "", 1,
@@ -171,6 +174,15 @@ std::vector<control::MovingObstacle> RoadPerception::movingObstacles(double time
     obstacle.length_m = track.length_m;
     obstacle.width_m = track.width_m;
     obstacle.yaw_rad = track.heading_rad;
+    // It follows the road's course: its speed along the road times the road's curvature there.
+    const geometry::Polyline& centerline = road_.centerline();
+    const double before = std::max(0.0, track.station_m - kCurvatureSpan_m);
+    const double after = std::min(centerline.length(), track.station_m + kCurvatureSpan_m);
+    if (after > before) {
+      const double turn =
+          geometry::normalizeAngle(centerline.headingAt(after) - centerline.headingAt(before));
+      obstacle.yaw_rate_rad_s = track.station_rate_m_s * turn / (after - before);
+    }
     moving.push_back(obstacle);
   }
   return moving;

@@ -103,6 +103,29 @@ bool isOneSurface(const Cluster& a, const Cluster& b, const SensorOnRoad& sensor
   return angle_span < 2.0 * settings.beam_spacing_rad;
 }
 
+/// The index of the extent in `separate` that the group lies in (the one nearest to its
+/// centre among those it overlaps), or -1.
+int knownExtentOf(const Cluster& group, const std::vector<KnownExtent>& separate) {
+  int nearest = -1;
+  double nearest_distance = 0.0;
+  const double station = 0.5 * (group.station_min_m + group.station_max_m);
+  const double lateral = 0.5 * (group.lateral_min_m + group.lateral_max_m);
+  for (std::size_t i = 0; i < separate.size(); ++i) {
+    const KnownExtent& known = separate[i];
+    const bool overlaps =
+        group.station_max_m >= known.station_min_m && group.station_min_m <= known.station_max_m &&
+        group.lateral_max_m >= known.lateral_min_m && group.lateral_min_m <= known.lateral_max_m;
+    if (!overlaps) continue;
+    const double distance = std::hypot(station - 0.5 * (known.station_min_m + known.station_max_m),
+                                       lateral - 0.5 * (known.lateral_min_m + known.lateral_max_m));
+    if (nearest < 0 || distance < nearest_distance) {
+      nearest = static_cast<int>(i);
+      nearest_distance = distance;
+    }
+  }
+  return nearest;
+}
+
 }  // namespace
 
 std::vector<Vec2> carriagewayReturns(const world::Road& road, const std::vector<Vec2>& points,
@@ -121,7 +144,8 @@ std::vector<Vec2> carriagewayReturns(const world::Road& road, const std::vector<
 
 std::vector<Cluster> clusterReturns(const world::Road& road, const Vec2& sensor,
                                     const std::vector<Vec2>& points,
-                                    const ClusterSettings& settings) {
+                                    const ClusterSettings& settings,
+                                    const std::vector<KnownExtent>& separate) {
   if (!(settings.gap_m > 0.0) || !(settings.beam_spacing_rad >= 0.0)) {
     throw std::invalid_argument(
         "ClusterSettings: gap_m must be positive and beam_spacing_rad not negative");
@@ -176,20 +200,26 @@ std::vector<Cluster> clusterReturns(const world::Road& road, const Vec2& sensor,
   }
 
   // Groups along one grazing surface join until no pair does; a group that grew is checked
-  // against the others again.
+  // against the others again. A joined group keeps the known extent of either part.
   const geometry::PolylineProjection sensor_at = road.locate(sensor);
   const SensorOnRoad sensor_on_road{sensor_at.station_m, sensor_at.lateral_m};
+  std::vector<int> known(groups.size());
+  for (std::size_t i = 0; i < groups.size(); ++i) known[i] = knownExtentOf(groups[i], separate);
   for (bool joined = true; joined;) {
     joined = false;
     for (std::size_t a = 0; a < groups.size(); ++a) {
       for (std::size_t b = a + 1; b < groups.size();) {
-        if (!isOneSurface(groups[a], groups[b], sensor_on_road, settings)) {
+        const bool tracked_apart = known[a] >= 0 && known[b] >= 0 && known[a] != known[b];
+        if (tracked_apart || !isOneSurface(groups[a], groups[b], sensor_on_road, settings)) {
           ++b;
           continue;
         }
         mergeCluster(groups[a], groups[b]);
+        known[a] = std::max(known[a], known[b]);
         groups[b] = groups.back();
+        known[b] = known.back();
         groups.pop_back();
+        known.pop_back();
         joined = true;
       }
     }

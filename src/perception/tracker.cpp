@@ -13,6 +13,10 @@ namespace p2p::perception {
 namespace {
 
 constexpr double kMinEndTolerance_m = 0.1;
+/// Confirmed tracks at least this fast along the road are road users followed on their own:
+/// the clustering does not join their returns with another such track's. Standing objects are
+/// left out, so that the fragments of a parked truck's side still join as they come into view.
+constexpr double kRoadUserSpeed_m_s = 1.0;
 
 /// On one axis, the centre of a box of `size` whose visible part spans [low, high], and how
 /// far a box grown from `old_size` moves its centre. A box seen from one end shows the face
@@ -144,11 +148,16 @@ void Tracker::update(const geometry::Vec2& sensor, const std::vector<geometry::V
   }
   const double dt_s = last_stamp_s_ ? stamp_s - *last_stamp_s_ : 0.0;
   last_stamp_s_ = stamp_s;
-  clusters_ = clusterReturns(road_, sensor, points, settings_.clusters);
+  for (Filter& filter : filters_) predict(filter, dt_s);
+  std::vector<KnownExtent> road_users;
+  for (const Filter& filter : filters_) {
+    if (!filter.confirmed || std::abs(filter.x(2)) < kRoadUserSpeed_m_s) continue;
+    road_users.push_back({filter.x(0) - 0.5 * filter.length_m, filter.x(0) + 0.5 * filter.length_m,
+                          filter.x(1) - 0.5 * filter.width_m, filter.x(1) + 0.5 * filter.width_m});
+  }
+  clusters_ = clusterReturns(road_, sensor, points, settings_.clusters, road_users);
   const auto sensor_on_road = road_.locate(sensor);
   const Eigen::Vector2d sensor_sl(sensor_on_road.station_m, sensor_on_road.lateral_m);
-
-  for (Filter& filter : filters_) predict(filter, dt_s);
 
   struct Pair {
     double distance;

@@ -315,6 +315,7 @@ prompts_to_pavement::MovingObstacles toMovingObstaclesMsg(
     entry.length = obstacle.length_m;
     entry.width = obstacle.width_m;
     entry.yaw = obstacle.yaw_rad;
+    entry.yaw_rate = obstacle.yaw_rate_rad_s;
     msg.obstacles.push_back(entry);
   }
   return msg;
@@ -329,10 +330,17 @@ std::vector<control::MovingObstacle> fromMovingObstaclesMsg(
     control::MovingObstacle obstacle;
     obstacle.track_id = entry.track_id;
     obstacle.velocity = {entry.vx, entry.vy};
-    obstacle.position = geometry::Vec2(entry.x, entry.y) + age_s * obstacle.velocity;
+    obstacle.position = geometry::Vec2(entry.x, entry.y);
+    obstacle.yaw_rad = entry.yaw;
+    obstacle.yaw_rate_rad_s = entry.yaw_rate;
+    // Moved on to `time` along its predicted arc.
+    obstacle.position = obstacle.predictedPosition(age_s);
+    obstacle.yaw_rad = obstacle.predictedYaw(age_s);
+    const double turned = obstacle.yaw_rate_rad_s * age_s;
+    obstacle.velocity = {std::cos(turned) * entry.vx - std::sin(turned) * entry.vy,
+                         std::sin(turned) * entry.vx + std::cos(turned) * entry.vy};
     obstacle.length_m = entry.length;
     obstacle.width_m = entry.width;
-    obstacle.yaw_rad = entry.yaw;
     obstacles.push_back(obstacle);
   }
   return obstacles;

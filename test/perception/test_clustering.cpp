@@ -84,6 +84,24 @@ TEST(Clustering, TwoFacesOneBehindTheOtherOnTheSensorsLineAreTwoClusters) {
   EXPECT_EQ(clusterReturns(road, {11.5, -1.75}, backs, ClusterSettings{}).size(), 2u);
 }
 
+TEST(Clustering, FacesOneBehindTheOtherJustOffTheSensorsLineStayApartWhenTrackedApart) {
+  // The same backs seen from 0.6 m left of their line: the gap hides behind the nearer back,
+  // so one scan takes them for one surface at a grazing angle; two road users the tracker
+  // follows there stay two clusters.
+  const world::Road road = test::twoLaneScene(200.0, 10.0, -1.75, {}).road;
+  const std::vector<Vec2> backs = {{31.1, -1.5}, {31.1, -1.75}, {31.1, -2.0},
+                                   {40.1, -1.5}, {40.1, -1.75}, {40.1, -2.0}};
+  const Vec2 sensor(11.5, -1.15);
+  ASSERT_EQ(clusterReturns(road, sensor, backs, ClusterSettings{}).size(), 1u);
+  const std::vector<KnownExtent> cyclists = {{31.0, 32.8, -2.1, -1.4}, {40.0, 41.8, -2.1, -1.4}};
+  const std::vector<Cluster> clusters = clusterReturns(road, sensor, backs, {}, cyclists);
+  ASSERT_EQ(clusters.size(), 2u);
+  EXPECT_NEAR(clusters[0].station_max_m, 31.1, 1e-9);
+  EXPECT_NEAR(clusters[1].station_min_m, 40.1, 1e-9);
+  // Known extents of one road user do not keep its own parts apart.
+  EXPECT_EQ(clusterReturns(road, sensor, backs, {}, {{31.0, 41.0, -2.1, -1.4}}).size(), 1u);
+}
+
 TEST(Clustering, AFarGroupIsNotJoinedToTheSideTheCarPasses) {
   // From the oncoming lane beside a truck's rear, its left side and a bus's rear face 109 m on
   // share a lateral band; beams at the bus's range fall that far apart, but the gap starts

@@ -26,6 +26,12 @@ namespace p2p::eval {
 ///                   timed to meet the car there, sometimes left-hand traffic;
 ///   moving_blocker  a vehicle in the lane that drives off at a random time (perhaps while
 ///                   the car passes it), or one ahead that breaks down in the lane.
+///   invading_oncoming one or two oncoming cars cutting 0.5–0.8 m into our lane on a right
+///                   bend of 25–40°, timed to meet the car there;
+///   cyclist_group   two to four cyclists a few metres apart at 2–4 m/s in our lane,
+///                   sometimes with oncoming cars;
+///   end_on_vehicles a car standing in our lane and one or two more beyond it, turned up to
+///                   15°, seen end-on, with the oncoming lane free.
 const std::vector<std::string>& sceneFamilies();
 
 /// `count` scenes from `seed`, deterministic: scene i depends only on (seed, i, family), so

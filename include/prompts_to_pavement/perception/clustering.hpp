@@ -34,6 +34,15 @@ struct Cluster {
   double width_m() const { return lateral_max_m - lateral_min_m; }
 };
 
+/// Where a road user the tracker follows on its own is expected in a scan (its predicted box,
+/// in the road's frame).
+struct KnownExtent {
+  double station_min_m = 0.0;
+  double station_max_m = 0.0;
+  double lateral_min_m = 0.0;
+  double lateral_max_m = 0.0;
+};
+
 /// The points of `points` on the carriageway, in order: within the road's ends and more than
 /// `curb_margin_m` inside its edges (closer ones are the curb or the verge, not an object).
 std::vector<geometry::Vec2> carriagewayReturns(const world::Road& road,
@@ -41,10 +50,14 @@ std::vector<geometry::Vec2> carriagewayReturns(const world::Road& road,
                                                double curb_margin_m);
 
 /// Groups world points (one scan's returns from `sensor`) into clusters in the road's frame;
-/// clusters are ordered by their lowest station, then lateral offset. Throws std::invalid_argument
-/// when a setting is not positive.
+/// clusters are ordered by their lowest station, then lateral offset. Groups that lie in two
+/// different `separate` extents (road users tracked apart, e.g. two cyclists one behind the
+/// other seen from just off their line) are not joined as one grazing surface: one scan
+/// cannot tell a gap hidden behind the nearer one from a surface, the tracks can. Throws
+/// std::invalid_argument when a setting is not positive.
 std::vector<Cluster> clusterReturns(const world::Road& road, const geometry::Vec2& sensor,
                                     const std::vector<geometry::Vec2>& points,
-                                    const ClusterSettings& settings = {});
+                                    const ClusterSettings& settings = {},
+                                    const std::vector<KnownExtent>& separate = {});
 
 }  // namespace p2p::perception

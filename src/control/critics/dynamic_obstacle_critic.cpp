@@ -78,10 +78,11 @@ void DynamicObstacleCritic::score(CriticData& data) {
       if (ox + reach < min_x || ox - reach > max_x || oy + reach < min_y || oy - reach > max_y) {
         continue;
       }
+      const double yaw = obstacle.predictedYaw(time_s);
       const BoxAt box{ox,
                       oy,
-                      static_cast<float>(std::cos(obstacle.yaw_rad)),
-                      static_cast<float>(std::sin(obstacle.yaw_rad)),
+                      static_cast<float>(std::cos(yaw)),
+                      static_cast<float>(std::sin(yaw)),
                       half_length,
                       half_width};
       updateNearestSquared(trajectories, t, box, cover.offsets_m);

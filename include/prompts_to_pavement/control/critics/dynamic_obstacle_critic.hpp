@@ -7,13 +7,16 @@
 namespace p2p::control {
 
 struct DynamicObstacleSettings {
-  double weight = 20.0;  ///< per metre of margin below repulsion_distance_m
+  double weight = 60.0;  ///< per metre of margin below repulsion_distance_m
   /// For a sample that touches a predicted box at the first scored state; one that touches
   /// it later pays the share of the horizon left from there.
   double collision_cost = 1.0e4;
   /// Footprint margins to a predicted box below this distance cost linearly. Oncoming
-  /// traffic keeps about 1.4 m from a car centred in its own lane, so it costs nothing.
-  double repulsion_distance_m = 1.0;
+  /// traffic in its lane keeps about 1.6 m from a car centred in a 3.5 m lane, so it costs
+  /// nothing; an oncoming car cutting into our lane pushes the car toward our lane's right
+  /// side while it is still seconds away, so that it stops there clear of the car's sweep
+  /// instead of being stopped by the collision monitor where it stands.
+  double repulsion_distance_m = 1.5;
   /// Score every n-th state. 3 steps are 0.15 s: two cars closing at 24 m/s move 3.6 m
   /// against each other, less than the two lengths, so no crossing slips between them.
   int step_stride = 3;
