@@ -4,6 +4,7 @@
 #include <set>
 
 #include "prompts_to_pavement/eval/scene_generator.hpp"
+#include "prompts_to_pavement/geometry/angles.hpp"
 #include "prompts_to_pavement/world/collision.hpp"
 #include "prompts_to_pavement/world/vehicle.hpp"
 
@@ -252,6 +253,92 @@ TEST(SceneGenerator, MovingBlockersDriveOffOrBreakDownAndAreLabelledFromTheirTim
   EXPECT_GT(early, 0);
   EXPECT_GT(late, 0);
   EXPECT_GT(breakdowns, 0);
+}
+
+TEST(SceneGenerator, InvadingOncomingCarsCutIntoOurLaneOnARightBendAndNothingStands) {
+  int pairs = 0;
+  for (const auto& scene : scenesOf(30, 25, "invading_oncoming")) {
+    const geometry::Polyline& centerline = scene.road.centerline();
+    const double turn = geometry::normalizeAngle(centerline.headingAt(centerline.length()) -
+                                                 centerline.headingAt(0.0));
+    EXPECT_LE(turn, -25.0 * geometry::kPi / 180.0 + 1e-6) << scene.name;
+    EXPECT_GE(turn, -40.0 * geometry::kPi / 180.0 - 1e-6) << scene.name;
+    ASSERT_GE(scene.obstacles.size(), 1u);
+    ASSERT_LE(scene.obstacles.size(), 2u);
+    pairs += scene.obstacles.size() == 2u;
+    for (const world::Obstacle& car : scene.obstacles) {
+      ASSERT_TRUE(car.isMoving()) << scene.name;
+      // Its near edge reaches 0.5-0.8 m over the centre line into our lane; it drives toward
+      // the road's start and ends in its own lane.
+      double deepest = 1e9;
+      for (const world::TimedWaypoint& waypoint : car.path) {
+        const auto at = scene.road.locate({waypoint.x, waypoint.y});
+        deepest = std::min(deepest, at.lateral_m - 0.5 * car.width);
+      }
+      EXPECT_LE(deepest, -0.5 + 1e-6) << scene.name;
+      EXPECT_GE(deepest, -0.8 - 1e-6) << scene.name;
+      const auto first = scene.road.locate({car.path.front().x, car.path.front().y});
+      const auto last = scene.road.locate({car.path.back().x, car.path.back().y});
+      EXPECT_NEAR(last.lateral_m, scene.road.findLane("oncoming")->offset, 1e-6);
+      EXPECT_GT(first.station_m, last.station_m) << scene.name;
+    }
+    EXPECT_EQ(scene.expect.baseline, world::ExpectedOutcome::success) << scene.name;
+    EXPECT_EQ(scene.expect.agentic, world::ExpectedOutcome::success) << scene.name;
+  }
+  EXPECT_GT(pairs, 0);
+}
+
+TEST(SceneGenerator, CyclistGroupsRideAFewMetresApartInOurLaneAndAreSlowTraffic) {
+  for (const auto& scene : scenesOf(30, 25, "cyclist_group")) {
+    std::vector<const world::Obstacle*> cyclists;
+    for (const world::Obstacle& obstacle : scene.obstacles) {
+      ASSERT_TRUE(obstacle.isMoving()) << scene.name;
+      if (obstacle.type == world::ObstacleType::cyclist) cyclists.push_back(&obstacle);
+    }
+    ASSERT_GE(cyclists.size(), 2u) << scene.name;
+    ASSERT_LE(cyclists.size(), 4u) << scene.name;
+    for (std::size_t i = 0; i < cyclists.size(); ++i) {
+      const world::Obstacle& rider = *cyclists[i];
+      EXPECT_LT(rider.path.front().y, 0.0) << "in our lane";
+      const double speed =
+          (rider.path[1].x - rider.path[0].x) / (rider.path[1].t - rider.path[0].t);
+      EXPECT_GE(speed, 2.0 - 1e-6) << scene.name;
+      EXPECT_LE(speed, 4.0 + 1e-6) << scene.name;
+      if (i == 0) continue;
+      const double gap = rider.path.front().x - cyclists[i - 1]->path.front().x - rider.length;
+      EXPECT_GE(gap, 3.0 - 1e-6) << scene.name;
+      EXPECT_LE(gap, 10.0 + 1e-6) << scene.name;
+    }
+    EXPECT_EQ(scene.expect.baseline, world::ExpectedOutcome::success) << scene.name;
+    EXPECT_EQ(scene.expect.agentic, world::ExpectedOutcome::success) << scene.name;
+  }
+}
+
+TEST(SceneGenerator, EndOnVehiclesStandInOurLaneNeverOverTheCentreLineAndAreLabelledBlocked) {
+  for (const auto& scene : scenesOf(30, 25, "end_on_vehicles")) {
+    ASSERT_GE(scene.obstacles.size(), 2u) << scene.name;
+    ASSERT_LE(scene.obstacles.size(), 3u) << scene.name;
+    for (const world::Obstacle& car : scene.obstacles) {
+      ASSERT_FALSE(car.isMoving()) << scene.name;
+      EXPECT_EQ(car.type, world::ObstacleType::car);
+      EXPECT_LE(std::abs(geometry::normalizeAngle(car.pose.yaw)), 15.0 * geometry::kPi / 180.0);
+      // Every corner of the turned box lies right of the centre line, in our lane or on the
+      // shoulder.
+      const double c = std::cos(car.pose.yaw), s = std::sin(car.pose.yaw);
+      for (const double along : {-0.5 * car.length, 0.5 * car.length}) {
+        for (const double across : {-0.5 * car.width, 0.5 * car.width}) {
+          const geometry::Vec2 corner(car.pose.x + c * along - s * across,
+                                      car.pose.y + s * along + c * across);
+          EXPECT_LT(scene.road.locate(corner).lateral_m, -0.3) << scene.name;
+          EXPECT_GT(scene.road.locate(corner).lateral_m, scene.road.edgeRight()) << scene.name;
+        }
+      }
+    }
+    EXPECT_EQ(scene.expect.baseline, world::ExpectedOutcome::failure) << scene.name;
+    EXPECT_EQ(scene.expect.agentic, world::ExpectedOutcome::success) << scene.name;
+    ASSERT_TRUE(scene.expect.failure_near.has_value());
+    EXPECT_LT(scene.expect.failure_near->center.x(), scene.obstacles.front().pose.x);
+  }
 }
 
 }  // namespace

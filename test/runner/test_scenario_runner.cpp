@@ -556,6 +556,60 @@ TEST(ScenarioRunner, ATruckThatDrivesOffSlowlyWhenTheCarIsNearlyPastItIsPassed) 
   EXPECT_TRUE(left);
 }
 
+/// Runs a scene of road users in the given mode; it must reach its goal as expected with no
+/// collision, end in our lane, and drive no further against traffic than its passes needed.
+RunSummary runRoadUserScene(const std::string& scene, bool use_agents) {
+  std::ostringstream log;
+  const auto run = runScenario(scenarioPath(scene), settingsFor(scene, use_agents), log);
+  EXPECT_TRUE(run.ok()) << run.error();
+  if (!run.ok()) return {};
+  const RunSummary& summary = run.value();
+  const RunRecord record = toRunRecord(summary);
+  EXPECT_TRUE(summary.matchesExpectation()) << summary.verdict << "\n" << log.str();
+  EXPECT_EQ(summary.outcome, world::ExpectedOutcome::success);
+  EXPECT_EQ(summary.episode.collision_count, 0);
+  EXPECT_LE(summary.episode.distance_to_goal_m, 0.5);
+  EXPECT_LE(record.beyond_goal_m, kBeyondGoalTolerance_m);
+  EXPECT_EQ(record.excess_wrong_way_m, 0.0);
+  const world::Road& road = summary.scenario.road;
+  const auto end = road.laneAt(geometry::position(summary.episode.trajectory.back().pose));
+  EXPECT_TRUE(end.has_value() && end->lane->id == "ego") << "ends in our lane";
+  return summary;
+}
+
+TEST(ScenarioRunner, OncomingCarsCuttingIntoOurLaneOnABendAreMetAtOurLanesRightSide) {
+  const RunSummary summary = runRoadUserScene("invading_oncoming_35deg_two_cars", false);
+  ASSERT_FALSE(summary.episode.trajectory.empty());
+  EXPECT_EQ(toRunRecord(summary).wrong_way_m, 0.0) << "never in the oncoming lane";
+  // While each car cutting in was beside it, the car stood or drove right of its lane's
+  // centre, clear of the cars' sweep.
+  const world::Road& road = summary.scenario.road;
+  const double lane_centre = road.findLane("ego")->offset;
+  for (const world::Obstacle& car : summary.scenario.obstacles) {
+    bool met = false;
+    for (const nav::TrajectorySample& sample : summary.episode.trajectory) {
+      const geometry::Pose2D other = car.poseAt(sample.time_s);
+      if ((geometry::position(other) - geometry::position(sample.pose)).norm() > 3.0) continue;
+      met = true;
+      EXPECT_LT(road.locate(geometry::position(sample.pose)).lateral_m, lane_centre - 0.1)
+          << "at t=" << sample.time_s;
+    }
+    EXPECT_TRUE(met);
+  }
+}
+
+TEST(ScenarioRunner, TwoSlowCyclistsNineMetresApartAreFollowedAsSlowTrafficWithoutTheAgents) {
+  const RunSummary summary = runRoadUserScene("cyclist_group_pair_9m_oncoming", true);
+  EXPECT_EQ(summary.pipeline_runs, 0);
+  EXPECT_EQ(toRunRecord(summary).wrong_way_m, 0.0);
+}
+
+TEST(ScenarioRunner, CrashedCarsSeenEndOnBeyondAPoliceCarArePassedThroughTheFreeLane) {
+  const RunSummary summary = runRoadUserScene("end_on_crashed_cars_beyond_police_car", true);
+  EXPECT_EQ(summary.swaps, 1);
+  EXPECT_GT(toRunRecord(summary).longest_wrong_way_m, 10.0) << "passed through the oncoming lane";
+}
+
 TEST(RunRecord, CountsTheMonitorsInterventionsByKindAndKeepsEachThroughJson) {
   RunSummary summary;
   summary.scenario = world::loadScenario(scenarioPath("open_road")).value();

@@ -12,10 +12,10 @@ struct DynamicObstacleSettings {
   /// it later pays the share of the horizon left from there.
   double collision_cost = 1.0e4;
   /// Footprint margins to a predicted box below this distance cost linearly. Oncoming
-  /// traffic in its lane keeps about 1.6 m from a car centred in a 3.5 m lane, so it costs
-  /// nothing; an oncoming car cutting into our lane pushes the car toward our lane's right
-  /// side while it is still seconds away, so that it stops there clear of the car's sweep
-  /// instead of being stopped by the collision monitor where it stands.
+  /// traffic in its lane keeps about 1.44 m from the cover of a car centred in a 3.5 m lane,
+  /// so it costs next to nothing; an oncoming car cutting into our lane pushes the car toward our
+  /// lane's right side while it is still seconds away, so that it stops there clear of the car's
+  /// sweep instead of being stopped by the collision monitor where it stands.
   double repulsion_distance_m = 1.5;
   /// Score every n-th state. 3 steps are 0.15 s: two cars closing at 24 m/s move 3.6 m
   /// against each other, less than the two lengths, so no crossing slips between them.
