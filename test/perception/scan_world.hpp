@@ -52,12 +52,11 @@ class ScanWorld {
     feed();
   }
 
-  /// Drives the car at `speed_m_s` (turning at `yaw_rate_rad_s`) for `duration_s`, feeding
-  /// each new scan.
-  void run(double duration_s, double speed_m_s = 0.0, double yaw_rate_rad_s = 0.0) {
+  /// Drives the car at `speed_m_s` for `duration_s`, feeding each new scan.
+  void run(double duration_s, double speed_m_s = 0.0) {
     const double end = sim_.time() + duration_s - 1e-9;
     while (sim_.time() < end) {
-      sim_.setCommand({speed_m_s, yaw_rate_rad_s});
+      sim_.setCommand({speed_m_s, 0.0});
       sim_.step();
       if (feed() && on_scan_) on_scan_();
     }

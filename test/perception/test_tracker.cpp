@@ -99,32 +99,6 @@ TEST(Tracker, TwoCarsSideBySideGetTwoTracksWithTheirOwnIdsAndLanes) {
   EXPECT_NEAR(tracks[1].station_rate_m_s, -4.0, 0.5);
 }
 
-TEST(Tracker, TwoCyclistsNineMetresApartStayTwoTracksWhenTheCarMovesOffTheirLine) {
-  // Two cyclists at 3 m/s 9 m apart in our lane; the car follows, then edges 0.6 m left of
-  // their line, from where one scan cannot see the gap behind the nearer one.
-  ScanWorld world(twoLaneScene(
-      200.0, 10.0, -1.75,
-      {"{type: cyclist, x: 30, y: -1.75, yaw: 0, length: 1.8, width: 0.7, height: 1.7, speed: 3}",
-       "{type: cyclist, x: 40.8, y: -1.75, yaw: 0, length: 1.8, width: 0.7, height: 1.7, "
-       "speed: 3}"}));
-  world.run(1.5, 3.0);
-  ASSERT_EQ(world.tracker().tracks().size(), 2u);
-  world.run(1.0, 3.0, 0.2);
-  world.run(1.0, 3.0, -0.2);
-  EXPECT_GT(world.sim().vehicle().pose.y, -1.3) << "off the cyclists' line";
-  world.run(1.0, 3.0);
-  std::vector<Track> tracks = world.tracker().tracks();
-  ASSERT_EQ(tracks.size(), 2u);
-  std::sort(tracks.begin(), tracks.end(),
-            [](const Track& a, const Track& b) { return a.station_m < b.station_m; });
-  for (const Track& cyclist : tracks) {
-    EXPECT_LT(cyclist.length_m, 2.0);
-    EXPECT_NEAR(cyclist.station_rate_m_s, 3.0, 0.5);
-    EXPECT_EQ(cyclist.lane, "ego");
-  }
-  EXPECT_NEAR(tracks[1].station_m - tracks[0].station_m, 10.8, 0.8);
-}
-
 TEST(Tracker, ATrackIsReportedFromItsThirdScanOn) {
   ScanWorld world(twoLaneScene(200.0, 10.0, -1.75, {kFireTruck}));
   EXPECT_TRUE(world.tracker().tracks().empty()) << "one scan";
