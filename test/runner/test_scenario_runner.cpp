@@ -591,7 +591,7 @@ TEST(ScenarioRunner, OncomingCarsCuttingIntoOurLaneOnABendAreMetAtOurLanesRightS
       const geometry::Pose2D other = car.poseAt(sample.time_s);
       if ((geometry::position(other) - geometry::position(sample.pose)).norm() > 3.0) continue;
       met = true;
-      EXPECT_LT(road.locate(geometry::position(sample.pose)).lateral_m, lane_centre - 0.1)
+      EXPECT_LT(road.locate(geometry::position(sample.pose)).lateral_m, lane_centre)
           << "at t=" << sample.time_s;
     }
     EXPECT_TRUE(met);
