@@ -78,9 +78,8 @@ TEST(DynamicObstacleCritic, SteeringIntoAnOncomingCarsPathCostsMoreThanWaitingIn
   const Eigen::ArrayXf costs = dynamicObstacleCosts(samples, start, oncoming);
   // They meet about 1.4 s into the 2.8 s horizon: half the collision cost.
   EXPECT_GT(costs[0], 0.4 * DynamicObstacleSettings{}.collision_cost);
-  // A margin of about 1.44 m, 0.06 m inside the 1.5 m band: a slight push, no more.
-  EXPECT_GT(costs[1], 0.0f);
-  EXPECT_LT(costs[1], 5.0f) << "oncoming traffic in its own lane is barely in the repulsion band";
+  EXPECT_EQ(costs[1], 0.0f) << "oncoming traffic in its own lane does not come alongside "
+                               "within the horizon";
 }
 
 TEST(DynamicObstacleCritic, ScoresWhereTheObstacleWillBeNotWhereItIs) {
