@@ -78,7 +78,8 @@ TEST(DynamicObstacleCritic, SteeringIntoAnOncomingCarsPathCostsMoreThanWaitingIn
   const Eigen::ArrayXf costs = dynamicObstacleCosts(samples, start, oncoming);
   // They meet about 1.4 s into the 2.8 s horizon: half the collision cost.
   EXPECT_GT(costs[0], 0.4 * DynamicObstacleSettings{}.collision_cost);
-  EXPECT_EQ(costs[1], 0.0f) << "oncoming traffic in its own lane is outside the repulsion band";
+  EXPECT_EQ(costs[1], 0.0f) << "oncoming traffic in its own lane does not come alongside "
+                               "within the horizon";
 }
 
 TEST(DynamicObstacleCritic, ScoresWhereTheObstacleWillBeNotWhereItIs) {
