@@ -14,8 +14,12 @@ namespace {
 
 // The arc at a vertex may take up to half of each adjacent segment, so that the arcs of
 // neighbouring vertices never overlap, and passes at most this far inside the vertex, so
-// that obstacles and goals written against the polyline stay in their lane.
+// that obstacles and goals written against the polyline stay in their lane ...
 constexpr double kMaxVertexDeviation_m = 2.0;
+// ... unless that leaves a lane's centre a radius below this: a sharp vertex (60 to 90
+// degrees) is rounded as widely as a car needs to drive it (a turning radius of about 4 m,
+// and the front of its body swinging out by its length squared over twice the radius).
+constexpr double kMinLaneCenterRadius_m = 12.0;
 // Arcs are sampled so that the heading turns by at most a degree per segment and no chord
 // is longer than a metre: lane offsets then project back within a few centimetres.
 constexpr double kMaxArcStep_rad = geometry::kPi / 180.0;
@@ -35,7 +39,8 @@ std::string describeVertex(std::size_t index, const Vec2& vertex) {
 }
 
 // Replaces every turning vertex of `given` by the arc tangent to both of its segments.
-RoundedCenterline roundVertices(const geometry::Polyline& given, double half_width_m) {
+RoundedCenterline roundVertices(const geometry::Polyline& given, double half_width_m,
+                                double outermost_lane_center_m) {
   const std::vector<Vec2>& points = given.points();
   RoundedCenterline rounded;
   std::vector<Vec2> samples = {points.front()};
@@ -54,8 +59,10 @@ RoundedCenterline roundVertices(const geometry::Polyline& given, double half_wid
     if (std::abs(turn) < kMinTurn_rad) continue;
     const double half_turn = 0.5 * std::abs(turn);
     const double room_m = 0.5 * std::min(incoming.norm(), outgoing.norm());
-    const double radius = std::min(room_m / std::tan(half_turn),
-                                   kMaxVertexDeviation_m / (1.0 / std::cos(half_turn) - 1.0));
+    const double radius =
+        std::min(room_m / std::tan(half_turn),
+                 std::max(kMaxVertexDeviation_m / (1.0 / std::cos(half_turn) - 1.0),
+                          kMinLaneCenterRadius_m + outermost_lane_center_m));
     if (radius <= half_width_m) {
       char text[256];
       std::snprintf(text, sizeof(text),
@@ -113,8 +120,13 @@ Road::Road(geometry::Polyline centerline, std::vector<Lane> lanes, double should
     }
   }
   if (!given_centerline_.empty()) {
+    double outermost_lane_center_m = 0.0;
+    for (const Lane& lane : lanes_) {
+      outermost_lane_center_m = std::max(outermost_lane_center_m, std::abs(lane.offset));
+    }
     RoundedCenterline rounded =
-        roundVertices(given_centerline_, std::max(std::abs(edgeLeft()), std::abs(edgeRight())));
+        roundVertices(given_centerline_, std::max(std::abs(edgeLeft()), std::abs(edgeRight())),
+                      outermost_lane_center_m);
     centerline_ = std::move(rounded.line);
     bends_ = std::move(rounded.bends);
     left_edge_ = centerline_.offset(edgeLeft());

@@ -246,6 +246,35 @@ TEST(Road, LaneAtFollowsTheInsideAndOutsideOfARoundedBend) {
   EXPECT_NEAR(vertex->offset_from_center_m, -0.25, 2e-3);
 }
 
+TEST(Road, RoundsASharpVertexWideEnoughForEveryLanesCentreToKeepA12MetreRadius) {
+  // 2 m inside a 90 degree vertex is a 4.83 m radius: 3.08 m at the inner lane's centre,
+  // tighter than a car turns. The arc widens to 12 m + 1.75 m and passes 5.7 m inside it.
+  const Road right_angle = twoLaneRoadAlong({{0.0, 0.0}, {70.0, 0.0}, {70.0, 110.0}});
+  ASSERT_EQ(right_angle.bends().size(), 1u);
+  const Bend& bend = right_angle.bends().front();
+  EXPECT_NEAR(bend.radius_m, 13.75, 1e-9);
+  EXPECT_NEAR(bend.start_station_m, 70.0 - 13.75, 1e-9);
+  EXPECT_NEAR(bend.center.x(), 70.0 - 13.75, 1e-9);
+  EXPECT_NEAR(bend.center.y(), 13.75, 1e-9);
+  const auto inner = right_angle.laneAt(
+      {70.0 - 13.75 + 12.0 * std::cos(kPi / 4), 13.75 - 12.0 * std::sin(kPi / 4)});
+  ASSERT_TRUE(inner.has_value());
+  EXPECT_EQ(inner->lane->id, "oncoming");
+  EXPECT_NEAR(inner->offset_from_center_m, 0.0, 0.02);
+  // 60 degrees: 2 m inside is 12.93 m, 11.18 m at the inner lane's centre; widened too.
+  const Road sixty =
+      twoLaneRoadAlong({{0.0, 0.0}, {70.0, 0.0}, {70.0 + 50.0, 100.0 * std::sin(60 * kDegree)}});
+  ASSERT_EQ(sixty.bends().size(), 1u);
+  EXPECT_GT(radiusTwoMetresInside(60 * kDegree), 12.9);
+  EXPECT_NEAR(sixty.bends().front().radius_m, 13.75, 1e-9);
+  // 45 degrees keeps its arc 2 m inside the vertex (24.27 m), as the polyline was written.
+  EXPECT_NEAR(sharpLeftBend45().bends().front().radius_m, radiusTwoMetresInside(45 * kDegree),
+              1e-9);
+  // Segments too short for the wider arc limit it to half their length, as before.
+  const Road short_segments = twoLaneRoadAlong({{0.0, 0.0}, {16.0, 0.0}, {16.0, 16.0}});
+  EXPECT_NEAR(short_segments.bends().front().radius_m, 8.0, 1e-9);
+}
+
 TEST(Road, RefusesAVertexWithoutRoomForTheRoadsWidth) {
   // A right angle between 6 m segments leaves room for a 3 m radius; the edges lie 4.5 m out.
   try {

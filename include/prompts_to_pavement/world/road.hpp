@@ -58,8 +58,10 @@ struct Bend {
 ///
 /// The given centerline is a polyline; every vertex where it turns is rounded by a circular
 /// arc (bends()), sampled finely enough that its heading changes by at most 1 degree per
-/// segment. Every geometric query (stations, offsets, lanes, surfaces, edges) answers on the
-/// rounded centerline().
+/// segment. The arc passes at most 2 m inside the vertex, or wider where that would leave a
+/// lane's centre under a 12 m radius (a sharp vertex, 60 to 90 degrees), and takes at most
+/// half of each adjacent segment. Every geometric query (stations, offsets, lanes, surfaces, edges)
+/// answers on the rounded centerline().
 class Road {
  public:
   Road() = default;
