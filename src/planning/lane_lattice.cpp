@@ -13,6 +13,8 @@ namespace {
 // Lateral shift of one standard lane, the unit of lane_change_length_m and lane_change_cost.
 constexpr double kLaneWidth_m = 3.5;
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
+// Stations between the samples of the road's smoothed curvature.
+constexpr double kCurvatureStep_m = 0.5;
 
 // d(s) between (s_a, d_a, slope_a) and (s_b, d_b, slope_b) with zero second derivative at
 // both ends: a quintic Hermite curve in the road's (station, lateral) coordinates.
@@ -78,11 +80,17 @@ class LaneLattice {
     station_count_ = static_cast<int>(std::ceil(span / settings_.lattice_station_step_m)) + 1;
     station_step_ = span / (station_count_ - 1);
     first_station_ = from.station_m;
+    sampleCurvature(from.station_m, to.station_m);
+    // Levels are where the car's body is centred; the start and the goal are reference points.
+    const double start_level = from.lateral_m - bodyShift(from.station_m, from.lateral_m);
+    const double goal_level = to.lateral_m - bodyShift(to.station_m, to.lateral_m);
+    const double start_slope = std::tan(start_error) - bodyShiftSlope(from.station_m, start_level);
+    const double goal_slope = std::tan(goal_error) - bodyShiftSlope(to.station_m, goal_level);
     // Lane centres answer most queries; the levels beside them cost more edges to search and
     // are only added when the centres alone leave no way through.
     for (bool beside_centres : {false, true}) {
-      buildLevels(from.lateral_m, to.lateral_m, beside_centres);
-      buildEdges(std::tan(start_error), std::tan(goal_error));
+      buildLevels(start_level, goal_level, beside_centres);
+      buildEdges(start_slope, goal_slope);
       if (std::optional<Path> path = search(start, goal)) return path;
     }
     return std::nullopt;
@@ -212,9 +220,61 @@ class LaneLattice {
   geometry::Pose2D poseAt(const LateralProfile& profile, double station) const {
     double d, d1, d2;
     profile.evaluate(station, d, d1, d2);
-    const geometry::Vec2 point = road_.centerline().offsetPoint(station, d);
+    const geometry::Vec2 point = road_.centerline().offsetPoint(station, d + bodyShift(station, d));
     return {point.x(), point.y(),
-            geometry::normalizeAngle(road_.centerline().headingAt(station) + std::atan(d1))};
+            geometry::normalizeAngle(road_.centerline().headingAt(station) +
+                                     std::atan(d1 + bodyShiftSlope(station, d)))};
+  }
+
+  // The road's curvature (> 0 to the left) from start to goal, each sample averaged over the
+  // length of the car's cover ahead of and behind it: a rounded vertex's arc begins with a
+  // jump in curvature that the shift below must not copy.
+  void sampleCurvature(double from_m, double to_m) {
+    const std::vector<double>& offsets = costmap_.footprintCover().offsets_m;
+    double reach_m = 1.0;
+    double largest_sq = 0.0;
+    double smallest_sq = kInfinity;
+    for (double offset : offsets) {
+      reach_m = std::max(reach_m, std::abs(offset));
+      largest_sq = std::max(largest_sq, offset * offset);
+      smallest_sq = std::min(smallest_sq, offset * offset);
+    }
+    // On a circle of radius R under the reference point, a circle of the cover `o` ahead
+    // lies o^2 / 2R outside it: the reference point goes halfway between the innermost
+    // and the outermost circle inside the lane's centre.
+    shift_per_curvature_ = offsets.empty() ? 0.0 : 0.25 * (largest_sq + smallest_sq);
+    const geometry::Polyline& centerline = road_.centerline();
+    curvature_from_m_ = from_m;
+    const int count = static_cast<int>(std::ceil((to_m - from_m) / kCurvatureStep_m)) + 2;
+    curvature_.assign(static_cast<std::size_t>(count), 0.0);
+    for (int i = 0; i < count; ++i) {
+      const double station = from_m + i * kCurvatureStep_m;
+      curvature_[i] = geometry::angleDifference(centerline.headingAt(station + reach_m),
+                                                centerline.headingAt(station - reach_m)) /
+                      (2.0 * reach_m);
+    }
+  }
+
+  double curvatureAt(double station) const {
+    const double at = std::clamp((station - curvature_from_m_) / kCurvatureStep_m, 0.0,
+                                 static_cast<double>(curvature_.size() - 1));
+    const std::size_t i = std::min(static_cast<std::size_t>(at), curvature_.size() - 2);
+    const double f = at - static_cast<double>(i);
+    return (1.0 - f) * curvature_[i] + f * curvature_[i + 1];
+  }
+
+  // How far the reference point lies inside the level `lateral` at `station` (> 0 left), so
+  // that the car's body rather than its rear axle is centred there on a bend.
+  double bodyShift(double station, double lateral) const {
+    const double curvature = curvatureAt(station);
+    const double along_level = 1.0 - curvature * lateral;  // the level's radius / the road's
+    if (along_level < 0.1) return 0.0;
+    return shift_per_curvature_ * curvature / along_level;
+  }
+
+  double bodyShiftSlope(double station, double lateral) const {
+    const double step = kCurvatureStep_m;
+    return (bodyShift(station + step, lateral) - bodyShift(station - step, lateral)) / (2.0 * step);
   }
 
   // The stations where an edge is checked and where its path poses are taken: the same,
@@ -283,6 +343,9 @@ class LaneLattice {
   double station_step_ = 0.0;
   double first_station_ = 0.0;
   std::vector<Edge> edges_;
+  std::vector<double> curvature_;
+  double curvature_from_m_ = 0.0;
+  double shift_per_curvature_ = 0.0;
 };
 
 }  // namespace

@@ -347,14 +347,23 @@ std::string laneOf(const world::Road& road, const Pose2D& pose) {
   return match ? match->lane->id : "";
 }
 
-// A path that keeps the ego lane: every pose within `tolerance` of its centre and along it.
+// A path that keeps the ego lane: along it, with the car's body centred on it: every
+// circle of the footprint's cover within `tolerance` of the lane's centre (on a bend the
+// rear axle lies inside the centre, so that the front does not swing out of the lane).
 void expectFollowsTheEgoLane(const world::Road& road, const Path& path, double tolerance_m) {
+  const CircleCover cover =
+      coverWithCircles(footprintOf(world::VehicleParams{}), CostmapSettings{}.footprint_circles);
   for (const Pose2D& pose : path.poses) {
     const auto match = road.laneAt({pose.x, pose.y});
     ASSERT_TRUE(match.has_value()) << "(" << pose.x << ", " << pose.y << ")";
     EXPECT_EQ(match->lane->id, "ego") << "(" << pose.x << ", " << pose.y << ")";
-    EXPECT_LT(std::abs(match->offset_from_center_m), tolerance_m)
-        << "(" << pose.x << ", " << pose.y << ")";
+    for (const double offset : cover.offsets_m) {
+      const auto circle =
+          road.laneAt(geometry::position(pose) + offset * geometry::headingVector(pose.yaw));
+      ASSERT_TRUE(circle.has_value());
+      EXPECT_LT(std::abs(circle->offset_from_center_m), tolerance_m)
+          << "(" << pose.x << ", " << pose.y << "), circle " << offset << " m ahead";
+    }
     EXPECT_LT(std::abs(geometry::angleDifference(pose.yaw, match->travel_heading_rad)), 0.05)
         << "(" << pose.x << ", " << pose.y << ")";
   }
@@ -370,8 +379,34 @@ TEST(Planner, LaneLatticeFollowsASharp45DegreeBendRoundedByTheRoad) {
   ASSERT_TRUE(result.ok()) << result.failure().message;
   // The lattice needs no random search, so the OMPL iteration budget is left untouched.
   EXPECT_EQ(result.stage(), PlanStage::lane_lattice);
-  expectFollowsTheEgoLane(road, result.path(), 0.05);
+  // The cover's front circle, 3.2 m ahead of the rear axle, would lie 0.20 m outside a rear
+  // axle on the lane's centre (26 m radius); with the body centred, 0.10 m either way.
+  expectFollowsTheEgoLane(road, result.path(), 0.12);
   for (const Pose2D& pose : result.path().poses) EXPECT_TRUE(costmap.isFootprintFree(pose));
+}
+
+TEST(Planner, LaneLatticeDrivesSharp60And90DegreeVerticesWithTheCarsBodyInTheLane) {
+  // Rounded to 13.75 m: our lane's centre at 12 m on the right turn, 15.5 m on the left one.
+  // A rear axle on the lane's centre would swing the front circle 0.43 m out (0.33 m): its
+  // footprint over the lane line, and keep_lane found no path.
+  for (const double turn_deg : {-90.0, -60.0, 60.0, 90.0}) {
+    const double turn = turn_deg * kDegree;
+    const world::Road road = twoLaneRoadAlong(
+        {{0.0, 0.0}, {70.0, 0.0}, {70.0 + 110.0 * std::cos(turn), 110.0 * std::sin(turn)}});
+    ASSERT_NEAR(road.bends().front().radius_m, 13.75, 1e-9);
+    const Costmap costmap = test::makeTwoLaneCostmap(road);
+    const Planner planner(PlannerSettings{}, &road);
+    const world::Lane& ego = *road.findLane("ego");
+    const PlanResult result =
+        planner.plan(road.lanePoseAt(ego, 10.0), road.lanePoseAt(ego, 140.0), costmap);
+    ASSERT_TRUE(result.ok()) << turn_deg << ": " << result.failure().message;
+    EXPECT_EQ(result.stage(), PlanStage::lane_lattice) << turn_deg;
+    expectFollowsTheEgoLane(road, result.path(), 0.25);
+    for (const Pose2D& pose : result.path().poses) {
+      EXPECT_TRUE(costmap.isFootprintFree(pose))
+          << turn_deg << ": (" << pose.x << ", " << pose.y << ")";
+    }
+  }
 }
 
 TEST(Planner, LaneLatticeFollowsASharpSCurve) {
@@ -383,7 +418,7 @@ TEST(Planner, LaneLatticeFollowsASharpSCurve) {
       planner.plan(road.lanePoseAt(ego, 10.0), road.lanePoseAt(ego, 170.0), costmap);
   ASSERT_TRUE(result.ok()) << result.failure().message;
   EXPECT_EQ(result.stage(), PlanStage::lane_lattice);
-  expectFollowsTheEgoLane(road, result.path(), 0.05);
+  expectFollowsTheEgoLane(road, result.path(), 0.12);
 }
 
 TEST(Planner, OmplFallbackStraightensACarStandingAskewOnASharp45DegreeBend) {
