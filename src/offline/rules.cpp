@@ -422,6 +422,8 @@ json planFromScene(const json& descriptor_answer, const json& grounded,
   std::vector<json> vulnerable;
   std::set<std::string> closed_lanes;
   std::set<std::string> blocked_lanes;  ///< every lane a blocker of ours takes
+  /// The lanes each barrier or cone closes, with how far ahead it stands.
+  std::vector<std::pair<double, std::set<std::string>>> static_closures;
   for (const auto& object : descriptor_answer.value("objects", json::array())) {
     if (!object.is_object() || object.value("symbol", "") == "E") continue;
     const std::string lane = object.value("lane", "");
@@ -443,7 +445,24 @@ json planFromScene(const json& descriptor_answer, const json& grounded,
       closed_lanes.insert(our_lane);
       blocked_lanes.insert(lanes.begin(), lanes.end());
     }
-    if (isStaticObstacle(type)) closed_lanes.insert(lanes.begin(), lanes.end());
+    if (isStaticObstacle(type)) static_closures.push_back({object.value("distance_m", 0.0), lanes});
+  }
+  // Our blockage: from its first blocker to the far end of the last one.
+  const double distance = blockers.empty() ? 0.0 : blockers.front().value("distance_m", 0.0);
+  double far_end =
+      blockers.empty() ? 0.0 : distance + typicalLength(blockers.front().value("type", "obstacle"));
+  for (const auto& object : blockers) {
+    far_end = std::max(far_end,
+                       object.value("distance_m", 0.0) + typicalLength(object.value("type", "")));
+  }
+  // A barrier or cone closes its lanes for the pass only alongside our blockage or so soon
+  // after it that the car cannot get back into its lane in between (a staggered closure
+  // with room to return is passed, and the car meets the later one in its own lane).
+  for (const auto& [along, lanes] : static_closures) {
+    if (blockers.empty() ||
+        (along >= distance - settings.pass_margin_m && along <= far_end + settings.return_room_m)) {
+      closed_lanes.insert(lanes.begin(), lanes.end());
+    }
   }
   auto stop_plan = [](const std::string& why) {
     return json{{"reasoning", why}, {"subgoals", {"Stop the car.", "Request an operator: " + why}}};
@@ -498,18 +517,12 @@ json planFromScene(const json& descriptor_answer, const json& grounded,
   const json& blocker = blockers.front();
   const std::string blocker_type = blocker.value("type", "obstacle");
   const std::string type = spokenType(blocker_type);
-  const double distance = blocker.value("distance_m", 0.0);
   const bool all_cones = std::all_of(blockers.begin(), blockers.end(), [](const json& object) {
     return object.value("type", "") == "cone";
   });
   const int backup_m = distance < settings.maneuver_room_m
                            ? static_cast<int>(std::ceil(settings.maneuver_room_m - distance))
                            : 0;
-  double far_end = distance + typicalLength(blocker_type);
-  for (const auto& object : blockers) {
-    far_end = std::max(far_end,
-                       object.value("distance_m", 0.0) + typicalLength(object.value("type", "")));
-  }
   // A lane of our direction that is taken beside the blockage too, or closed by it, is no pass
   // lane: the pass goes on across it, into the next lane (the oncoming one, waiting for it to
   // be clear).

@@ -308,6 +308,30 @@ TEST(OfflineRules, ARoadClosedInEveryLaneCallsTheOperator) {
       << subgoals[1];
 }
 
+TEST(OfflineRules, AStaggeredClosureWithRoomToReturnBetweenIsPassedOneCloserIsNot) {
+  // Two-lane road (r1 ours, o1 oncoming): cones close r1 from 20 to 40 m, a barrier o1 24 m
+  // beyond the last cone. The car passes the cones in o1 and is back in r1 before the
+  // barrier, which it then passes in its own lane.
+  auto grounded = threeLaneRoad("r1", "ours", nlohmann::json::array());
+  grounded["road"]["lanes_left_to_right"].erase(1);
+  grounded["road"]["lanes_left_to_right"][0]["centre_left_of_car_lane_m"] = 3.0;
+  const auto staggered = [](double barrier_m) {
+    std::vector<nlohmann::json> objects;
+    for (int i = 0; i < 5; ++i) objects.push_back(object("cone", "r1", 20.0 + 5.0 * i));
+    objects.push_back(object("barrier", "o1", barrier_m, 3.0));
+    return sceneWith(objects);
+  };
+  const auto open = subgoalsOf(planFromScene(staggered(40.5 + 24.0), grounded, ""));
+  ASSERT_EQ(open.size(), 5u);
+  EXPECT_EQ(open[1], "Set the lane policy to allow_oncoming.");
+  EXPECT_EQ(open[2].rfind("Pass the cones through the o1 lane", 0), 0u) << open[2];
+  // 6 m beyond the cones the car cannot get back in between: the two close the road.
+  const auto closed = subgoalsOf(planFromScene(staggered(40.5 + 6.0), grounded, ""));
+  ASSERT_EQ(closed.size(), 2u);
+  EXPECT_EQ(closed[1].rfind("Request an operator: the road is closed in every lane", 0), 0u)
+      << closed[1];
+}
+
 TEST(OfflineRules, ATrackFromBesideTheCarToAheadOfItIsAnObjectAtTheCarsFront) {
   auto beside = track("T1", -2.0, 1.2, 5.0);
   beside["visible_length_m"] = 6.8;

@@ -29,6 +29,11 @@ struct RuleSettings {
   /// Free width a car needs to drive through a lane: a barrier or cone that leaves less of a
   /// lane closes it.
   double pass_width_m = 2.5;
+  /// Road a pass needs beyond our lane's blockage to get back into our lane before a lane it
+  /// left closes: a lane change on two arcs of the planner's 6 m turning radius (9 m), the
+  /// car's length and clearance. A barrier or cone in another lane further on is a blockage
+  /// of its own, which the car meets back in its lane, and closes nothing for this pass.
+  double return_room_m = 15.0;
 };
 
 /// Descriptor answer (the agents' Descriptor contract). With the request's grounded context
