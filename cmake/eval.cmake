@@ -3,6 +3,7 @@
 add_library(p2p_eval STATIC
   src/eval/diff.cpp
   src/eval/road_layout_scenes.cpp
+  src/eval/bend_and_stagger_scenes.cpp
   src/eval/scene_builder.cpp
   src/eval/library_summary.cpp
   src/eval/scene_generator.cpp

@@ -282,6 +282,10 @@ extern const std::vector<ObstacleType> kBlockers;
 /// `what`, then the road's lane count and length.
 std::string describe(const SceneBuilder& scene, const std::string& what);
 
+/// A taper of 6–10 cones or barriers closing the car's lane over 15–30 m from `station`;
+/// returns what it placed, in words.
+std::string placeTaper(SceneBuilder& scene, double station, Random& random);
+
 /// The family builders (scene_generator.hpp says what each family holds).
 SceneBuilder staticBlocker(Random& random);
 SceneBuilder shoulderParked(Random& random);
@@ -294,5 +298,7 @@ SceneBuilder threeLane(Random& random);
 SceneBuilder closed(Random& random);
 SceneBuilder trafficSide(Random& random);
 SceneBuilder fourLane(Random& random);
+SceneBuilder sharpBend(Random& random);
+SceneBuilder staggeredClosure(Random& random);
 
 }  // namespace p2p::eval::scenes

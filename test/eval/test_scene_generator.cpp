@@ -215,6 +215,74 @@ TEST(SceneGenerator, FourLaneLabelsFollowFromWhichLanesOfOursAreBlocked) {
   EXPECT_GT(one, 0);
 }
 
+TEST(SceneGenerator, SharpBendsTurnUpTo90DegreesWideEnoughForEveryLaneAndAreLabelledByBlockage) {
+  int arcs = 0, vertices = 0, beyond_60 = 0, blocked = 0;
+  for (const auto& scene : scenesOf(30, 5, "sharp_bend")) {
+    const auto& bends = scene.road.bends();
+    ASSERT_FALSE(bends.empty()) << scene.name;
+    double turn = 0.0;
+    double outermost_lane = 0.0;
+    for (const auto& lane : scene.road.lanes()) {
+      outermost_lane = std::max(outermost_lane, std::abs(lane.offset));
+    }
+    for (const auto& bend : bends) {
+      turn += bend.turn_rad;
+      EXPECT_GE(bend.radius_m - outermost_lane, 12.0 - 1e-9) << scene.name;
+    }
+    const double degrees = std::abs(turn) * 180.0 / M_PI;
+    EXPECT_GE(degrees, 20.0 - 1e-6) << scene.name;
+    EXPECT_LE(degrees, 90.0 + 1e-6) << scene.name;
+    (bends.size() == 1 ? vertices : arcs) += 1;
+    if (degrees > 60.0) ++beyond_60;
+    const bool has_blocker = !scene.obstacles.empty();
+    if (has_blocker) ++blocked;
+    EXPECT_EQ(scene.expect.baseline,
+              has_blocker ? world::ExpectedOutcome::failure : world::ExpectedOutcome::success)
+        << scene.name;
+    EXPECT_EQ(scene.expect.agentic, world::ExpectedOutcome::success) << scene.name;
+  }
+  EXPECT_GT(arcs, 0);
+  EXPECT_GT(vertices, 0);
+  EXPECT_GT(beyond_60, 0);
+  EXPECT_GT(blocked, 0);
+}
+
+TEST(SceneGenerator, StaggeredClosuresAreLabelledFromTheRoomToReturnBetweenTheBlockages) {
+  int open = 0, closed = 0;
+  for (const auto& scene : scenesOf(30, 5, "staggered_closure")) {
+    const auto ego = scene.road.laneAt({scene.ego.x, scene.ego.y});
+    ASSERT_TRUE(ego.has_value());
+    // Where our lane's blockage ends and the oncoming lane's begins, along the road.
+    double ours_end = -1e9, theirs_begin = 1e9;
+    for (const auto& obstacle : scene.obstacles) {
+      // A taper's first cone stands on our lane's outer edge.
+      const auto at = scene.road.laneAt({obstacle.pose.x, obstacle.pose.y});
+      const auto along = scene.road.locate({obstacle.pose.x, obstacle.pose.y});
+      const double yaw = obstacle.pose.yaw - along.heading_rad;
+      const double station = along.station_m;
+      const double half = 0.5 * (std::abs(obstacle.length * std::cos(yaw)) +
+                                 std::abs(obstacle.width * std::sin(yaw)));
+      if (!at || at->lane->id == ego->lane->id) {
+        ours_end = std::max(ours_end, station + half);
+      } else {
+        theirs_begin = std::min(theirs_begin, station - half);
+      }
+    }
+    const double gap = theirs_begin - ours_end;
+    EXPECT_EQ(scene.expect.baseline, world::ExpectedOutcome::failure) << scene.name;
+    if (scene.expect.agentic == world::ExpectedOutcome::success) {
+      ++open;
+      EXPECT_GT(gap, 23.0) << scene.name;
+    } else {
+      ++closed;
+      EXPECT_EQ(scene.expect.agentic, world::ExpectedOutcome::operator_request) << scene.name;
+      EXPECT_LT(gap, 9.0) << scene.name;
+    }
+  }
+  EXPECT_GT(open, 0);
+  EXPECT_GT(closed, 0);
+}
+
 TEST(SceneGenerator, MovingBlockersDriveOffOrBreakDownAndAreLabelledFromTheirTiming) {
   int early = 0;
   int late = 0;

@@ -25,7 +25,11 @@ namespace p2p::eval {
 ///                   or left free, or every lane of ours blocked; sometimes oncoming traffic
 ///                   timed to meet the car there, sometimes left-hand traffic;
 ///   moving_blocker  a vehicle in the lane that drives off at a random time (perhaps while
-///                   the car passes it), or one ahead that breaks down in the lane.
+///                   the car passes it), or one ahead that breaks down in the lane;
+///   sharp_bend      one bend of 20–90°, as an arc or a sharp vertex the road rounds, clear or
+///                   with a vehicle parked in our lane on it or after it;
+///   staggered_closure our lane closed, then the oncoming lane 24–45 m on (the car returns
+///                   between: a pass) or 2–8 m on (no room to return: the operator).
 const std::vector<std::string>& sceneFamilies();
 
 /// `count` scenes from `seed`, deterministic: scene i depends only on (seed, i, family), so
