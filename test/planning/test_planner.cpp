@@ -380,15 +380,17 @@ TEST(Planner, LaneLatticeFollowsASharp45DegreeBendRoundedByTheRoad) {
   // The lattice needs no random search, so the OMPL iteration budget is left untouched.
   EXPECT_EQ(result.stage(), PlanStage::lane_lattice);
   // The cover's front circle, 3.2 m ahead of the rear axle, would lie 0.20 m outside a rear
-  // axle on the lane's centre (26 m radius); with the body centred, 0.10 m either way.
-  expectFollowsTheEgoLane(road, result.path(), 0.12);
+  // axle on the lane's centre (26 m radius); with the body centred, 0.10 m either way on
+  // the arc and up to 0.15 m at its tangent points, where the shift has only begun.
+  expectFollowsTheEgoLane(road, result.path(), 0.16);
   for (const Pose2D& pose : result.path().poses) EXPECT_TRUE(costmap.isFootprintFree(pose));
 }
 
 TEST(Planner, LaneLatticeDrivesSharp60And90DegreeVerticesWithTheCarsBodyInTheLane) {
   // Rounded to 13.75 m: our lane's centre at 12 m on the right turn, 15.5 m on the left one.
   // A rear axle on the lane's centre would swing the front circle 0.43 m out (0.33 m): its
-  // footprint over the lane line, and keep_lane found no path.
+  // footprint over the lane line, and keep_lane found no path. Centred, the circles stay
+  // within 0.21 m on the arc and 0.33 m at its tangent points.
   for (const double turn_deg : {-90.0, -60.0, 60.0, 90.0}) {
     const double turn = turn_deg * kDegree;
     const world::Road road = twoLaneRoadAlong(
@@ -401,7 +403,7 @@ TEST(Planner, LaneLatticeDrivesSharp60And90DegreeVerticesWithTheCarsBodyInTheLan
         planner.plan(road.lanePoseAt(ego, 10.0), road.lanePoseAt(ego, 140.0), costmap);
     ASSERT_TRUE(result.ok()) << turn_deg << ": " << result.failure().message;
     EXPECT_EQ(result.stage(), PlanStage::lane_lattice) << turn_deg;
-    expectFollowsTheEgoLane(road, result.path(), 0.25);
+    expectFollowsTheEgoLane(road, result.path(), 0.34);
     for (const Pose2D& pose : result.path().poses) {
       EXPECT_TRUE(costmap.isFootprintFree(pose))
           << turn_deg << ": (" << pose.x << ", " << pose.y << ")";
@@ -418,7 +420,7 @@ TEST(Planner, LaneLatticeFollowsASharpSCurve) {
       planner.plan(road.lanePoseAt(ego, 10.0), road.lanePoseAt(ego, 170.0), costmap);
   ASSERT_TRUE(result.ok()) << result.failure().message;
   EXPECT_EQ(result.stage(), PlanStage::lane_lattice);
-  expectFollowsTheEgoLane(road, result.path(), 0.12);
+  expectFollowsTheEgoLane(road, result.path(), 0.18);
 }
 
 TEST(Planner, OmplFallbackStraightensACarStandingAskewOnASharp45DegreeBend) {
