@@ -450,6 +450,22 @@ TEST(RunRecord, TheConesOfATaperAreOneBlockageForThePassesAllowance) {
               1e-9);
 }
 
+TEST(RunRecord, AStaggeredClosuresPassIsMeasuredAgainstOurLanesBlockageAlone) {
+  // Cones close our lane from x = 49.8 to 70.2, a barrier the oncoming lane at 94: the pass
+  // from 41 back to our lane at 80 (40.6 m) is within the cones' 20.4 + 20 + 25 m; the
+  // barrier stands in the oncoming lane, so it is not a blockage the pass went around.
+  const auto scenario =
+      world::loadScenario(scenarioPath("staggered_closure_cones_then_barrier_24m"));
+  ASSERT_TRUE(scenario.ok()) << scenario.error();
+  const LaneOccupancy pass = laneOccupancy(scenario.value(), passThroughTheOncomingLane(80));
+  EXPECT_NEAR(pass.wrong_way_m, 39.0 + std::hypot(1.0, 3.5), 1e-9);
+  EXPECT_EQ(pass.excess_wrong_way_m, 0.0);
+  // Staying in the oncoming lane to x = 120 is 15.6 m beyond what the cones' pass needed.
+  const LaneOccupancy stayed = laneOccupancy(scenario.value(), passThroughTheOncomingLane(120));
+  EXPECT_NEAR(stayed.excess_wrong_way_m,
+              stayed.wrong_way_m - (20.4 + kPassReturnGap_m + kPassMargin_m), 1e-6);
+}
+
 TEST(RunRecord, BeyondTheGoalIsHowFarAlongTheRoadTheCarDrovePastIt) {
   const auto scenario = world::loadScenario(scenarioPath("open_road"));
   ASSERT_TRUE(scenario.ok()) << scenario.error();
@@ -726,6 +742,64 @@ TEST(ScenarioRunner, APatchThatFailsVerificationIsNeverSwappedAndTheOperatorIsTo
   EXPECT_EQ(report[1].at("operator_call").at("cause"), "no_verified_patch");
   EXPECT_EQ(run->operator_cause, repair::OperatorCause::no_verified_patch);
   EXPECT_EQ(toRunRecord(run.value()).verifications.at("rejected"), 2);
+}
+
+/// Runs a shipped scenario and checks what every repaired or clear run on an open road
+/// must show: the goal reached, no collision and no road departure (the road's edge is a
+/// collision), every pose on the road, the car back in its own lane at the end.
+void expectGoalReachedInOwnLane(const std::string& name, bool use_agents, int expected_swaps) {
+  std::ostringstream log;
+  const auto scenario = world::loadScenario(scenarioPath(name));
+  ASSERT_TRUE(scenario.ok()) << scenario.error();
+  const auto run = runScenario(scenarioPath(name), settingsFor(name, use_agents), log);
+  ASSERT_TRUE(run.ok()) << run.error();
+  EXPECT_TRUE(run->passed) << run->verdict << "\n" << log.str();
+  EXPECT_EQ(run->episode.outcome, nav::EpisodeOutcome::goal_reached);
+  EXPECT_EQ(run->episode.collision_count, 0);
+  EXPECT_EQ(run->swaps, expected_swaps);
+  const world::Road& road = scenario->road;
+  for (const nav::TrajectorySample& sample : run->episode.trajectory) {
+    ASSERT_NE(road.surfaceAt(geometry::position(sample.pose)), world::Surface::off_road)
+        << "t = " << sample.time_s;
+  }
+  ASSERT_FALSE(run->episode.trajectory.empty());
+  const auto lane = road.laneAt(geometry::position(run->episode.trajectory.back().pose));
+  ASSERT_TRUE(lane.has_value());
+  EXPECT_EQ(lane->lane->id, "ego");
+  EXPECT_LT(std::abs(lane->offset_from_center_m), 0.4);
+}
+
+TEST(ScenarioRunner, TheBaselineDrivesARounded60DegreeVertex) {
+  // The road rounds the vertex to a 13.75 m radius; the lattice keeps the car's body, not
+  // its rear axle, on the lane's centre there (planned on the axle, its front swung 0.35 m
+  // out of a 14.65 m lane radius and no path was found from the start).
+  expectGoalReachedInOwnLane("sharp_bend_rounded_60deg", false, 0);
+}
+
+TEST(ScenarioRunner, TheBaselineDrivesA90DegreeArcAndARounded90DegreeVertex) {
+  expectGoalReachedInOwnLane("sharp_bend_90deg_arc", false, 0);
+  expectGoalReachedInOwnLane("sharp_bend_rounded_90deg_truck_after", true, 1);
+}
+
+TEST(ScenarioRunner, TheBaselineStopsBehindACarParkedOnA25DegreeBendAsOnAStraightRoad) {
+  // Blocked in front of the car, not start_in_collision: the car stands clear of it, in
+  // its lane, and the failure lies where the scene expects it.
+  std::ostringstream log;
+  auto settings = settingsFor("parked_on_bend_baseline", false);
+  const auto run = runScenario(scenarioPath("sharp_bend_25deg_parked_car"), settings, log);
+  ASSERT_TRUE(run.ok()) << run.error();
+  EXPECT_TRUE(run->passed) << run->verdict << "\n" << log.str();
+  EXPECT_EQ(run->episode.collision_count, 0);
+  ASSERT_EQ(run->failures.size(), 1u);
+  EXPECT_NE(run->failures[0].reason.find("FollowPath: blocked"), std::string::npos)
+      << run->failures[0].reason;
+  EXPECT_EQ(run->failures[0].reason.find("start_in_collision"), std::string::npos);
+}
+
+TEST(ScenarioRunner, AStaggeredClosureIsPassedReturningToOurLaneBetweenTheTwoBlockages) {
+  // Cones close our lane from x = 50 to 70 m, a barrier the oncoming lane at 94 m: the pass
+  // returns between them, and the car passes the barrier in its own lane.
+  expectGoalReachedInOwnLane("staggered_closure_cones_then_barrier_24m", true, 1);
 }
 
 }  // namespace
