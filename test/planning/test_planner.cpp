@@ -350,7 +350,8 @@ std::string laneOf(const world::Road& road, const Pose2D& pose) {
 // A path that keeps the ego lane: along it, with the car's body centred on it: every
 // circle of the footprint's cover within `tolerance` of the lane's centre (on a bend the
 // rear axle lies inside the centre, so that the front does not swing out of the lane).
-void expectFollowsTheEgoLane(const world::Road& road, const Path& path, double tolerance_m) {
+void expectFollowsTheEgoLane(const world::Road& road, const Path& path, double tolerance_m,
+                             double heading_tolerance_rad = 0.05) {
   const CircleCover cover =
       coverWithCircles(footprintOf(world::VehicleParams{}), CostmapSettings{}.footprint_circles);
   for (const Pose2D& pose : path.poses) {
@@ -364,7 +365,8 @@ void expectFollowsTheEgoLane(const world::Road& road, const Path& path, double t
       EXPECT_LT(std::abs(circle->offset_from_center_m), tolerance_m)
           << "(" << pose.x << ", " << pose.y << "), circle " << offset << " m ahead";
     }
-    EXPECT_LT(std::abs(geometry::angleDifference(pose.yaw, match->travel_heading_rad)), 0.05)
+    EXPECT_LT(std::abs(geometry::angleDifference(pose.yaw, match->travel_heading_rad)),
+              heading_tolerance_rad)
         << "(" << pose.x << ", " << pose.y << ")";
   }
 }
@@ -403,7 +405,9 @@ TEST(Planner, LaneLatticeDrivesSharp60And90DegreeVerticesWithTheCarsBodyInTheLan
         planner.plan(road.lanePoseAt(ego, 10.0), road.lanePoseAt(ego, 140.0), costmap);
     ASSERT_TRUE(result.ok()) << turn_deg << ": " << result.failure().message;
     EXPECT_EQ(result.stage(), PlanStage::lane_lattice) << turn_deg;
-    expectFollowsTheEgoLane(road, result.path(), 0.34);
+    // The rear axle's shift ramps in over the footprint's length: up to 0.03 rad of heading
+    // beside the lane's on a 12 m radius.
+    expectFollowsTheEgoLane(road, result.path(), 0.34, 0.07);
     for (const Pose2D& pose : result.path().poses) {
       EXPECT_TRUE(costmap.isFootprintFree(pose))
           << turn_deg << ": (" << pose.x << ", " << pose.y << ")";
