@@ -16,7 +16,8 @@ const std::vector<std::string>& sceneFamilies() {
       "static_blocker", "shoulder_parked",   "closure",       "oncoming",
       "pedestrian",     "slow_traffic",      "curve",         "three_lane",
       "closed",         "traffic_side",      "four_lane",     "multi_incident",
-      "moving_blocker", "invading_oncoming", "cyclist_group", "end_on_vehicles"};
+      "moving_blocker", "invading_oncoming", "cyclist_group", "end_on_vehicles",
+      "sharp_bend",     "staggered_closure"};
   return families;
 }
 
@@ -370,7 +371,9 @@ Family familyBuilder(const std::string& name) {
       {"moving_blocker", scenes::movingBlocker},
       {"invading_oncoming", scenes::invadingOncoming},
       {"cyclist_group", scenes::cyclistGroup},
-      {"end_on_vehicles", scenes::endOnVehicles}};
+      {"end_on_vehicles", scenes::endOnVehicles},
+      {"sharp_bend", scenes::sharpBend},
+      {"staggered_closure", scenes::staggeredClosure}};
   for (const auto& [known, builder] : kFamilies) {
     if (known == name) return builder;
   }
