@@ -12,5 +12,5 @@ ego: {x: 10, y: -1.75, yaw: 0, speed: 0}
 goal: {x: 110, y: -1.75, yaw: 0}
 obstacles:
   - {type: truck, x: 55, y: -0.8, yaw: 0.4, length: 10, width: 2.5, height: 3.5}
-expect: {baseline: failure, agentic: operator, failure_near: [36, -1.75, 12]}
+expect: {baseline: failure, agentic: operator, failure_near: [40, -1.75, 12]}
 time_limit: 180

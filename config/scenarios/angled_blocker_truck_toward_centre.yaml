@@ -12,5 +12,5 @@ ego: {x: 10, y: -1.75, yaw: 0, speed: 0}
 goal: {x: 110, y: -1.75, yaw: 0}
 obstacles:
   - {type: truck, x: 50, y: -1.48, yaw: 0.15, length: 10, width: 2.5, height: 3.5}
-expect: {baseline: failure, agentic: success, failure_near: [33, -1.75, 12]}
+expect: {baseline: failure, agentic: success, failure_near: [35, -1.75, 12]}
 time_limit: 150
