@@ -7,6 +7,7 @@ add_library(p2p_planning
   src/planning/distance_transform.cpp
   src/planning/footprint.cpp
   src/planning/lane_lattice.cpp
+  src/planning/lane_fit.cpp
   src/planning/lane_policy.cpp
   src/planning/ompl_search.cpp
   src/planning/path.cpp

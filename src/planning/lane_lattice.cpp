@@ -10,9 +10,9 @@
 namespace p2p::planning {
 namespace {
 
-// Lateral shift of one standard lane, the unit of lane_change_length_m and lane_change_cost.
-constexpr double kLaneWidth_m = 3.5;
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
+/// The unit lane of a road given without lanes.
+constexpr double kDefaultLaneWidth_m = 3.5;
 
 // d(s) between (s_a, d_a, slope_a) and (s_b, d_b, slope_b) with zero second derivative at
 // both ends: a quintic Hermite curve in the road's (station, lateral) coordinates.
@@ -61,7 +61,7 @@ struct Edge {
 class LaneLattice {
  public:
   LaneLattice(const world::Road& road, const Costmap& costmap, const PlannerSettings& settings)
-      : road_(road), costmap_(costmap), settings_(settings) {}
+      : road_(road), costmap_(costmap), settings_(settings), lane_width_m_(meanLaneWidth(road)) {}
 
   std::optional<Path> plan(const geometry::Pose2D& start, const geometry::Pose2D& goal) {
     const geometry::Polyline& centerline = road_.centerline();
@@ -89,6 +89,15 @@ class LaneLattice {
   }
 
  private:
+  /// The lateral shift of one of the road's lanes, the unit of lane_change_length_m and
+  /// lane_change_cost: a lane change on a road of 2.75 m lanes is as long and costs as much as
+  /// one on a road of 3.5 m lanes.
+  static double meanLaneWidth(const world::Road& road) {
+    double sum = 0.0;
+    for (const world::Lane& lane : road.lanes()) sum += lane.width;
+    return road.lanes().empty() ? kDefaultLaneWidth_m : sum / road.lanes().size();
+  }
+
   std::optional<Path> search(const geometry::Pose2D& start, const geometry::Pose2D& goal) {
     const int start_node = 0 * levelCount() + start_level_;
     const int goal_node = (station_count_ - 1) * levelCount() + goal_level_;
@@ -153,7 +162,7 @@ class LaneLattice {
           }
           const double wanted_length =
               std::max(settings_.min_transition_length_m,
-                       settings_.lane_change_length_m * shift / kLaneWidth_m);
+                       settings_.lane_change_length_m * shift / lane_width_m_);
           // A heading error at the start or the goal wants a transition of its own length;
           // offer several and let the curvature limit and the costmap choose.
           for (double scale : {0.5, 0.75, 1.0, 1.5}) {
@@ -192,7 +201,7 @@ class LaneLattice {
     const double shift = std::abs(levels_[to_level] - levels_[from_level]);
     const double off_own =
         0.5 * ((is_own[from_level] ? 0.0 : 1.0) + (is_own[to_level] ? 0.0 : 1.0));
-    edge.cost = length + settings_.lane_change_cost * shift / kLaneWidth_m +
+    edge.cost = length + settings_.lane_change_cost * shift / lane_width_m_ +
                 settings_.off_own_lane_cost * off_own * length;
     edges_.push_back(edge);
   }
@@ -276,6 +285,7 @@ class LaneLattice {
   const world::Road& road_;
   const Costmap& costmap_;
   const PlannerSettings& settings_;
+  const double lane_width_m_;
   std::vector<double> levels_;
   int start_level_ = 0;
   int goal_level_ = 0;

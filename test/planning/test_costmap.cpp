@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "prompts_to_pavement/planning/costmap.hpp"
+#include "prompts_to_pavement/planning/lane_fit.hpp"
 #include "two_lane_road.hpp"
 
 namespace p2p::planning {
@@ -64,6 +65,80 @@ TEST(Costmap, ShoulderIsDrivableOnlyUnderAllowShoulderAndOffRoadNever) {
   EXPECT_TRUE(costmap.isLethal(50.0, 1.75)) << "allow_shoulder does not open the oncoming lane";
   EXPECT_TRUE(costmap.isLethal(50.0, -5.0)) << "beyond the shoulder is off road";
   EXPECT_TRUE(costmap.isLethal(-1.0, -1.75)) << "before the road's start is off road";
+}
+
+/// Two lanes of `lane_width_m` with 1 m shoulders, ours right of the centerline.
+world::Road twoLaneRoadOfWidth(double lane_width_m) {
+  return world::Road(
+      geometry::Polyline({{0.0, 0.0}, {100.0, 0.0}}),
+      {{"ego", -0.5 * lane_width_m, lane_width_m, world::LaneDirection::forward},
+       {"oncoming", 0.5 * lane_width_m, lane_width_m, world::LaneDirection::backward}},
+      1.0);
+}
+
+TEST(LaneFit, TolerancesFollowTheRoomTheLaneLeavesBesideTheCar) {
+  // A 1.9 m car: half the room beside it on each side, the in-lane tolerance at most 0.3 m.
+  EXPECT_NEAR(sideOverLineOffset(3.5, 1.9), 0.4, 1e-12);
+  EXPECT_NEAR(sideOverLineOffset(3.0, 1.9), 0.275, 1e-12);
+  EXPECT_NEAR(sideOverLineOffset(2.75, 1.9), 0.2125, 1e-12);
+  EXPECT_NEAR(inLaneTolerance(3.75, 1.9), 0.3, 1e-12);
+  EXPECT_NEAR(inLaneTolerance(3.5, 1.9), 0.3, 1e-12);
+  EXPECT_NEAR(inLaneTolerance(3.0, 1.9), 0.275, 1e-12);
+  EXPECT_NEAR(inLaneTolerance(2.75, 1.9), 0.2125, 1e-12);
+  EXPECT_NEAR(inLaneTolerance(3.0, 2.5), 0.125, 1e-12) << "a wider car has less room";
+  EXPECT_EQ(inLaneTolerance(1.8, 1.9), 0.0) << "a lane narrower than the car has none";
+}
+
+TEST(LaneFit, OnlyLanesTooNarrowForTheCoverReachBeyondTheirEdges) {
+  const Footprint footprint;
+  const CircleCover cover = coverWithCircles(footprint, 4);
+  // The cover's 1.117 m radius, 0.28 m of discretisation and half a 0.2 m cell nearly fit a
+  // 3.5 m lane with the car 0.3 m off its centre: less than half a cell more, so no cell of
+  // it changes (ThreeAndAHalfMetreLanesKeepTheirEdgesWhereTheMapHasThem).
+  EXPECT_EQ(laneEdgeAllowance(3.75, footprint, cover, 0.2), 0.0);
+  EXPECT_LT(laneEdgeAllowance(3.5, footprint, cover, 0.2), 0.1);
+  const double reach = cover.radius_m + (std::sqrt(2.0) + 0.5) * 0.2;
+  EXPECT_NEAR(laneEdgeAllowance(3.0, footprint, cover, 0.2), 0.275 + reach - 1.5, 1e-12);
+  EXPECT_NEAR(laneEdgeAllowance(2.75, footprint, cover, 0.2), 0.2125 + reach - 1.375, 1e-12);
+  EXPECT_GT(laneEdgeAllowance(3.5, footprint, cover, 0.5), 0.0) << "coarser cells need more";
+}
+
+TEST(Costmap, TheCarCanStandWithinItsInLaneToleranceOfTheCentreOfEveryLaneWidth) {
+  const Footprint footprint = footprintOf(world::VehicleParams{});
+  for (const double width : {2.75, 3.0, 3.25, 3.5, 3.75}) {
+    const world::Road road = twoLaneRoadOfWidth(width);
+    Costmap costmap = makeRoadCostmap(road, 0.2, footprint);
+    const double tolerance = inLaneTolerance(width, footprint.width_m);
+    for (const LanePolicy policy : {LanePolicy::keep_lane, LanePolicy::allow_oncoming}) {
+      costmap.setLanePolicy(policy);
+      for (const double off : {-tolerance, 0.0, tolerance}) {
+        for (const double x : {40.0, 40.1, 40.3}) {
+          EXPECT_TRUE(costmap.isFootprintFree({x, -0.5 * width + off, 0.0}))
+              << width << " m lanes, " << toString(policy) << ", " << off << " m off at x=" << x;
+        }
+      }
+    }
+    costmap.setLanePolicy(LanePolicy::allow_oncoming);
+    EXPECT_TRUE(costmap.isFootprintFree({40.0, 0.5 * width, 0.0}))
+        << "the centre of the " << width << " m pass lane";
+    // Under keep_lane the car's side does not go over its lane's lines: 0.2 m over either,
+    // the footprint test fails.
+    costmap.setLanePolicy(LanePolicy::keep_lane);
+    const double side = 0.5 * footprint.width_m;
+    EXPECT_FALSE(costmap.isFootprintFree({40.0, 0.2 - side, 0.0})) << width;
+    EXPECT_FALSE(costmap.isFootprintFree({40.0, -width - 0.2 + side, 0.0})) << width;
+    EXPECT_TRUE(costmap.isLethal(40.0, 0.5 * width)) << "the oncoming lane's centre, " << width;
+  }
+}
+
+TEST(Costmap, ThreeAndAHalfMetreLanesKeepTheirEdgesWhereTheMapHasThem) {
+  const world::Road road = test::makeTwoLaneRoad(100.0);
+  Costmap costmap = test::makeTwoLaneCostmap(road);
+  // Cell centres lie on the lane line and every 0.2 m from it: the first off the line on
+  // either side is the map's.
+  for (double y = 0.2; y < 3.5; y += 0.2) EXPECT_TRUE(costmap.isLethal(40.0, y)) << y;
+  EXPECT_FALSE(costmap.isLethal(40.0, -0.2));
+  for (double y = -4.4; y < -3.5; y += 0.2) EXPECT_TRUE(costmap.isLethal(40.0, y)) << y;
 }
 
 TEST(Costmap, BeamsMarkTheirHitAndClearWhatTheyPassThrough) {

@@ -64,10 +64,10 @@ struct PlannerSettings {
   bool use_lane_lattice = true;
   double lattice_station_step_m = 2.0;
   double lattice_level_shift_m = 0.6;  ///< extra levels this far either side of lane centres
-  double lane_change_length_m = 20.0;  ///< for a 3.5 m lateral shift; scales with the shift
+  double lane_change_length_m = 20.0;  ///< for a shift of one of the road's lanes; scales with it
   double min_transition_length_m = 8.0;
   double max_lattice_heading_error_rad = 0.6;  ///< start/goal heading against the road
-  double lane_change_cost = 10.0;              ///< per 3.5 m of lateral shift
+  double lane_change_cost = 10.0;              ///< per lane's width of lateral shift
   double off_own_lane_cost = 1.0;              ///< extra per metre outside our own lanes
 
   // OMPL fallback: RRTConnect in the Reeds-Shepp space.
