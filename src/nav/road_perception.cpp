@@ -9,6 +9,7 @@
 
 #include "prompts_to_pavement/geometry/angles.hpp"
 #include "prompts_to_pavement/geometry/vec2.hpp"
+#include "prompts_to_pavement/planning/lane_fit.hpp"
 #include "prompts_to_pavement/world/yaml_reader.hpp"
 
 namespace p2p::nav {
@@ -179,8 +180,13 @@ std::vector<control::MovingObstacle> RoadPerception::movingObstacles(double time
 std::optional<LaneInfo> RoadPerception::currentLane(const Pose2D& car) const {
   const auto match = road_.laneAt(geometry::position(car));
   if (!match) return std::nullopt;
-  return LaneInfo{match->lane->id, match->direction != own_direction_, match->offset_from_center_m,
-                  match->travel_heading_rad, match->lane->width};
+  return LaneInfo{match->lane->id,
+                  match->direction != own_direction_,
+                  match->offset_from_center_m,
+                  match->travel_heading_rad,
+                  match->lane->width,
+                  planning::inLaneTolerance(match->lane->width, vehicle_.width_m),
+                  planning::sideOverLineOffset(match->lane->width, vehicle_.width_m)};
 }
 
 const world::Lane* RoadPerception::referenceLane(const Pose2D& car) const {

@@ -147,6 +147,12 @@ struct LaneInfo {
   double offset_from_center_m = 0.0;  ///< > 0 left of the lane centre
   double travel_heading_rad = 0.0;    ///< legal direction of travel at the car
   double width_m = 3.5;
+  /// planning::inLaneTolerance of this lane and the car: this close to the centre the car
+  /// counts as in the lane.
+  double in_lane_tolerance_m = 0.3;
+  /// planning::sideOverLineOffset of this lane and the car: further from the centre its side
+  /// may be over the lane line.
+  double side_over_line_offset_m = 0.4;
 };
 
 /// Obstacle returns that close a lane ahead: how far ahead of the car (along the road, in our

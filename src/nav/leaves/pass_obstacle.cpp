@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
+#include <vector>
 
 #include "leaf_support.hpp"
 #include "prompts_to_pavement/geometry/angles.hpp"
@@ -19,8 +20,6 @@ using geometry::Vec2;
 constexpr double kReplanPeriod_s = 1.0;
 /// The return point moves further only when what is seen pushes it by more than this.
 constexpr double kTargetUpdate_m = 1.0;
-/// Back in the own lane this close to its centre counts as returned.
-constexpr double kReturnedOffset_m = 0.3;
 /// The pass ends (and hands the car over while it keeps moving) once the return point is
 /// this close ahead.
 constexpr double kHandover_m = 6.0;
@@ -44,13 +43,18 @@ constexpr double kPassTimeMargin_s = 3.0;
 constexpr double kClosingSpeed_m_s = 1.0;
 /// Returns in the pass lane this close to the blockage's extent along the road belong to it.
 constexpr double kBlockageMargin_m = 1.0;
-/// Lateral offset of the car from its own lane's centre toward the pass lane beyond which
-/// its side may be over the lane line (a 1.9 m car in a 3.5 m lane).
-constexpr double kInLaneOffset_m = 0.4;
+/// Where no path leads to the pass lane's centre beside the blockage (a blockage standing
+/// at an angle, its corner in the pass lane), the pass aims beside it further out, in steps
+/// of this much.
+constexpr double kBesideShiftStep_m = 0.2;
 /// The car looks past the blockage from this close to the pass lane's edge (its reference
 /// point; its LiDAR is further out), and goes no further until it has seen enough of the
 /// pass lane.
 constexpr double kPeekInsideEdge_m = 0.15;
+/// Past a blockage that reaches into the pass lane (its corner over the lane line), the car
+/// looks from this far beyond the side of the blockage's track: from the pass lane's edge its
+/// corner hides the pass lane.
+constexpr double kPeekBeyondReach_m = 0.3;
 /// The braking assumed when the car stops to look: how far out it drifts meanwhile.
 constexpr double kPeekBraking_m_s2 = 2.0;
 /// The blockage this close ahead of the car's reference point is beside its front bumper.
@@ -161,7 +165,7 @@ class PassObstacle : public MotionAction {
       if (state.status != MotionStatus::running) return statusOf(*this, state);
       if (services().now() < next_replan_s_) return NodeStatus::RUNNING;
       next_replan_s_ = services().now() + kReplanPeriod_s;
-      if (auto unclear = passLaneUnclear(); unclear && offsetTowardPass() > kInLaneOffset_m) {
+      if (auto unclear = passLaneUnclear(); unclear && offsetTowardPass() > side_over_line_m_) {
         return startRetreat(*unclear);
       }
       waiting_for_ = whyNotPassing();
@@ -175,8 +179,8 @@ class PassObstacle : public MotionAction {
     if (!committed_) committed_ = besideTheBlockage();
     if (!committed_) {
       if (auto unclear = passLaneUnclear()) {
-        return offsetTowardPass() > kInLaneOffset_m ? startRetreat(*unclear)
-                                                    : startWaiting(*unclear);
+        return offsetTowardPass() > side_over_line_m_ ? startRetreat(*unclear)
+                                                      : startWaiting(*unclear);
       }
       if (auto unseen = viewTooShortToGoOn()) return startWaiting(*unseen);
     }
@@ -186,12 +190,12 @@ class PassObstacle : public MotionAction {
       target_moved_ = true;
     }
     if (returning_ && left_own_lane_ && in_own_lane &&
-        std::abs(lane->offset_from_center_m) <= kReturnedOffset_m &&
+        std::abs(lane->offset_from_center_m) <= lane->in_lane_tolerance_m &&
         (aheadOf(target_) <= kHandover_m || passedTheBlockageDrivingOn())) {
       return NodeStatus::SUCCESS;
     }
     if (services().now() >= next_replan_s_ || target_moved_) {
-      const PlanResult plan = services().plan(aim(), "");
+      const PlanResult plan = planPass();
       next_replan_s_ = services().now() + kReplanPeriod_s;
       target_moved_ = false;
       // A failed replan keeps the car on the last path: the controller still stops for
@@ -244,6 +248,8 @@ class PassObstacle : public MotionAction {
     }
     own_lane_ = own->id;
     own_lane_width_m_ = own->width_m;
+    side_over_line_m_ = own->side_over_line_offset_m;
+    beside_shift_m_ = 0.0;
     const auto pass_lane = services().resolveLane(*lane);
     if (!pass_lane) return Expected<MotionId>::failure("no lane '" + *lane + "' beside the car");
     if (*pass_lane == own_lane_) {
@@ -319,20 +325,55 @@ class PassObstacle : public MotionAction {
     return track->velocity.dot(ourHeading());
   }
 
-  /// The track of the own lane over `blockage` that moves fastest along our direction.
-  std::optional<perception::Track> blockageTrack(const LaneBlockage& blockage) const {
-    const Vec2 heading = ourHeading();
-    std::optional<perception::Track> fastest;
+  /// The tracks of the own lane over `blockage`.
+  std::vector<perception::Track> blockageTracks(const LaneBlockage& blockage) const {
+    std::vector<perception::Track> over;
     for (const perception::Track& track : services().tracks()) {
       if (track.lane != own_lane_) continue;
       const double centre = aheadOf({track.position.x(), track.position.y(), 0.0});
       if (centre + 0.5 * track.length_m >= blockage.near_m - kBlockageMargin_m &&
-          centre - 0.5 * track.length_m <= blockage.far_m + kBlockageMargin_m &&
-          (!fastest || track.velocity.dot(heading) > fastest->velocity.dot(heading))) {
+          centre - 0.5 * track.length_m <= blockage.far_m + kBlockageMargin_m) {
+        over.push_back(track);
+      }
+    }
+    return over;
+  }
+
+  /// The track of the own lane over `blockage` that moves fastest along our direction.
+  std::optional<perception::Track> blockageTrack(const LaneBlockage& blockage) const {
+    const Vec2 heading = ourHeading();
+    std::optional<perception::Track> fastest;
+    for (const perception::Track& track : blockageTracks(blockage)) {
+      if (!fastest || track.velocity.dot(heading) > fastest->velocity.dot(heading)) {
         fastest = track;
       }
     }
     return fastest;
+  }
+
+  /// How far toward the pass lane, from the own lane's centre, the road-aligned boxes of the
+  /// blockage ahead reach; nullopt when no track covers it.
+  std::optional<double> blockageReach() const {
+    const auto blockage = blockageAhead(0.0, look_ahead_m_);
+    if (!blockage) return std::nullopt;
+    std::optional<double> reach;
+    for (const perception::Track& track : blockageTracks(*blockage)) {
+      const Pose2D at{track.position.x(), track.position.y(), 0.0};
+      const auto centre = services().lanePoseAhead(own_lane_, aheadOf(at));
+      if (!centre) continue;
+      const Vec2 left = geometry::headingVector(centre->yaw + 0.5 * geometry::kPi);
+      const double side = pass_side_ * (track.position - geometry::position(*centre)).dot(left) +
+                          0.5 * track.width_m;
+      reach = std::max(reach.value_or(side), side);
+    }
+    return reach;
+  }
+
+  /// How far toward the pass lane the car looks past the blockage from: just short of the
+  /// pass lane's edge, or beyond the side of a blockage that reaches further.
+  double lookingOffset() const {
+    const auto reach = blockageReach();
+    return reach ? std::max(looking_offset_m_, *reach + kPeekBeyondReach_m) : looking_offset_m_;
   }
 
   /// Our direction of travel at the car, from the own lane.
@@ -438,7 +479,7 @@ class PassObstacle : public MotionAction {
   NodeStatus fallBack(const MotionState& state) {
     const auto lane = services().currentLane();
     if (lane && lane->id == own_lane_ &&
-        std::abs(lane->offset_from_center_m) <= kReturnedOffset_m) {
+        std::abs(lane->offset_from_center_m) <= lane->in_lane_tolerance_m) {
       return NodeStatus::SUCCESS;
     }
     if (state.status != MotionStatus::running && state.status != MotionStatus::succeeded) {
@@ -496,7 +537,7 @@ class PassObstacle : public MotionAction {
     const double across = (geometry::position(*other) - geometry::position(*own)).dot(left);
     pass_side_ = across > 0.0 ? 1.0 : -1.0;
     looking_offset_m_ =
-        std::max(kInLaneOffset_m, std::abs(across) - 0.5 * own_lane_width_m_ - kPeekInsideEdge_m);
+        std::max(side_over_line_m_, std::abs(across) - 0.5 * own_lane_width_m_ - kPeekInsideEdge_m);
   }
 
   /// How far the car's reference point lies left of its own lane's centre (in whichever
@@ -519,7 +560,7 @@ class PassObstacle : public MotionAction {
     const double outward = pass_side_ * speed *
                            std::sin(geometry::normalizeAngle(services().pose().yaw - centre->yaw));
     const double drift = std::max(0.0, outward) * std::abs(speed) / (2.0 * kPeekBraking_m_s2);
-    return offsetTowardPass() + drift >= looking_offset_m_;
+    return offsetTowardPass() + drift >= lookingOffset();
   }
 
   /// Whether the car's front is beside the blockage within `margin_m`: from there on the
@@ -585,7 +626,7 @@ class PassObstacle : public MotionAction {
   std::optional<std::string> whyNotPassing() {
     if (auto unclear = passLaneUnclear()) return unclear;
     if (auto unseen = viewTooShortToGoOn()) return unseen;
-    const PlanResult plan = services().plan(aim(), "");
+    const PlanResult plan = planPass();
     if (!plan.ok()) return planFailure(plan);
     path_ = plan.path;
     return std::nullopt;
@@ -601,8 +642,34 @@ class PassObstacle : public MotionAction {
     return NodeStatus::RUNNING;
   }
 
-  /// Where the pass drives now: beside the blockage's end, then back to the own lane.
-  const Pose2D& aim() const { return returning_ ? target_ : beside_; }
+  /// Where the pass drives now: beside the blockage's end (beside_shift_m_ further out than
+  /// the pass lane's centre), then back to the own lane.
+  Pose2D aim() const {
+    if (returning_) return target_;
+    const Vec2 out = pass_side_ * geometry::headingVector(beside_.yaw + 0.5 * geometry::kPi);
+    const Vec2 at = geometry::position(beside_) + beside_shift_m_ * out;
+    return {at.x(), at.y(), beside_.yaw};
+  }
+
+  /// Plans the pass to aim(). Where no path leads there beside the blockage, beside points
+  /// from the pass lane's centre outward are tried, kBesideShiftStep_m apart, as far as the
+  /// car's body stays in the pass lane (lanes of a road taken as equally wide): a blockage
+  /// that reaches into the pass lane is passed round its perceived footprint through the
+  /// free width beside it, not at the pass lane's centre.
+  PlanResult planPass() {
+    PlanResult plan = services().plan(aim(), "");
+    if (plan.ok() || returning_) return plan;
+    const double tried = beside_shift_m_;
+    const double widest = 2.0 * side_over_line_m_;
+    for (double shift = 0.0; shift <= widest + 1e-9; shift += kBesideShiftStep_m) {
+      if (std::abs(shift - tried) < 1e-9) continue;
+      beside_shift_m_ = shift;
+      PlanResult shifted = services().plan(aim(), "");
+      if (shifted.ok()) return shifted;
+    }
+    beside_shift_m_ = tried;
+    return plan;
+  }
 
   /// Moves the pose beside the blockage's end and the return point further when more of
   /// the blockage has come into view; the car aims beside it again if it had turned back.
@@ -690,6 +757,12 @@ class PassObstacle : public MotionAction {
   /// Set once the car is beside the blockage; it no longer turns back.
   bool committed_ = false;
   double own_lane_width_m_ = 0.0;
+  /// sideOverLineOffset of the own lane: further toward the pass lane the car's side may be
+  /// over the lane line.
+  double side_over_line_m_ = 0.0;
+  /// How far beyond the pass lane's centre, away from the own lane, the pass aims beside the
+  /// blockage.
+  double beside_shift_m_ = 0.0;
   bool target_moved_ = false;
   /// Set while the car waits in its own lane: why it does.
   std::optional<std::string> waiting_for_;
