@@ -2,6 +2,7 @@
 # p2p_run_scenario, results, summaries (pass rates, Table I, driving scores) and plots.
 add_library(p2p_eval STATIC
   src/eval/diff.cpp
+  src/eval/lane_and_angle_scenes.cpp
   src/eval/road_layout_scenes.cpp
   src/eval/scene_builder.cpp
   src/eval/library_summary.cpp

@@ -4,12 +4,14 @@
 // typical obstacle sizes, roads, the SceneBuilder that labels a scene from its geometry, and
 // the family builders.
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "prompts_to_pavement/geometry/angles.hpp"
 #include "prompts_to_pavement/world/scenario.hpp"
 
 namespace p2p::eval::scenes {
@@ -97,6 +99,18 @@ class SceneBuilder {
     scenario_.obstacles.push_back(obstacle);
     stays_.push_back({station, lateral, size});
     return scenario_.obstacles.back();
+  }
+
+  /// A static obstacle as `place` puts it, turned `yaw_offset` from the road (at most a
+  /// quarter turn): the labels reason with the road-aligned box around it.
+  Obstacle& placeTurned(ObstacleType type, const Size& size, double station, double lateral,
+                        double yaw_offset) {
+    Obstacle& obstacle = place(type, size, station, lateral, yaw_offset);
+    const double c = std::abs(std::cos(yaw_offset));
+    const double s = std::abs(std::sin(yaw_offset));
+    stays_.back().size = {size.length * c + size.width * s, size.length * s + size.width * c,
+                          size.height};
+    return obstacle;
   }
 
   /// A vehicle driving along `lane` from `station` at `speed` from `start_time` on (standing
@@ -294,5 +308,7 @@ SceneBuilder threeLane(Random& random);
 SceneBuilder closed(Random& random);
 SceneBuilder trafficSide(Random& random);
 SceneBuilder fourLane(Random& random);
+SceneBuilder laneWidth(Random& random);
+SceneBuilder angledBlocker(Random& random);
 
 }  // namespace p2p::eval::scenes

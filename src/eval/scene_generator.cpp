@@ -13,9 +13,9 @@ namespace p2p::eval {
 
 const std::vector<std::string>& sceneFamilies() {
   static const std::vector<std::string> families = {
-      "static_blocker", "shoulder_parked", "closure",       "oncoming", "pedestrian",
-      "slow_traffic",   "curve",           "three_lane",    "closed",   "traffic_side",
-      "four_lane",      "multi_incident",  "moving_blocker"};
+      "static_blocker", "shoulder_parked", "closure",        "oncoming",   "pedestrian",
+      "slow_traffic",   "curve",           "three_lane",     "closed",     "traffic_side",
+      "four_lane",      "multi_incident",  "moving_blocker", "lane_width", "angled_blocker"};
   return families;
 }
 
@@ -366,7 +366,9 @@ Family familyBuilder(const std::string& name) {
       {"traffic_side", scenes::trafficSide},
       {"four_lane", scenes::fourLane},
       {"multi_incident", scenes::multiIncident},
-      {"moving_blocker", scenes::movingBlocker}};
+      {"moving_blocker", scenes::movingBlocker},
+      {"lane_width", scenes::laneWidth},
+      {"angled_blocker", scenes::angledBlocker}};
   for (const auto& [known, builder] : kFamilies) {
     if (known == name) return builder;
   }

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -213,6 +214,74 @@ TEST(SceneGenerator, FourLaneLabelsFollowFromWhichLanesOfOursAreBlocked) {
   }
   EXPECT_GT(both, 0);
   EXPECT_GT(one, 0);
+}
+
+TEST(SceneGenerator, LaneWidthScenesSpanTheWidthsAndABlockerInOurLaneIsPassedByTheAgents) {
+  double narrowest = 10.0, widest = 0.0;
+  int parked = 0;
+  for (const auto& scene : scenesOf(40, 17, "lane_width")) {
+    ASSERT_EQ(scene.road.lanes().size(), 2u) << scene.name;
+    const double width = scene.road.lanes()[0].width;
+    EXPECT_GE(width, 2.75 - 1e-9) << scene.name;
+    EXPECT_LE(width, 3.75 + 1e-9) << scene.name;
+    narrowest = std::min(narrowest, width);
+    widest = std::max(widest, width);
+    ASSERT_EQ(scene.obstacles.size(), 1u) << scene.name;
+    const world::Obstacle& obstacle = scene.obstacles[0];
+    const auto at = scene.road.laneAt({obstacle.pose.x, obstacle.pose.y});
+    EXPECT_EQ(scene.expect.agentic, world::ExpectedOutcome::success) << scene.name;
+    if (!at) {
+      // On the shoulder, clear of our lane: nothing to repair.
+      ++parked;
+      EXPECT_LT(obstacle.pose.y + 0.5 * obstacle.width, scene.road.carriagewayRight())
+          << scene.name;
+      EXPECT_EQ(scene.expect.baseline, world::ExpectedOutcome::success) << scene.name;
+      continue;
+    }
+    EXPECT_EQ(at->lane->id, "ego") << scene.name;
+    EXPECT_GE(obstacle.pose.y - 0.5 * obstacle.width, at->lane->rightEdge() - 1e-9) << scene.name;
+    EXPECT_LE(obstacle.pose.y + 0.5 * obstacle.width, at->lane->leftEdge() + 1e-9) << scene.name;
+    EXPECT_EQ(scene.expect.baseline, world::ExpectedOutcome::failure) << scene.name;
+  }
+  EXPECT_LT(narrowest, 3.0);
+  EXPECT_GT(widest, 3.5);
+  EXPECT_GT(parked, 0);
+}
+
+TEST(SceneGenerator, AngledBlockersLeaveThePassWidthOrNoneAndAreLabelledSo) {
+  int passes = 0;
+  int closed = 0;
+  int toward_shoulder = 0;
+  for (const auto& scene : scenesOf(50, 19, "angled_blocker")) {
+    ASSERT_EQ(scene.obstacles.size(), 1u) << scene.name;
+    const world::Obstacle& blocker = scene.obstacles[0];
+    EXPECT_LE(std::abs(blocker.pose.yaw), 0.4 + 1e-9) << scene.name;
+    toward_shoulder += blocker.pose.yaw < 0.0 ? 1 : 0;
+    // The lateral extent of its corners.
+    double low = 1e9, high = -1e9;
+    for (const double along : {-0.5, 0.5}) {
+      for (const double across : {-0.5, 0.5}) {
+        const double y = blocker.pose.y + along * blocker.length * std::sin(blocker.pose.yaw) +
+                         across * blocker.width * std::cos(blocker.pose.yaw);
+        low = std::min(low, y);
+        high = std::max(high, y);
+      }
+    }
+    EXPECT_EQ(scene.expect.baseline, world::ExpectedOutcome::failure) << scene.name;
+    if (scene.expect.agentic == world::ExpectedOutcome::operator_request) {
+      ++closed;
+      EXPECT_LE(scene.road.edgeLeft() - high, 2.2 + 1e-9) << scene.name;
+      EXPECT_LT(low - scene.road.edgeRight(), 2.55) << scene.name;
+    } else {
+      ++passes;
+      EXPECT_EQ(scene.expect.agentic, world::ExpectedOutcome::success) << scene.name;
+      EXPECT_GE(scene.road.carriagewayLeft() - high, 2.9 - 1e-9) << scene.name;
+      EXPECT_GE(low, scene.road.edgeRight() - 1e-9) << scene.name << " stands on the road";
+    }
+  }
+  EXPECT_GT(passes, closed);
+  EXPECT_GT(closed, 0);
+  EXPECT_GT(toward_shoulder, 0);
 }
 
 TEST(SceneGenerator, MovingBlockersDriveOffOrBreakDownAndAreLabelledFromTheirTiming) {

@@ -25,7 +25,12 @@ namespace p2p::eval {
 ///                   or left free, or every lane of ours blocked; sometimes oncoming traffic
 ///                   timed to meet the car there, sometimes left-hand traffic;
 ///   moving_blocker  a vehicle in the lane that drives off at a random time (perhaps while
-///                   the car passes it), or one ahead that breaks down in the lane.
+///                   the car passes it), or one ahead that breaks down in the lane;
+///   lane_width      lanes 2.75 to 3.75 m wide: a blocker anywhere across our lane, or a car
+///                   parked on a wide shoulder;
+///   angled_blocker  a blocker in our lane turned up to 0.4 rad from the road, its corner
+///                   leaving room to pass beside it, or (a fifth) a long vehicle turned
+///                   across the road leaving none (the operator's case).
 const std::vector<std::string>& sceneFamilies();
 
 /// `count` scenes from `seed`, deterministic: scene i depends only on (seed, i, family), so
