@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "prompts_to_pavement/bt/btlog.hpp"
+#include "prompts_to_pavement/planning/lane_fit.hpp"
 #include "prompts_to_pavement/runner/scenario_runner.hpp"
 // After the runner: httplib's headers must not precede Eigen's.
 #include "../agents/fake_server.hpp"
@@ -344,6 +345,54 @@ TEST(ScenarioRunner, EachIncidentOfALongRouteIsRepairedFromWhatTheCarPerceivesTh
   // Verified as generated at each: a track of the truck passed at the first, stretched to the
   // bus, covered the car there, and every copy of the second incident collided at once.
   EXPECT_EQ(run->verifications, (std::map<std::string, int>{{"verified", 3}}));
+}
+
+/// Expects the run to have reached its goal as its scene expects, without a collision, the car
+/// at the end back in lane `ego` within its in-lane tolerance, after one repair.
+void expectPassedAndBackInLane(const RunSummary& summary, const std::string& log) {
+  EXPECT_TRUE(summary.matchesExpectation()) << summary.verdict << "\n" << log;
+  EXPECT_EQ(summary.episode.outcome, nav::EpisodeOutcome::goal_reached) << log;
+  EXPECT_EQ(summary.episode.collision_count, 0);
+  EXPECT_EQ(summary.pipeline_runs, 1) << log;
+  EXPECT_EQ(summary.swaps, 1);
+  ASSERT_EQ(summary.failures.size(), 1u) << "only the baseline's, in front of the blocker";
+  EXPECT_EQ(summary.failures[0].source, FailureSource::baseline);
+  ASSERT_FALSE(summary.episode.trajectory.empty());
+  const world::Road& road = summary.scenario.road;
+  const auto end = road.laneAt(geometry::position(summary.episode.trajectory.back().pose));
+  ASSERT_TRUE(end.has_value());
+  EXPECT_EQ(end->lane->id, "ego");
+  EXPECT_LE(std::abs(end->offset_from_center_m), planning::inLaneTolerance(end->lane->width, 1.9));
+}
+
+TEST(ScenarioRunner, ATruckFillingANarrowLaneIsPassedAndTheCarDrivesOnInItsLaneAfterwards) {
+  // 3.0 m lanes and a 2.5 m truck: back from the pass a little off its lane's centre, the car
+  // plans under keep_lane from where it stands and drives on to the goal.
+  std::ostringstream log;
+  const auto run =
+      runScenario(scenarioPath("lane_width_3m_truck"), settingsFor("narrow", true), log);
+  ASSERT_TRUE(run.ok()) << run.error();
+  expectPassedAndBackInLane(run.value(), log.str());
+  EXPECT_EQ(log.str().find("start_in_collision"), std::string::npos) << log.str();
+}
+
+TEST(ScenarioRunner, ATruckParkedAtAnAngleIsPassedThroughTheFreeWidthBesideItsCorner) {
+  // Turned 0.15 rad toward the centre line, its front corner 0.5 m into the oncoming lane at
+  // x = 54.8: the car passes that corner with its right side clear of it, not at the lane's
+  // centre, where the cover does not fit beside the corner.
+  std::ostringstream log;
+  const auto run = runScenario(scenarioPath("angled_blocker_truck_toward_centre"),
+                               settingsFor("angled", true), log);
+  ASSERT_TRUE(run.ok()) << run.error();
+  const RunSummary& summary = run.value();
+  expectPassedAndBackInLane(summary, log.str());
+  bool beside_corner = false;
+  for (const nav::TrajectorySample& sample : summary.episode.trajectory) {
+    if (std::abs(sample.pose.x - 54.8) > 0.5) continue;
+    beside_corner = true;
+    EXPECT_GT(sample.pose.y - 0.95, 0.5 + 0.2) << "at t=" << sample.time_s;
+  }
+  EXPECT_TRUE(beside_corner);
 }
 
 TEST(ScenarioRunner, BrokenScenarioFileIsReportedWithItsLoaderMessage) {
