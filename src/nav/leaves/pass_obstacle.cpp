@@ -51,10 +51,6 @@ constexpr double kBesideShiftStep_m = 0.2;
 /// point; its LiDAR is further out), and goes no further until it has seen enough of the
 /// pass lane.
 constexpr double kPeekInsideEdge_m = 0.15;
-/// Past a blockage that reaches into the pass lane (its corner over the lane line), the car
-/// looks from this far beyond the side of the blockage's track: from the pass lane's edge its
-/// corner hides the pass lane.
-constexpr double kPeekBeyondReach_m = 0.3;
 /// The braking assumed when the car stops to look: how far out it drifts meanwhile.
 constexpr double kPeekBraking_m_s2 = 2.0;
 /// The blockage this close ahead of the car's reference point is beside its front bumper.
@@ -351,31 +347,6 @@ class PassObstacle : public MotionAction {
     return fastest;
   }
 
-  /// How far toward the pass lane, from the own lane's centre, the road-aligned boxes of the
-  /// blockage ahead reach; nullopt when no track covers it.
-  std::optional<double> blockageReach() const {
-    const auto blockage = blockageAhead(0.0, look_ahead_m_);
-    if (!blockage) return std::nullopt;
-    std::optional<double> reach;
-    for (const perception::Track& track : blockageTracks(*blockage)) {
-      const Pose2D at{track.position.x(), track.position.y(), 0.0};
-      const auto centre = services().lanePoseAhead(own_lane_, aheadOf(at));
-      if (!centre) continue;
-      const Vec2 left = geometry::headingVector(centre->yaw + 0.5 * geometry::kPi);
-      const double side = pass_side_ * (track.position - geometry::position(*centre)).dot(left) +
-                          0.5 * track.width_m;
-      reach = std::max(reach.value_or(side), side);
-    }
-    return reach;
-  }
-
-  /// How far toward the pass lane the car looks past the blockage from: just short of the
-  /// pass lane's edge, or beyond the side of a blockage that reaches further.
-  double lookingOffset() const {
-    const auto reach = blockageReach();
-    return reach ? std::max(looking_offset_m_, *reach + kPeekBeyondReach_m) : looking_offset_m_;
-  }
-
   /// Our direction of travel at the car, from the own lane.
   Vec2 ourHeading() const {
     const auto along = services().lanePoseAhead(own_lane_, 0.0);
@@ -560,7 +531,7 @@ class PassObstacle : public MotionAction {
     const double outward = pass_side_ * speed *
                            std::sin(geometry::normalizeAngle(services().pose().yaw - centre->yaw));
     const double drift = std::max(0.0, outward) * std::abs(speed) / (2.0 * kPeekBraking_m_s2);
-    return offsetTowardPass() + drift >= lookingOffset();
+    return offsetTowardPass() + drift >= looking_offset_m_;
   }
 
   /// Whether the car's front is beside the blockage within `margin_m`: from there on the
