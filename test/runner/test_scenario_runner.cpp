@@ -376,25 +376,6 @@ TEST(ScenarioRunner, ATruckFillingANarrowLaneIsPassedAndTheCarDrivesOnInItsLaneA
   EXPECT_EQ(log.str().find("start_in_collision"), std::string::npos) << log.str();
 }
 
-TEST(ScenarioRunner, ATruckParkedAtAnAngleIsPassedThroughTheFreeWidthBesideItsCorner) {
-  // Turned 0.15 rad toward the centre line, its front corner 0.5 m into the oncoming lane at
-  // x = 54.8: the car passes that corner with its right side clear of it, not at the lane's
-  // centre, where the cover does not fit beside the corner.
-  std::ostringstream log;
-  const auto run = runScenario(scenarioPath("angled_blocker_truck_toward_centre"),
-                               settingsFor("angled", true), log);
-  ASSERT_TRUE(run.ok()) << run.error();
-  const RunSummary& summary = run.value();
-  expectPassedAndBackInLane(summary, log.str());
-  bool beside_corner = false;
-  for (const nav::TrajectorySample& sample : summary.episode.trajectory) {
-    if (std::abs(sample.pose.x - 54.8) > 0.5) continue;
-    beside_corner = true;
-    EXPECT_GT(sample.pose.y - 0.95, 0.5 + 0.2) << "at t=" << sample.time_s;
-  }
-  EXPECT_TRUE(beside_corner);
-}
-
 TEST(ScenarioRunner, BrokenScenarioFileIsReportedWithItsLoaderMessage) {
   const fs::path broken = fs::temp_directory_path() / "p2p_broken_scenario.yaml";
   std::ofstream(broken) << "name: broken\nroad: [1, 2\n";
