@@ -17,7 +17,7 @@ const std::vector<std::string>& sceneFamilies() {
       "pedestrian",     "slow_traffic",      "curve",         "three_lane",
       "closed",         "traffic_side",      "four_lane",     "multi_incident",
       "moving_blocker", "invading_oncoming", "cyclist_group", "end_on_vehicles",
-      "sharp_bend",     "staggered_closure"};
+      "sharp_bend",     "staggered_closure", "lane_width",    "angled_blocker"};
   return families;
 }
 
@@ -373,7 +373,9 @@ Family familyBuilder(const std::string& name) {
       {"cyclist_group", scenes::cyclistGroup},
       {"end_on_vehicles", scenes::endOnVehicles},
       {"sharp_bend", scenes::sharpBend},
-      {"staggered_closure", scenes::staggeredClosure}};
+      {"staggered_closure", scenes::staggeredClosure},
+      {"lane_width", scenes::laneWidth},
+      {"angled_blocker", scenes::angledBlocker}};
   for (const auto& [known, builder] : kFamilies) {
     if (known == name) return builder;
   }

@@ -35,7 +35,12 @@ namespace p2p::eval {
 ///   sharp_bend      one bend of 20–90°, as an arc or a sharp vertex the road rounds, clear or
 ///                   with a vehicle parked in our lane on it or after it;
 ///   staggered_closure our lane closed, then the oncoming lane 24–45 m on (the car returns
-///                   between: a pass) or 2–8 m on (no room to return: the operator).
+///                   between: a pass) or 2–8 m on (no room to return: the operator);
+///   lane_width      lanes 2.75 to 3.75 m wide: a blocker anywhere across our lane, or a car
+///                   parked on a wide shoulder;
+///   angled_blocker  a blocker in our lane turned up to 0.4 rad from the road, its corner
+///                   leaving room to pass beside it, or (a fifth) a long vehicle turned
+///                   across the road leaving none (the operator's case).
 const std::vector<std::string>& sceneFamilies();
 
 /// `count` scenes from `seed`, deterministic: scene i depends only on (seed, i, family), so
