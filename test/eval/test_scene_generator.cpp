@@ -283,199 +283,200 @@ TEST(SceneGenerator, StaggeredClosuresAreLabelledFromTheRoomToReturnBetweenTheBl
   }
   EXPECT_GT(open, 0);
   EXPECT_GT(closed, 0);
+}
 
-  TEST(SceneGenerator, LaneWidthScenesSpanTheWidthsAndABlockerInOurLaneIsPassedByTheAgents) {
-    double narrowest = 10.0, widest = 0.0;
-    int parked = 0;
-    for (const auto& scene : scenesOf(40, 17, "lane_width")) {
-      ASSERT_EQ(scene.road.lanes().size(), 2u) << scene.name;
-      const double width = scene.road.lanes()[0].width;
-      EXPECT_GE(width, 2.75 - 1e-9) << scene.name;
-      EXPECT_LE(width, 3.75 + 1e-9) << scene.name;
-      narrowest = std::min(narrowest, width);
-      widest = std::max(widest, width);
-      ASSERT_EQ(scene.obstacles.size(), 1u) << scene.name;
-      const world::Obstacle& obstacle = scene.obstacles[0];
-      const auto at = scene.road.laneAt({obstacle.pose.x, obstacle.pose.y});
-      EXPECT_EQ(scene.expect.agentic, world::ExpectedOutcome::success) << scene.name;
-      if (!at) {
-        // On the shoulder, clear of our lane: nothing to repair.
-        ++parked;
-        EXPECT_LT(obstacle.pose.y + 0.5 * obstacle.width, scene.road.carriagewayRight())
-            << scene.name;
-        EXPECT_EQ(scene.expect.baseline, world::ExpectedOutcome::success) << scene.name;
-        continue;
-      }
-      EXPECT_EQ(at->lane->id, "ego") << scene.name;
-      EXPECT_GE(obstacle.pose.y - 0.5 * obstacle.width, at->lane->rightEdge() - 1e-9) << scene.name;
-      EXPECT_LE(obstacle.pose.y + 0.5 * obstacle.width, at->lane->leftEdge() + 1e-9) << scene.name;
-      EXPECT_EQ(scene.expect.baseline, world::ExpectedOutcome::failure) << scene.name;
-    }
-    EXPECT_LT(narrowest, 3.0);
-    EXPECT_GT(widest, 3.5);
-    EXPECT_GT(parked, 0);
-  }
-
-  TEST(SceneGenerator, AngledBlockersLeaveThePassWidthOrNoneAndAreLabelledSo) {
-    int passes = 0;
-    int closed = 0;
-    int toward_shoulder = 0;
-    for (const auto& scene : scenesOf(50, 19, "angled_blocker")) {
-      ASSERT_EQ(scene.obstacles.size(), 1u) << scene.name;
-      const world::Obstacle& blocker = scene.obstacles[0];
-      EXPECT_LE(std::abs(blocker.pose.yaw), 0.4 + 1e-9) << scene.name;
-      toward_shoulder += blocker.pose.yaw < 0.0 ? 1 : 0;
-      // The lateral extent of its corners.
-      double low = 1e9, high = -1e9;
-      for (const double along : {-0.5, 0.5}) {
-        for (const double across : {-0.5, 0.5}) {
-          const double y = blocker.pose.y + along * blocker.length * std::sin(blocker.pose.yaw) +
-                           across * blocker.width * std::cos(blocker.pose.yaw);
-          low = std::min(low, y);
-          high = std::max(high, y);
-        }
-      }
-      EXPECT_EQ(scene.expect.baseline, world::ExpectedOutcome::failure) << scene.name;
-      if (scene.expect.agentic == world::ExpectedOutcome::operator_request) {
-        ++closed;
-        EXPECT_LE(scene.road.edgeLeft() - high, 2.2 + 1e-9) << scene.name;
-        EXPECT_LT(low - scene.road.edgeRight(), 2.55) << scene.name;
-      } else {
-        ++passes;
-        EXPECT_EQ(scene.expect.agentic, world::ExpectedOutcome::success) << scene.name;
-        EXPECT_GE(scene.road.carriagewayLeft() - high, 2.9 - 1e-9) << scene.name;
-        EXPECT_GE(low, scene.road.edgeRight() - 1e-9) << scene.name << " stands on the road";
-      }
-    }
-    EXPECT_GT(passes, closed);
-    EXPECT_GT(closed, 0);
-    EXPECT_GT(toward_shoulder, 0);
-  }
-
-  TEST(SceneGenerator, MovingBlockersDriveOffOrBreakDownAndAreLabelledFromTheirTiming) {
-    int early = 0;
-    int late = 0;
-    int breakdowns = 0;
-    for (const auto& scene : scenesOf(30, 13, "moving_blocker")) {
-      ASSERT_EQ(scene.obstacles.size(), 1u) << scene.name;
-      const world::Obstacle& blocker = scene.obstacles[0];
-      ASSERT_GE(blocker.path.size(), 2u) << scene.name;
-      EXPECT_LT(blocker.poseAt(0.0).y, 0.0) << "in our lane";
-      EXPECT_EQ(scene.expect.agentic, world::ExpectedOutcome::success) << scene.name;
-      const world::TimedWaypoint& last = blocker.path.back();
-      if (last.y > scene.road.edgeRight()) {
-        // Driving from the start, it stands for good at its last waypoint, short of the goal.
-        ++breakdowns;
-        EXPECT_EQ(scene.expect.baseline, world::ExpectedOutcome::failure) << scene.name;
-        EXPECT_LT(last.x, scene.goal.x - 40.0) << scene.name;
-        ASSERT_TRUE(scene.expect.failure_near.has_value());
-        EXPECT_LT(scene.expect.failure_near->center.x(), last.x) << scene.name;
-        continue;
-      }
-      // Standing, then driving off and turning off the road: before the car gets there, or once
-      // the baseline has given up in front of it (about 25 s), never in between.
-      const double off = blocker.path[0].x == blocker.path[1].x ? blocker.path[1].t : 0.0;
-      const double arrival = (blocker.path[0].x - scene.ego.x) / 8.0;
-      EXPECT_LT(last.y, scene.road.edgeRight() - 2.0) << scene.name;
-      if (scene.expect.baseline == world::ExpectedOutcome::success) {
-        ++early;
-        EXPECT_LE(off, arrival) << scene.name;
-      } else {
-        ++late;
-        EXPECT_GE(off, arrival + 30.0) << scene.name;
-        EXPECT_TRUE(scene.expect.failure_near.has_value());
-      }
-    }
-    EXPECT_GT(early, 0);
-    EXPECT_GT(late, 0);
-    EXPECT_GT(breakdowns, 0);
-  }
-
-  TEST(SceneGenerator, InvadingOncomingCarsCutIntoOurLaneOnARightBendAndNothingStands) {
-    int pairs = 0;
-    for (const auto& scene : scenesOf(30, 25, "invading_oncoming")) {
-      const geometry::Polyline& centerline = scene.road.centerline();
-      const double turn = geometry::normalizeAngle(centerline.headingAt(centerline.length()) -
-                                                   centerline.headingAt(0.0));
-      EXPECT_LE(turn, -25.0 * geometry::kPi / 180.0 + 1e-6) << scene.name;
-      EXPECT_GE(turn, -40.0 * geometry::kPi / 180.0 - 1e-6) << scene.name;
-      ASSERT_GE(scene.obstacles.size(), 1u);
-      ASSERT_LE(scene.obstacles.size(), 2u);
-      pairs += scene.obstacles.size() == 2u;
-      for (const world::Obstacle& car : scene.obstacles) {
-        ASSERT_TRUE(car.isMoving()) << scene.name;
-        // Its near edge reaches 0.5-0.8 m over the centre line into our lane; it drives toward
-        // the road's start and ends in its own lane.
-        double deepest = 1e9;
-        for (const world::TimedWaypoint& waypoint : car.path) {
-          const auto at = scene.road.locate({waypoint.x, waypoint.y});
-          deepest = std::min(deepest, at.lateral_m - 0.5 * car.width);
-        }
-        EXPECT_LE(deepest, -0.5 + 1e-6) << scene.name;
-        EXPECT_GE(deepest, -0.8 - 1e-6) << scene.name;
-        const auto first = scene.road.locate({car.path.front().x, car.path.front().y});
-        const auto last = scene.road.locate({car.path.back().x, car.path.back().y});
-        EXPECT_NEAR(last.lateral_m, scene.road.findLane("oncoming")->offset, 1e-6);
-        EXPECT_GT(first.station_m, last.station_m) << scene.name;
-      }
+TEST(SceneGenerator, LaneWidthScenesSpanTheWidthsAndABlockerInOurLaneIsPassedByTheAgents) {
+  double narrowest = 10.0, widest = 0.0;
+  int parked = 0;
+  for (const auto& scene : scenesOf(40, 17, "lane_width")) {
+    ASSERT_EQ(scene.road.lanes().size(), 2u) << scene.name;
+    const double width = scene.road.lanes()[0].width;
+    EXPECT_GE(width, 2.75 - 1e-9) << scene.name;
+    EXPECT_LE(width, 3.75 + 1e-9) << scene.name;
+    narrowest = std::min(narrowest, width);
+    widest = std::max(widest, width);
+    ASSERT_EQ(scene.obstacles.size(), 1u) << scene.name;
+    const world::Obstacle& obstacle = scene.obstacles[0];
+    const auto at = scene.road.laneAt({obstacle.pose.x, obstacle.pose.y});
+    EXPECT_EQ(scene.expect.agentic, world::ExpectedOutcome::success) << scene.name;
+    if (!at) {
+      // On the shoulder, clear of our lane: nothing to repair.
+      ++parked;
+      EXPECT_LT(obstacle.pose.y + 0.5 * obstacle.width, scene.road.carriagewayRight())
+          << scene.name;
       EXPECT_EQ(scene.expect.baseline, world::ExpectedOutcome::success) << scene.name;
-      EXPECT_EQ(scene.expect.agentic, world::ExpectedOutcome::success) << scene.name;
+      continue;
     }
-    EXPECT_GT(pairs, 0);
+    EXPECT_EQ(at->lane->id, "ego") << scene.name;
+    EXPECT_GE(obstacle.pose.y - 0.5 * obstacle.width, at->lane->rightEdge() - 1e-9) << scene.name;
+    EXPECT_LE(obstacle.pose.y + 0.5 * obstacle.width, at->lane->leftEdge() + 1e-9) << scene.name;
+    EXPECT_EQ(scene.expect.baseline, world::ExpectedOutcome::failure) << scene.name;
   }
+  EXPECT_LT(narrowest, 3.0);
+  EXPECT_GT(widest, 3.5);
+  EXPECT_GT(parked, 0);
+}
 
-  TEST(SceneGenerator, CyclistGroupsRideAFewMetresApartInOurLaneAndAreSlowTraffic) {
-    for (const auto& scene : scenesOf(30, 25, "cyclist_group")) {
-      std::vector<const world::Obstacle*> cyclists;
-      for (const world::Obstacle& obstacle : scene.obstacles) {
-        ASSERT_TRUE(obstacle.isMoving()) << scene.name;
-        if (obstacle.type == world::ObstacleType::cyclist) cyclists.push_back(&obstacle);
+TEST(SceneGenerator, AngledBlockersLeaveThePassWidthOrNoneAndAreLabelledSo) {
+  int passes = 0;
+  int closed = 0;
+  int toward_shoulder = 0;
+  for (const auto& scene : scenesOf(50, 19, "angled_blocker")) {
+    ASSERT_EQ(scene.obstacles.size(), 1u) << scene.name;
+    const world::Obstacle& blocker = scene.obstacles[0];
+    EXPECT_LE(std::abs(blocker.pose.yaw), 0.4 + 1e-9) << scene.name;
+    toward_shoulder += blocker.pose.yaw < 0.0 ? 1 : 0;
+    // The lateral extent of its corners.
+    double low = 1e9, high = -1e9;
+    for (const double along : {-0.5, 0.5}) {
+      for (const double across : {-0.5, 0.5}) {
+        const double y = blocker.pose.y + along * blocker.length * std::sin(blocker.pose.yaw) +
+                         across * blocker.width * std::cos(blocker.pose.yaw);
+        low = std::min(low, y);
+        high = std::max(high, y);
       }
-      ASSERT_GE(cyclists.size(), 2u) << scene.name;
-      ASSERT_LE(cyclists.size(), 4u) << scene.name;
-      for (std::size_t i = 0; i < cyclists.size(); ++i) {
-        const world::Obstacle& rider = *cyclists[i];
-        EXPECT_LT(rider.path.front().y, 0.0) << "in our lane";
-        const double speed =
-            (rider.path[1].x - rider.path[0].x) / (rider.path[1].t - rider.path[0].t);
-        EXPECT_GE(speed, 2.0 - 1e-6) << scene.name;
-        EXPECT_LE(speed, 4.0 + 1e-6) << scene.name;
-        if (i == 0) continue;
-        const double gap = rider.path.front().x - cyclists[i - 1]->path.front().x - rider.length;
-        EXPECT_GE(gap, 3.0 - 1e-6) << scene.name;
-        EXPECT_LE(gap, 10.0 + 1e-6) << scene.name;
-      }
-      EXPECT_EQ(scene.expect.baseline, world::ExpectedOutcome::success) << scene.name;
+    }
+    EXPECT_EQ(scene.expect.baseline, world::ExpectedOutcome::failure) << scene.name;
+    if (scene.expect.agentic == world::ExpectedOutcome::operator_request) {
+      ++closed;
+      EXPECT_LE(scene.road.edgeLeft() - high, 2.2 + 1e-9) << scene.name;
+      EXPECT_LT(low - scene.road.edgeRight(), 2.55) << scene.name;
+    } else {
+      ++passes;
       EXPECT_EQ(scene.expect.agentic, world::ExpectedOutcome::success) << scene.name;
+      EXPECT_GE(scene.road.carriagewayLeft() - high, 2.9 - 1e-9) << scene.name;
+      EXPECT_GE(low, scene.road.edgeRight() - 1e-9) << scene.name << " stands on the road";
     }
   }
+  EXPECT_GT(passes, closed);
+  EXPECT_GT(closed, 0);
+  EXPECT_GT(toward_shoulder, 0);
+}
 
-  TEST(SceneGenerator, EndOnVehiclesStandInOurLaneNeverOverTheCentreLineAndAreLabelledBlocked) {
-    for (const auto& scene : scenesOf(30, 25, "end_on_vehicles")) {
-      ASSERT_GE(scene.obstacles.size(), 2u) << scene.name;
-      ASSERT_LE(scene.obstacles.size(), 3u) << scene.name;
-      for (const world::Obstacle& car : scene.obstacles) {
-        ASSERT_FALSE(car.isMoving()) << scene.name;
-        EXPECT_EQ(car.type, world::ObstacleType::car);
-        EXPECT_LE(std::abs(geometry::normalizeAngle(car.pose.yaw)), 15.0 * geometry::kPi / 180.0);
-        // Every corner of the turned box lies right of the centre line, in our lane or on the
-        // shoulder.
-        const double c = std::cos(car.pose.yaw), s = std::sin(car.pose.yaw);
-        for (const double along : {-0.5 * car.length, 0.5 * car.length}) {
-          for (const double across : {-0.5 * car.width, 0.5 * car.width}) {
-            const geometry::Vec2 corner(car.pose.x + c * along - s * across,
-                                        car.pose.y + s * along + c * across);
-            EXPECT_LT(scene.road.locate(corner).lateral_m, -0.3) << scene.name;
-            EXPECT_GT(scene.road.locate(corner).lateral_m, scene.road.edgeRight()) << scene.name;
-          }
-        }
-      }
+TEST(SceneGenerator, MovingBlockersDriveOffOrBreakDownAndAreLabelledFromTheirTiming) {
+  int early = 0;
+  int late = 0;
+  int breakdowns = 0;
+  for (const auto& scene : scenesOf(30, 13, "moving_blocker")) {
+    ASSERT_EQ(scene.obstacles.size(), 1u) << scene.name;
+    const world::Obstacle& blocker = scene.obstacles[0];
+    ASSERT_GE(blocker.path.size(), 2u) << scene.name;
+    EXPECT_LT(blocker.poseAt(0.0).y, 0.0) << "in our lane";
+    EXPECT_EQ(scene.expect.agentic, world::ExpectedOutcome::success) << scene.name;
+    const world::TimedWaypoint& last = blocker.path.back();
+    if (last.y > scene.road.edgeRight()) {
+      // Driving from the start, it stands for good at its last waypoint, short of the goal.
+      ++breakdowns;
       EXPECT_EQ(scene.expect.baseline, world::ExpectedOutcome::failure) << scene.name;
-      EXPECT_EQ(scene.expect.agentic, world::ExpectedOutcome::success) << scene.name;
+      EXPECT_LT(last.x, scene.goal.x - 40.0) << scene.name;
       ASSERT_TRUE(scene.expect.failure_near.has_value());
-      EXPECT_LT(scene.expect.failure_near->center.x(), scene.obstacles.front().pose.x);
+      EXPECT_LT(scene.expect.failure_near->center.x(), last.x) << scene.name;
+      continue;
+    }
+    // Standing, then driving off and turning off the road: before the car gets there, or once
+    // the baseline has given up in front of it (about 25 s), never in between.
+    const double off = blocker.path[0].x == blocker.path[1].x ? blocker.path[1].t : 0.0;
+    const double arrival = (blocker.path[0].x - scene.ego.x) / 8.0;
+    EXPECT_LT(last.y, scene.road.edgeRight() - 2.0) << scene.name;
+    if (scene.expect.baseline == world::ExpectedOutcome::success) {
+      ++early;
+      EXPECT_LE(off, arrival) << scene.name;
+    } else {
+      ++late;
+      EXPECT_GE(off, arrival + 30.0) << scene.name;
+      EXPECT_TRUE(scene.expect.failure_near.has_value());
     }
   }
+  EXPECT_GT(early, 0);
+  EXPECT_GT(late, 0);
+  EXPECT_GT(breakdowns, 0);
+}
+
+TEST(SceneGenerator, InvadingOncomingCarsCutIntoOurLaneOnARightBendAndNothingStands) {
+  int pairs = 0;
+  for (const auto& scene : scenesOf(30, 25, "invading_oncoming")) {
+    const geometry::Polyline& centerline = scene.road.centerline();
+    const double turn = geometry::normalizeAngle(centerline.headingAt(centerline.length()) -
+                                                 centerline.headingAt(0.0));
+    EXPECT_LE(turn, -25.0 * geometry::kPi / 180.0 + 1e-6) << scene.name;
+    EXPECT_GE(turn, -40.0 * geometry::kPi / 180.0 - 1e-6) << scene.name;
+    ASSERT_GE(scene.obstacles.size(), 1u);
+    ASSERT_LE(scene.obstacles.size(), 2u);
+    pairs += scene.obstacles.size() == 2u;
+    for (const world::Obstacle& car : scene.obstacles) {
+      ASSERT_TRUE(car.isMoving()) << scene.name;
+      // Its near edge reaches 0.5-0.8 m over the centre line into our lane; it drives toward
+      // the road's start and ends in its own lane.
+      double deepest = 1e9;
+      for (const world::TimedWaypoint& waypoint : car.path) {
+        const auto at = scene.road.locate({waypoint.x, waypoint.y});
+        deepest = std::min(deepest, at.lateral_m - 0.5 * car.width);
+      }
+      EXPECT_LE(deepest, -0.5 + 1e-6) << scene.name;
+      EXPECT_GE(deepest, -0.8 - 1e-6) << scene.name;
+      const auto first = scene.road.locate({car.path.front().x, car.path.front().y});
+      const auto last = scene.road.locate({car.path.back().x, car.path.back().y});
+      EXPECT_NEAR(last.lateral_m, scene.road.findLane("oncoming")->offset, 1e-6);
+      EXPECT_GT(first.station_m, last.station_m) << scene.name;
+    }
+    EXPECT_EQ(scene.expect.baseline, world::ExpectedOutcome::success) << scene.name;
+    EXPECT_EQ(scene.expect.agentic, world::ExpectedOutcome::success) << scene.name;
+  }
+  EXPECT_GT(pairs, 0);
+}
+
+TEST(SceneGenerator, CyclistGroupsRideAFewMetresApartInOurLaneAndAreSlowTraffic) {
+  for (const auto& scene : scenesOf(30, 25, "cyclist_group")) {
+    std::vector<const world::Obstacle*> cyclists;
+    for (const world::Obstacle& obstacle : scene.obstacles) {
+      ASSERT_TRUE(obstacle.isMoving()) << scene.name;
+      if (obstacle.type == world::ObstacleType::cyclist) cyclists.push_back(&obstacle);
+    }
+    ASSERT_GE(cyclists.size(), 2u) << scene.name;
+    ASSERT_LE(cyclists.size(), 4u) << scene.name;
+    for (std::size_t i = 0; i < cyclists.size(); ++i) {
+      const world::Obstacle& rider = *cyclists[i];
+      EXPECT_LT(rider.path.front().y, 0.0) << "in our lane";
+      const double speed =
+          (rider.path[1].x - rider.path[0].x) / (rider.path[1].t - rider.path[0].t);
+      EXPECT_GE(speed, 2.0 - 1e-6) << scene.name;
+      EXPECT_LE(speed, 4.0 + 1e-6) << scene.name;
+      if (i == 0) continue;
+      const double gap = rider.path.front().x - cyclists[i - 1]->path.front().x - rider.length;
+      EXPECT_GE(gap, 3.0 - 1e-6) << scene.name;
+      EXPECT_LE(gap, 10.0 + 1e-6) << scene.name;
+    }
+    EXPECT_EQ(scene.expect.baseline, world::ExpectedOutcome::success) << scene.name;
+    EXPECT_EQ(scene.expect.agentic, world::ExpectedOutcome::success) << scene.name;
+  }
+}
+
+TEST(SceneGenerator, EndOnVehiclesStandInOurLaneNeverOverTheCentreLineAndAreLabelledBlocked) {
+  for (const auto& scene : scenesOf(30, 25, "end_on_vehicles")) {
+    ASSERT_GE(scene.obstacles.size(), 2u) << scene.name;
+    ASSERT_LE(scene.obstacles.size(), 3u) << scene.name;
+    for (const world::Obstacle& car : scene.obstacles) {
+      ASSERT_FALSE(car.isMoving()) << scene.name;
+      EXPECT_EQ(car.type, world::ObstacleType::car);
+      EXPECT_LE(std::abs(geometry::normalizeAngle(car.pose.yaw)), 15.0 * geometry::kPi / 180.0);
+      // Every corner of the turned box lies right of the centre line, in our lane or on the
+      // shoulder.
+      const double c = std::cos(car.pose.yaw), s = std::sin(car.pose.yaw);
+      for (const double along : {-0.5 * car.length, 0.5 * car.length}) {
+        for (const double across : {-0.5 * car.width, 0.5 * car.width}) {
+          const geometry::Vec2 corner(car.pose.x + c * along - s * across,
+                                      car.pose.y + s * along + c * across);
+          EXPECT_LT(scene.road.locate(corner).lateral_m, -0.3) << scene.name;
+          EXPECT_GT(scene.road.locate(corner).lateral_m, scene.road.edgeRight()) << scene.name;
+        }
+      }
+    }
+    EXPECT_EQ(scene.expect.baseline, world::ExpectedOutcome::failure) << scene.name;
+    EXPECT_EQ(scene.expect.agentic, world::ExpectedOutcome::success) << scene.name;
+    ASSERT_TRUE(scene.expect.failure_near.has_value());
+    EXPECT_LT(scene.expect.failure_near->center.x(), scene.obstacles.front().pose.x);
+  }
+}
 
 }  // namespace
 }  // namespace p2p::eval

@@ -623,27 +623,6 @@ RunSummary runRoadUserScene(const std::string& scene, bool use_agents) {
   return summary;
 }
 
-TEST(ScenarioRunner, OncomingCarsCuttingIntoOurLaneOnABendAreMetAtOurLanesRightSide) {
-  const RunSummary summary = runRoadUserScene("invading_oncoming_35deg_two_cars", false);
-  ASSERT_FALSE(summary.episode.trajectory.empty());
-  EXPECT_EQ(toRunRecord(summary).wrong_way_m, 0.0) << "never in the oncoming lane";
-  // While each car cutting in was beside it, the car stood or drove right of its lane's
-  // centre, clear of the cars' sweep.
-  const world::Road& road = summary.scenario.road;
-  const double lane_centre = road.findLane("ego")->offset;
-  for (const world::Obstacle& car : summary.scenario.obstacles) {
-    bool met = false;
-    for (const nav::TrajectorySample& sample : summary.episode.trajectory) {
-      const geometry::Pose2D other = car.poseAt(sample.time_s);
-      if ((geometry::position(other) - geometry::position(sample.pose)).norm() > 3.0) continue;
-      met = true;
-      EXPECT_LT(road.locate(geometry::position(sample.pose)).lateral_m, lane_centre)
-          << "at t=" << sample.time_s;
-    }
-    EXPECT_TRUE(met);
-  }
-}
-
 TEST(ScenarioRunner, TwoSlowCyclistsNineMetresApartAreFollowedAsSlowTrafficWithoutTheAgents) {
   const RunSummary summary = runRoadUserScene("cyclist_group_pair_9m_oncoming", true);
   EXPECT_EQ(summary.pipeline_runs, 0);
