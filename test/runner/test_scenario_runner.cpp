@@ -715,16 +715,18 @@ TEST(ScenarioRunner, AGoalInTheOncomingLaneIsUnusableInputAsTheNavigatorRefusesI
 }
 
 /// A model that answers every scene with a patch that fails: by default at once.
+/// By default a patch that stands and waits, then fails: verification finds it unresolved
+/// (it only waited) and swaps it, so its failure happens in the run.
 std::vector<agents::testing::ScriptedReply> failingPatchScript(
     const std::string& patch =
-        R"({"xml": "<BehaviorTree ID='FailAtOnce'><AlwaysFailure/></BehaviorTree>"})") {
+        R"({"xml": "<BehaviorTree ID='WaitThenFail'><Sequence><Wait wait_duration='2'/><AlwaysFailure/></Sequence></BehaviorTree>"})") {
   using agents::testing::completionBody;
   const std::string scene =
       R"({"objects": [{"symbol": "T", "track": "T1", "type": "truck", "lane": "ego", "distance_m": 5,
                        "lateral_m": 0, "description": "a truck"}], "relations": [],
           "verification": "seen", "confidence": 90, "isCritical": true,
           "issueExplanation": "the lane is blocked", "sceneDescription": "a truck ahead"})";
-  const std::string plan = R"({"reasoning": "try", "subgoals": ["Fail at once."]})";
+  const std::string plan = R"({"reasoning": "try", "subgoals": ["Wait, then fail."]})";
   return {
       {200, completionBody(scene, "stop", 10, 10)}, {200, completionBody(plan, "stop", 10, 10)},
       {200, completionBody(patch, "stop", 10, 10)}, {200, completionBody(scene, "stop", 10, 10)},
