@@ -39,11 +39,8 @@ bool isPassingOutcome(CopyEnding outcome) {
 }
 
 bool CopyOutcome::onlyWaited() const {
-  // A patch that fails within a second of the swap failed at its start: it waited for
-  // nothing, and swapped it would fail the same way.
-  constexpr double kLeastWait_s = 1.0;
-  const bool waited_then_failed = outcome == CopyEnding::patch_failed && end_time_s >= kLeastWait_s;
-  return !passed && stood_still && (waited_then_failed || outcome == CopyEnding::patch_unfinished);
+  return !passed && stood_still &&
+         (outcome == CopyEnding::patch_failed || outcome == CopyEnding::patch_unfinished);
 }
 
 bool Verdict::passed() const {
