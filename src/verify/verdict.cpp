@@ -39,8 +39,11 @@ bool isPassingOutcome(CopyEnding outcome) {
 }
 
 bool CopyOutcome::onlyWaited() const {
-  return !passed && stood_still &&
-         (outcome == CopyEnding::patch_failed || outcome == CopyEnding::patch_unfinished);
+  // A patch that fails within a second of the swap failed at its start: it waited for
+  // nothing, and swapped it would fail the same way.
+  constexpr double kLeastWait_s = 1.0;
+  const bool waited_then_failed = outcome == CopyEnding::patch_failed && end_time_s >= kLeastWait_s;
+  return !passed && stood_still && (waited_then_failed || outcome == CopyEnding::patch_unfinished);
 }
 
 bool Verdict::passed() const {

@@ -727,6 +727,13 @@ TEST(Verifier, APatchThatOnlyWaitsForWhatThePerceivedWorldNeverChangesIsUnresolv
     EXPECT_TRUE(copy.stood_still);
     EXPECT_EQ(copy.leaf, "IsLaneClear") << "the last attempt's failing check";
   }
+  // Failing at once is not waiting, though the car stands: the patch is not swapped so.
+  const Verification at_once =
+      verifyAndTune(world, patch("<IsLaneClear lane=\"ego\" distance_ahead=\"30\"/>"),
+                    navigationFactory(), verifierSettings(4));
+  EXPECT_EQ(at_once.decision, Decision::rejected) << at_once.reason();
+  EXPECT_TRUE(at_once.verdict.copies.front().stood_still);
+  EXPECT_LT(at_once.verdict.copies.front().end_time_s, 1.0);
   // Driving into the truck is not waiting: it stops short of it, blocked, having moved.
   const Verdict blocked = verifyPatch(
       world, patch("<DriveOnHeading dist_to_travel=\"30\" speed=\"2\"/>"), verifierSettings(4));

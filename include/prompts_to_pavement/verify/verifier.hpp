@@ -194,7 +194,9 @@ struct Verdict {
   int passedCount() const;
   /// The copies rolled out to their end (all but the not_run ones).
   int ranCount() const;
-  /// Some copy failed, and in every failed copy the car only stood and waited.
+  /// Some copy failed, and in every failed copy the car only stood and waited: it did not
+  /// finish, or failed after waiting at least a second (a patch that fails at its start is
+  /// no wait).
   bool onlyWaited() const;
   /// The distinct findings of the failed copies, most frequent first, each with its count.
   std::vector<std::string> findings() const;
