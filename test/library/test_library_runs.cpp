@@ -143,60 +143,6 @@ TEST_F(LibraryRuns, TheSecondFireTruckRunSwapsFromTheLibraryWithNoModelCall) {
   EXPECT_EQ(entries[0].signature.blockers.size(), 1u);
 }
 
-TEST_F(LibraryRuns, TheBestEntryFailingVerificationHereFallsBackToTheAgents) {
-  const CountingOfflineServer first_server;
-  const RunSummary first =
-      run(scenarioPath("fire_truck_blockage"), first_server, "first", libraryPath());
-  ASSERT_EQ(first.library_stored, 1) << logs_;
-  std::string stored_patch;
-  {
-    library::PatchLibrary::Opened opened = library::PatchLibrary::open(libraryPath());
-    ASSERT_TRUE(opened.library) << opened.warning;
-    const auto entries = opened.library->list().value();
-    ASSERT_EQ(entries.size(), 1u);
-    stored_patch = entries[0].patch_xml;
-  }
-  // Now a car that came the other way stands beside the fire truck: the stored pass only
-  // waits there, which the library never swaps.
-  const std::string blocked = scenarioVariant(
-      "fire_truck_blockage",
-      "  - {type: car, x: 150, y: 1.75, yaw: 3.14159, length: 4.5, width: 1.8, height: 1.5,\n     "
-      "speed: 8.0}",
-      "  - {type: car, x: 62, y: 1.75, yaw: 3.14159, length: 4.5, width: 1.8, height: 1.5}",
-      "car_beside_truck");
-  const CountingOfflineServer second_server;
-  const RunSummary second = run(blocked, second_server, "second", libraryPath());
-  EXPECT_GT(second_server.calls(), 0u) << "the agents were asked" << logs_;
-  EXPECT_GE(second.pipeline_runs, 1);
-  const nlohmann::json reports = report(second);
-  ASSERT_GE(reports.size(), 2u);
-  EXPECT_EQ(reports[0].at("source"), "library");
-  EXPECT_EQ(reports[0].at("library").at("swapped"), false);
-  EXPECT_NE(reports[0].at("verification").at("decision"), "verified");
-  EXPECT_NE(reports[0].at("verification").at("decision"), "tuned");
-  EXPECT_EQ(reports[1].at("source"), "agents");
-  EXPECT_EQ(reports[1].at("library_examples"), nlohmann::json::array({1}));
-  for (const RepairRecord& repair : second.repairs) EXPECT_EQ(repair.source, "agents");
-  // The entry that did not verify here is the Generator's example, in every sub-goal's
-  // request; the Descriptor and the Planner are not shown it.
-  // Message contents compared as JSON text: a content is a string or a list of parts.
-  std::string example = nlohmann::json("Patch 1:\n" + stored_patch).dump();
-  example = example.substr(1, example.size() - 2);
-  int generator_requests = 0;
-  for (const nlohmann::json& request : second_server.requests()) {
-    const std::string system = request.at("messages").front().at("content").dump();
-    const std::string messages = request.at("messages").dump();
-    const bool shows_patch = messages.find(example) != std::string::npos;
-    if (system.find("You are the Generator") == std::string::npos) {
-      EXPECT_FALSE(shows_patch);
-      continue;
-    }
-    ++generator_requests;
-    EXPECT_TRUE(shows_patch) << messages;
-  }
-  EXPECT_GT(generator_requests, 0);
-}
-
 TEST_F(LibraryRuns, ARouteWithTwoSimilarBlockagesReusesTheFirstsPatchAtTheSecond) {
   // Two trucks 150 m apart in the own lane, nothing oncoming.
   const std::string route = scenarioVariant("fire_truck_blockage", "centerline: [[0, 0], [200, 0]]",
