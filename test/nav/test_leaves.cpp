@@ -413,14 +413,23 @@ TEST_F(PassObstacleTest, WaitsAndReplansWhileNoPathLeadsAround) {
   auto tree = build(R"(<PassObstacle lane="oncoming" wait_timeout="20"/>)");
   EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
   EXPECT_EQ(services_->wait_durations, std::vector<double>{20.0});
+  // Each attempt tries the pass lane's centre beside the blockage, then points 0.2 m further
+  // out, as far as the car's side may be over the line (0.4 m) on the other side: 0.8 m.
+  ASSERT_EQ(services_->planned_goals.size(), 5u);
+  for (std::size_t i = 0; i < 5; ++i) {
+    EXPECT_DOUBLE_EQ(services_->planned_goals[i].x, 64.0) << i;
+    EXPECT_NEAR(services_->planned_goals[i].y, 1.75 + 0.2 * static_cast<double>(i), 1e-9) << i;
+  }
   services_->time_s = 1.0;
   EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
-  EXPECT_EQ(services_->planned_goals.size(), 2u);
+  EXPECT_EQ(services_->planned_goals.size(), 10u)
+      << "it tries the same points again a second later";
   EXPECT_TRUE(services_->followed_paths.empty());
   services_->plan_result.error = PlanError::none;
   services_->time_s = 2.0;
   EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
-  EXPECT_EQ(services_->planned_goals.size(), 3u);
+  ASSERT_EQ(services_->planned_goals.size(), 11u);
+  EXPECT_DOUBLE_EQ(services_->planned_goals.back().y, 1.75) << "the centre, where a path leads";
   EXPECT_EQ(services_->followed_paths.size(), 1u);
 }
 
