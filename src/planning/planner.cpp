@@ -44,28 +44,28 @@ PlanResult Planner::plan(const geometry::Pose2D& start, const geometry::Pose2D& 
     return a.x == b.x && a.y == b.y && a.yaw == b.yaw;
   };
   {
-    std::lock_guard<std::mutex> lock(last_->mutex);
-    if (last_->answer && last_->costmap_revision == costmap.revision() &&
-        same(last_->start, start) && same(last_->goal, goal)) {
-      ++last_->repeated;
-      return *last_->answer;
+    std::lock_guard<std::mutex> lock(remembered_->mutex);
+    for (const RememberedQueries::Query& query : remembered_->queries) {
+      if (query.costmap_revision == costmap.revision() && same(query.start, start) &&
+          same(query.goal, goal)) {
+        ++remembered_->repeated;
+        return query.answer;
+      }
     }
   }
   bool out_of_time = false;
   PlanResult answer = search(start, goal, costmap, out_of_time);
   if (!out_of_time) {
-    std::lock_guard<std::mutex> lock(last_->mutex);
-    last_->start = start;
-    last_->goal = goal;
-    last_->costmap_revision = costmap.revision();
-    last_->answer = answer;
+    std::lock_guard<std::mutex> lock(remembered_->mutex);
+    remembered_->queries.push_back({start, goal, costmap.revision(), answer});
+    if (remembered_->queries.size() > kRememberedQueries) remembered_->queries.pop_front();
   }
   return answer;
 }
 
 std::size_t Planner::repeatedQueries() const {
-  std::lock_guard<std::mutex> lock(last_->mutex);
-  return last_->repeated;
+  std::lock_guard<std::mutex> lock(remembered_->mutex);
+  return remembered_->repeated;
 }
 
 PlanResult Planner::search(const geometry::Pose2D& start, const geometry::Pose2D& goal,

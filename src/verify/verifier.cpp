@@ -71,11 +71,16 @@ Verification verifyAndTune(const PerceivedWorld& world, const std::string& patch
        (ports.empty() ? std::string("no numeric port to search")
                       : "searching " + std::to_string(ports.size()) + " numeric port(s), up to " +
                             std::to_string(settings.max_search_candidates) + " setting(s)"));
+  // The search picks the passing setting with the largest clearance, and a screen's
+  // clearances are not the drive's (assumed_length 18 cleared more than 36 under the screen,
+  // less at the drive's samples): its trials roll every copy out at the drive's samples.
+  VerifierSettings search = settings;
+  search.screen_batch_size = 0;
   std::optional<Verdict> best;
   for (const TunablePort& port : ports) {
     for (double value : detail::candidateValues(port)) {
       if (static_cast<int>(verification.trials.size()) >= settings.max_search_candidates) break;
-      Verdict trial = verifyPatch(world, withPortValue(patch_xml, port, value), settings);
+      Verdict trial = verifyPatch(world, withPortValue(patch_xml, port, value), search);
       verification.trials.push_back({port.label(), port.value, value, trial.passedCount(),
                                      trial.ranCount(), trial.minClearance()});
       tell("verification: setting " + std::to_string(verification.trials.size()) + ", " +

@@ -204,16 +204,35 @@ TEST_F(PlannerFailures, ARepeatedQueryOverAnUnchangedCostmapIsAnsweredWithoutASe
   EXPECT_EQ(again.failure().message, first.failure().message);
   EXPECT_EQ(planner.repeatedQueries(), 1u);
 
-  // Another goal, a moved start, a changed costmap: searched again.
+  // Another goal is searched; then both are remembered (a pass tries several goals beside a
+  // blockage at each replan).
   EXPECT_TRUE(planner.plan(start_, {40.0, -1.75, 0.0}, costmap_).ok());
+  EXPECT_EQ(planner.repeatedQueries(), 1u);
   EXPECT_FALSE(planner.plan(start_, beyond, costmap_).ok());
+  EXPECT_TRUE(planner.plan(start_, {40.0, -1.75, 0.0}, costmap_).ok());
+  EXPECT_EQ(planner.repeatedQueries(), 3u);
+  // A moved start, a changed costmap: searched again.
   EXPECT_FALSE(planner.plan({start_.x + 1e-6, start_.y, start_.yaw}, beyond, costmap_).ok());
   costmap_.markBoxes({{{30.0, -1.75}, 0.0, 1.0, 1.0}});
   EXPECT_FALSE(planner.plan({start_.x + 1e-6, start_.y, start_.yaw}, beyond, costmap_).ok());
-  EXPECT_EQ(planner.repeatedQueries(), 1u);
+  EXPECT_EQ(planner.repeatedQueries(), 3u);
   const Planner copy = planner;
   EXPECT_FALSE(copy.plan({start_.x + 1e-6, start_.y, start_.yaw}, beyond, costmap_).ok());
-  EXPECT_EQ(planner.repeatedQueries(), 2u) << "copies share what they answered";
+  EXPECT_EQ(planner.repeatedQueries(), 4u) << "copies share what they answered";
+}
+
+TEST_F(PlannerFailures, TheOldestOfMoreRememberedQueriesThanItKeepsIsSearchedAgain) {
+  costmap_.markBoxes({{{60.0, -1.75}, 0.0, 10.0, 2.5}});
+  const Planner planner(settings_, &road_);
+  // 33 goals short of the truck, 0.5 m apart: one more than the planner remembers.
+  for (int i = 0; i <= 32; ++i) {
+    ASSERT_TRUE(planner.plan(start_, {30.0 + 0.5 * i, -1.75, 0.0}, costmap_).ok()) << i;
+  }
+  EXPECT_EQ(planner.repeatedQueries(), 0u);
+  EXPECT_TRUE(planner.plan(start_, {30.5, -1.75, 0.0}, costmap_).ok());
+  EXPECT_EQ(planner.repeatedQueries(), 1u) << "the second goal is still remembered";
+  EXPECT_TRUE(planner.plan(start_, {30.0, -1.75, 0.0}, costmap_).ok());
+  EXPECT_EQ(planner.repeatedQueries(), 1u) << "the first was forgotten";
 }
 
 TEST_F(PlannerFailures, AQueryTheWallTimeCutShortIsSearchedAgain) {

@@ -1,9 +1,9 @@
 #pragma once
 
 #include <cstdint>
+#include <deque>
 #include <memory>
 #include <mutex>
-#include <optional>
 #include <string>
 #include <variant>
 
@@ -95,24 +95,32 @@ class Planner {
   const PlannerSettings& settings() const { return settings_; }
 
   /// A query repeated from the same start to the same goal over a costmap of the same
-  /// revision is answered with the earlier answer, unless the wall-time safety net had ended
-  /// that search: the answer depends on nothing else, so a car standing in a world that does
-  /// not change does not search again (a tree replanning each second while it waits).
+  /// revision as one of the last kRememberedQueries is answered with the earlier answer,
+  /// unless the wall-time safety net had ended that search: the answer depends on nothing
+  /// else, so a car standing in a world that does not change does not search again (a tree
+  /// replanning each second while it waits, to each of the goals a pass tries beside a
+  /// blockage).
   PlanResult plan(const geometry::Pose2D& start, const geometry::Pose2D& goal,
                   const Costmap& costmap) const;
   /// How many queries were answered with an earlier answer.
   std::size_t repeatedQueries() const;
 
  private:
-  /// The last query answered by a search that the wall time did not cut short.
-  struct LastQuery {
+  /// Queries answered by a search that the wall time did not cut short, the newest last.
+  struct RememberedQueries {
+    struct Query {
+      geometry::Pose2D start;
+      geometry::Pose2D goal;
+      std::uint64_t costmap_revision = 0;
+      PlanResult answer;
+    };
     std::mutex mutex;
-    geometry::Pose2D start;
-    geometry::Pose2D goal;
-    std::uint64_t costmap_revision = 0;
-    std::optional<PlanResult> answer;
+    std::deque<Query> queries;
     std::size_t repeated = 0;
   };
+  /// Enough for the goals a pass tries beside a blockage in each of the copies that
+  /// verification rolls out at once.
+  static constexpr std::size_t kRememberedQueries = 32;
 
   PlanResult search(const geometry::Pose2D& start, const geometry::Pose2D& goal,
                     const Costmap& costmap, bool& out_of_time) const;
@@ -120,7 +128,7 @@ class Planner {
   PlannerSettings settings_;
   const world::Road* road_;
   /// Shared by copies, which have the same settings and road.
-  std::shared_ptr<LastQuery> last_ = std::make_shared<LastQuery>();
+  std::shared_ptr<RememberedQueries> remembered_ = std::make_shared<RememberedQueries>();
 };
 
 }  // namespace p2p::planning
