@@ -210,10 +210,16 @@ RepairLoop::LibraryLookup RepairLoop::reuseFromLibrary(const RepairRequest& requ
 
 RepairLoop::LibraryUpdate RepairLoop::patchEnded(const RepairOutcome& outcome,
                                                  library::ReuseEnding ending,
-                                                 const std::string& detail) const {
+                                                 const std::string& detail,
+                                                 std::size_t collisions_since_swap) const {
   if (!library_.library) return {};
+  std::string why = detail;
+  if (collisions_since_swap > 0) {
+    ending = library::ReuseEnding::collision;
+    why = std::to_string(collisions_since_swap) + " collision(s) since the swap; then " + detail;
+  }
   if (outcome.source == PatchSource::library && outcome.library_entry) {
-    const auto recorded = library_.library->recordReuse(*outcome.library_entry, ending, detail);
+    const auto recorded = library_.library->recordReuse(*outcome.library_entry, ending, why);
     if (!recorded) return {"patch library: warning: " + recorded.error(), std::nullopt};
     return {"patch library: entry #" + std::to_string(*outcome.library_entry) + " reuse ended " +
                 library::toString(ending) +

@@ -1,5 +1,6 @@
 #include "prompts_to_pavement/ros/trigger.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <iterator>
 #include <stdexcept>
@@ -202,6 +203,7 @@ Trigger::Trigger(ros::NodeHandle nh, ros::NodeHandle private_nh)
   status_sub_ = nh_.subscribe("bt/status", 5, &Trigger::onStatus, this);
   goal_sub_ = nh_.subscribe("bt/goal", 5, &Trigger::onGoal, this);
   odom_sub_ = nh_.subscribe("odom", 5, &Trigger::onOdom, this);
+  collisions_sub_ = nh_.subscribe("sim/collisions", 5, &Trigger::onCollisions, this);
   ROS_INFO(
       "trigger: agents at %s, model %s, %d pipeline runs per incident, failures only from %s, %s",
       config->endpoint.base_url.c_str(), config->endpoint.model.c_str(),
@@ -237,6 +239,11 @@ void Trigger::onScan(const sensor_msgs::LaserScan::ConstPtr& scan) {
 void Trigger::onOdom(const nav_msgs::Odometry& odom) {
   std::lock_guard<std::mutex> lock(mutex_);
   speed_m_s_ = odom.twist.twist.linear.x;
+}
+
+void Trigger::onCollisions(const std_msgs::Int32& count) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  collisions_ = count.data;
 }
 
 std::optional<verify::PerceivedWorld> Trigger::perceivedWorld() {
@@ -394,13 +401,17 @@ int Trigger::run(const Request& request) {
   if (load(outcome.patch_xml, request)) {
     std::lock_guard<std::mutex> lock(mutex_);
     pending_ = outcome;
+    collisions_at_swap_ = collisions_;
   }
   return outcome.pipeline_runs;
 }
 
 void Trigger::endPendingPatch(library::ReuseEnding ending, const std::string& detail) {
   if (!pending_) return;
-  const repair::RepairLoop::LibraryUpdate update = repair_->patchEnded(*pending_, ending, detail);
+  const std::size_t collisions_since_swap =
+      static_cast<std::size_t>(std::max(0, collisions_ - collisions_at_swap_));
+  const repair::RepairLoop::LibraryUpdate update =
+      repair_->patchEnded(*pending_, ending, detail, collisions_since_swap);
   pending_.reset();
   if (!update.line.empty()) ROS_INFO("trigger: %s", update.line.c_str());
 }

@@ -520,11 +520,7 @@ class ScenarioRun final : public repair::RepairListener {
   void retireDonePatch() {
     const std::optional<double> done_at = slot_.done();
     if (!done_at) return;
-    const bool collided =
-        episode_.services().simulation().collisionEvents().size() > collisions_at_swap_;
-    endPendingPatch(collided ? library::ReuseEnding::collision : library::ReuseEnding::succeeded,
-                    collided ? "a collision while the patch drove" : "its part succeeded",
-                    *done_at);
+    endPendingPatch(library::ReuseEnding::succeeded, "its part succeeded", *done_at);
     const bt::Result<bool> restored = slot_.restoreDefault();
     if (restored) startBtlog("default", *done_at);
     timeline_.add(*done_at, restored ? std::string(kSlotTreeId) +
@@ -540,12 +536,14 @@ class ScenarioRun final : public repair::RepairListener {
     if (!pending_) return;
     const repair::RepairOutcome ended = std::move(*pending_);
     pending_.reset();
-    if (ended.source == repair::PatchSource::library && ending != library::ReuseEnding::succeeded &&
-        ended.library_entry) {
+    const std::size_t collisions_since_swap =
+        episode_.services().simulation().collisionEvents().size() - collisions_at_swap_;
+    const bool ended_badly = ending != library::ReuseEnding::succeeded || collisions_since_swap > 0;
+    if (ended.source == repair::PatchSource::library && ended_badly && ended.library_entry) {
       library_excluded_.push_back(*ended.library_entry);
     }
     const repair::RepairLoop::LibraryUpdate update =
-        agents_->loop->patchEnded(ended, ending, detail);
+        agents_->loop->patchEnded(ended, ending, detail, collisions_since_swap);
     if (update.stored) ++summary_.library_stored;
     if (!update.line.empty()) timeline_.add(at_s.value_or(episode_.services().now()), update.line);
   }
@@ -553,11 +551,7 @@ class ScenarioRun final : public repair::RepairListener {
   /// How the run ended, for a patch still in its slot.
   void endPatchAtEpisodeEnd() {
     const nav::EpisodeResult& result = summary_.episode;
-    const bool collided =
-        episode_.services().simulation().collisionEvents().size() > collisions_at_swap_;
-    if (collided) {
-      endPendingPatch(library::ReuseEnding::collision, "a collision after the swap");
-    } else if (result.outcome == nav::EpisodeOutcome::goal_reached) {
+    if (result.outcome == nav::EpisodeOutcome::goal_reached) {
       endPendingPatch(library::ReuseEnding::succeeded, "the goal was reached");
     } else if (!result.operator_message.empty() ||
                result.outcome == nav::EpisodeOutcome::operator_requested) {

@@ -2,6 +2,7 @@
 // agents where the nearest entry does not verify, and a run with a file it cannot use.
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 #include <gtest/gtest.h>
@@ -68,10 +69,13 @@ class LibraryRuns : public ::testing::Test {
     return ::testing::UnitTest::GetInstance()->current_test_info()->name();
   }
 
-  /// A run with the library at `library` against `server`.
+  /// A run with the library at `library` against `server`, with the runner's budget of
+  /// pipeline runs unless `max_pipeline_runs` is given.
   RunSummary run(const std::string& scenario, const CountingOfflineServer& server,
-                 const std::string& name, const std::string& library) {
+                 const std::string& name, const std::string& library,
+                 std::optional<int> max_pipeline_runs = std::nullopt) {
     RunnerSettings settings;
+    if (max_pipeline_runs) settings.budget.max_pipeline_runs = *max_pipeline_runs;
     settings.package_root = P2P_SOURCE_DIR;
     settings.output_dir = (folder_ / name).string();
     settings.patch_library = library;
@@ -141,6 +145,62 @@ TEST_F(LibraryRuns, TheSecondFireTruckRunSwapsFromTheLibraryWithNoModelCall) {
   EXPECT_EQ(entries[0].reuses, 1);
   EXPECT_EQ(entries[0].good_ends, 1);
   EXPECT_EQ(entries[0].signature.blockers.size(), 1u);
+}
+
+TEST_F(LibraryRuns, TheBestEntryFailingVerificationHereFallsBackToTheAgents) {
+  const CountingOfflineServer first_server;
+  const RunSummary first =
+      run(scenarioPath("fire_truck_blockage"), first_server, "first", libraryPath());
+  ASSERT_EQ(first.library_stored, 1) << logs_;
+  std::string stored_patch;
+  {
+    library::PatchLibrary::Opened opened = library::PatchLibrary::open(libraryPath());
+    ASSERT_TRUE(opened.library) << opened.warning;
+    const auto entries = opened.library->list().value();
+    ASSERT_EQ(entries.size(), 1u);
+    stored_patch = entries[0].patch_xml;
+  }
+  // Now a car that came the other way stands beside the fire truck: the stored pass only
+  // waits there, which the library never swaps.
+  const std::string blocked = scenarioVariant(
+      "fire_truck_blockage",
+      "  - {type: car, x: 150, y: 1.75, yaw: 3.14159, length: 4.5, width: 1.8, height: 1.5,\n     "
+      "speed: 8.0}",
+      "  - {type: car, x: 62, y: 1.75, yaw: 3.14159, length: 4.5, width: 1.8, height: 1.5}",
+      "car_beside_truck");
+  // One pipeline run: its patches do not pass here either, and each verification rolls a
+  // patch that waits beside the truck out for the whole horizon.
+  const CountingOfflineServer second_server;
+  const RunSummary second = run(blocked, second_server, "second", libraryPath(), 1);
+  EXPECT_GT(second_server.calls(), 0u) << "the agents were asked" << logs_;
+  EXPECT_EQ(second.pipeline_runs, 1);
+  const nlohmann::json reports = report(second);
+  ASSERT_EQ(reports.size(), 2u);
+  EXPECT_EQ(reports[0].at("source"), "library");
+  EXPECT_EQ(reports[0].at("library").at("swapped"), false);
+  EXPECT_NE(reports[0].at("verification").at("decision"), "verified");
+  EXPECT_NE(reports[0].at("verification").at("decision"), "tuned");
+  EXPECT_EQ(reports[1].at("source"), "agents");
+  EXPECT_EQ(reports[1].at("library_examples"), nlohmann::json::array({1}));
+  for (const RepairRecord& repair : second.repairs) EXPECT_EQ(repair.source, "agents");
+  // The entry that did not verify here is the Generator's example, in every sub-goal's
+  // request; the Descriptor and the Planner are not shown it.
+  // Message contents compared as JSON text: a content is a string or a list of parts.
+  std::string example = nlohmann::json("Patch 1:\n" + stored_patch).dump();
+  example = example.substr(1, example.size() - 2);
+  int generator_requests = 0;
+  for (const nlohmann::json& request : second_server.requests()) {
+    const std::string system = request.at("messages").front().at("content").dump();
+    const std::string messages = request.at("messages").dump();
+    const bool shows_patch = messages.find(example) != std::string::npos;
+    if (system.find("You are the Generator") == std::string::npos) {
+      EXPECT_FALSE(shows_patch);
+      continue;
+    }
+    ++generator_requests;
+    EXPECT_TRUE(shows_patch) << messages;
+  }
+  EXPECT_GT(generator_requests, 0);
 }
 
 TEST_F(LibraryRuns, ARouteWithTwoSimilarBlockagesReusesTheFirstsPatchAtTheSecond) {

@@ -1,6 +1,7 @@
 // The repair loop both stacks share: its budget per incident, the failure context it sends,
 // the lines it reports, and how each way a repair can end comes out of it. The agents answer
 // from a fake chat-completions server over loopback HTTP.
+#include <cstdio>
 #include <memory>
 #include <string>
 #include <vector>
@@ -10,6 +11,7 @@
 #include "prompts_to_pavement/agents/bt_validator.hpp"
 #include "prompts_to_pavement/agents/pipeline.hpp"
 #include "prompts_to_pavement/bt/catalog.hpp"
+#include "prompts_to_pavement/library/patch_library.hpp"
 #include "prompts_to_pavement/repair/failure_context.hpp"
 #include "prompts_to_pavement/repair/incident_budget.hpp"
 #include "prompts_to_pavement/repair/repair_loop.hpp"
@@ -146,6 +148,11 @@ class RepairLoopTest : public ::testing::Test {
 
   RepairOutcome repair(std::vector<ScriptedReply> script, bool verify,
                        const PerceiveWorld& perceive) {
+    const RepairLoop loop = makeLoop(std::move(script), verify);
+    return loop.run(request_, perceive, listener_);
+  }
+
+  RepairLoop makeLoop(std::vector<ScriptedReply> script, bool verify) {
     server_ = std::make_unique<FakeChatServer>(std::move(script));
     config_.endpoint.base_url = server_->baseUrl();
     bt::CatalogOptions catalog;
@@ -157,9 +164,9 @@ class RepairLoopTest : public ::testing::Test {
     pipeline_ = std::make_unique<agents::Pipeline>(std::move(pipeline.value()));
     verify::VerifierSettings verifier;
     verifier.enabled = verify;
-    const RepairLoop loop(*pipeline_, factory_, verifier);
+    RepairLoop loop(*pipeline_, factory_, verifier);
     EXPECT_EQ(loop.verifies(), verify);
-    return loop.run(request_, perceive, listener_);
+    return loop;
   }
 
   static std::optional<verify::PerceivedWorld> nothingPerceived() { return std::nullopt; }
@@ -263,6 +270,55 @@ TEST_F(RepairLoopTest, APatchThatCannotBeVerifiedIsNeverReturned) {
             "the patch cannot be verified: no pose of the car in the map frame");
   ASSERT_EQ(listener_.attempts.size(), 1u);
   EXPECT_FALSE(listener_.attempts[0].verification);
+}
+
+TEST_F(RepairLoopTest, ACollisionSinceTheSwapEndsAPatchAsACollisionWhateverElseEndedIt) {
+  const std::string path = ::testing::TempDir() + "repair_loop_collision_ending.sqlite";
+  std::remove(path.c_str());
+  library::PatchLibrary::Opened opened = library::PatchLibrary::open(path);
+  ASSERT_TRUE(opened.library) << opened.warning;
+  library::NewEntry entry;
+  entry.patch_xml = kPatch;
+  entry.catalog_version = "catalog";
+  const auto id = opened.library->store(entry);
+  ASSERT_TRUE(id.ok()) << id.error();
+  RepairLoop loop = makeLoop({}, true);
+  LibrarySettings use;
+  use.library = opened.library.get();
+  use.catalog_version = "catalog";
+  loop.useLibrary(use);
+  RepairOutcome reused;
+  reused.patch_xml = kPatch;
+  reused.source = PatchSource::library;
+  reused.library_entry = id.value();
+
+  EXPECT_EQ(
+      loop.patchEnded(reused, library::ReuseEnding::succeeded, "the goal was reached", 0).line,
+      "patch library: entry #" + std::to_string(id.value()) + " reuse ended succeeded");
+  EXPECT_EQ(
+      loop.patchEnded(reused, library::ReuseEnding::succeeded, "the goal was reached", 2).line,
+      "patch library: entry #" + std::to_string(id.value()) + " reuse ended collision: demoted");
+  const auto after = opened.library->get(id.value());
+  ASSERT_TRUE(after.ok()) << after.error();
+  EXPECT_EQ(after.value().reuses, 2);
+  EXPECT_EQ(after.value().good_ends, 1);
+  EXPECT_EQ(after.value().bad_ends, 1);
+  ASSERT_EQ(after.value().history.size(), 2u);
+  EXPECT_EQ(after.value().history[1].ending, "collision");
+  EXPECT_EQ(after.value().history[1].detail,
+            "2 collision(s) since the swap; then the goal was reached");
+
+  // The agents' patch that reached its goal through a collision is not stored.
+  RepairOutcome generated;
+  generated.patch_xml = kPatch;
+  generated.to_store = entry;
+  EXPECT_EQ(
+      loop.patchEnded(generated, library::ReuseEnding::succeeded, "the goal was reached", 1).stored,
+      std::nullopt);
+  const auto entries = opened.library->list();
+  ASSERT_TRUE(entries.ok()) << entries.error();
+  EXPECT_EQ(entries.value().size(), 1u);
+  std::remove(path.c_str());
 }
 
 TEST(OperatorCause, HasTextForReportsAndOnlyTheStacksOwnChoicesAreExpected) {

@@ -41,6 +41,8 @@
 //                         (launch with auto_goal false and set ~move_base_goal), as a
 //                         library an earlier drive left
 //   ~expect_source        every /agents/report says this "source" (library | agents)
+//   ~expect_reuse_ending  once the drive has ended, the library's one entry records one reuse
+//                         that ended so (succeeded, collision, patch_failed, operator_called)
 // In every test /clock must never go back.
 //   ~refused_goals        "x,y,yaw;...": once the scenario ends as expected, each is sent
 //                         through the move_base action and must be aborted with a reason
@@ -55,6 +57,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cctype>
+#include <chrono>
 #include <cmath>
 #include <fstream>
 #include <functional>
@@ -62,6 +65,7 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <actionlib/client/simple_action_client.h>
@@ -326,6 +330,7 @@ struct Expectations {
   std::string library_import;
   std::string library;
   std::string expect_source;
+  std::string expect_reuse_ending;
   double limit_s = 0.0;
   /// Where a pulled-over car's centre must end: right of the start lane's edge by more than
   /// half the car's width (stopped_on_shoulder only).
@@ -363,6 +368,10 @@ struct Expectations {
     want.library_import = private_nh.param<std::string>("library_import", "");
     want.library = private_nh.param<std::string>("library", "");
     want.expect_source = private_nh.param<std::string>("expect_source", "");
+    want.expect_reuse_ending = private_nh.param<std::string>("expect_reuse_ending", "");
+    if (!want.expect_reuse_ending.empty() && want.library.empty()) {
+      ADD_FAILURE() << "~expect_reuse_ending needs ~library";
+    }
     if (!want.library_import.empty() && (want.library.empty() || !want.move_base_goal)) {
       ADD_FAILURE() << "~library_import needs ~library and ~move_base_goal (the import must come "
                        "before the drive)";
@@ -513,6 +522,29 @@ class StackOutcomeRun : public StackOutcome {
 
   /// How the run ended: the expectation met, no collision, swaps, pipeline runs, the
   /// verification's decisions, the operator. Keeps the counts later goals must not change.
+  /// The library's one entry records one reuse that ended as expected. The trigger records it
+  /// when it hears the goal reached, after the move_base result: it is waited for.
+  void checkReuseEnding(const Expectations& want) {
+    p2p::library::PatchLibrary::Opened opened = p2p::library::PatchLibrary::open(want.library);
+    ASSERT_TRUE(opened.library) << opened.warning;
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    std::vector<p2p::library::Entry> entries;
+    while (std::chrono::steady_clock::now() < deadline) {
+      const auto listed = opened.library->list();
+      ASSERT_TRUE(listed.ok()) << listed.error();
+      entries = listed.value();
+      if (entries.size() == 1 && entries[0].reuses > 0) break;
+      std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    }
+    ASSERT_EQ(entries.size(), 1u);
+    const auto entry = opened.library->get(entries[0].id);
+    ASSERT_TRUE(entry.ok()) << entry.error();
+    EXPECT_EQ(entry.value().reuses, 1);
+    ASSERT_EQ(entry.value().history.size(), 1u);
+    EXPECT_EQ(entry.value().history[0].ending, want.expect_reuse_ending)
+        << entry.value().history[0].detail;
+  }
+
   void checkEnding(const Expectations& want, const p2p::world::Scenario& scenario,
                    const DriveEnding& ending) {
     {
@@ -681,6 +713,7 @@ TEST_F(StackOutcomeRun, EndsAsTheScenarioExpects) {
   if (HasFatalFailure()) return;
   checkEnding(want, scenario.value(), ending);
   if (HasFatalFailure()) return;
+  if (!want.expect_reuse_ending.empty()) checkReuseEnding(want);
   if ((want.extra_goals.empty() && want.refused_goals.empty()) || !ending.finished) return;
   checkLaterGoals(want, move_base);
 }

@@ -175,10 +175,11 @@ class RepairLoop {
     std::optional<std::int64_t> stored;
   };
   /// How the patch `outcome` swapped ended: a reuse is counted (a bad ending demotes the
-  /// entry, repeated ones retire it), an agents' patch that succeeded is stored. A library
-  /// that cannot be written gives a warning line and loses nothing it held.
+  /// entry, repeated ones retire it), an agents' patch that succeeded is stored. Collisions
+  /// since the swap end it as a collision, whatever else ended it. A library that cannot be
+  /// written gives a warning line and loses nothing it held.
   LibraryUpdate patchEnded(const RepairOutcome& outcome, library::ReuseEnding ending,
-                           const std::string& detail) const;
+                           const std::string& detail, std::size_t collisions_since_swap) const;
 
   bool verifies() const { return verifier_.enabled; }
 

@@ -11,6 +11,7 @@
 #include <ros/ros.h>
 #include <sensor_msgs/Image.h>
 #include <sensor_msgs/LaserScan.h>
+#include <std_msgs/Int32.h>
 #include <std_msgs/String.h>
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
@@ -94,6 +95,7 @@ class Trigger {
   void onStatus(const ros::MessageEvent<const std_msgs::String>& event);
   void onGoal(const ros::MessageEvent<const geometry_msgs::PoseStamped>& event);
   void onOdom(const nav_msgs::Odometry& odom);
+  void onCollisions(const std_msgs::Int32& count);
   /// What the car perceives now, for verification; nullopt (with a warning) while tf has no
   /// pose of the car.
   std::optional<verify::PerceivedWorld> perceivedWorld();
@@ -121,7 +123,7 @@ class Trigger {
 
   std::string navigator_name_;  ///< the navigator's resolved node name, e.g. /bt_navigator
   ros::Subscriber failure_sub_, replan_sub_, image_sub_, scan_sub_, status_sub_, goal_sub_,
-      odom_sub_;
+      odom_sub_, collisions_sub_;
   ros::Publisher report_pub_, operator_pub_;
   ros::ServiceClient load_client_;
 
@@ -140,6 +142,10 @@ class Trigger {
   std::optional<Request> follow_up_;  ///< the gate's follow-up; guarded by mutex_
   /// The repair of the patch in the navigator's slot until it ends; guarded by mutex_.
   std::optional<repair::RepairOutcome> pending_;
+  /// The simulator's collision count (sim/collisions; none without a simulator), now and at
+  /// the swap of pending_; guarded by mutex_.
+  int collisions_ = 0;
+  int collisions_at_swap_ = 0;
   std::thread worker_;
   StepReporter step_reporter_;  ///< used by the worker thread and its ClockHold
 };
