@@ -529,79 +529,6 @@ TEST(ScenarioRunner, ARunThatDrivesAgainstTrafficBeyondItsPassOrPastItsGoalDoesN
   EXPECT_EQ(summary.verdict, "success as expected");
 }
 
-TEST(ScenarioRunner, ATruckThatDrivesOffBesideTheCarIsLeftAheadAndTheCarReturnsBehindIt) {
-  std::ostringstream log;
-  const auto run = runScenario(scenarioPath("moving_blocker_truck_drives_off_6mps"),
-                               settingsFor("moving_truck", true), log);
-  ASSERT_TRUE(run.ok()) << run.error();
-  const RunSummary& summary = run.value();
-  const RunRecord record = toRunRecord(summary);
-  EXPECT_TRUE(summary.matchesExpectation()) << summary.verdict << "\n" << log.str();
-  EXPECT_EQ(summary.outcome, world::ExpectedOutcome::success);
-  EXPECT_EQ(summary.episode.collision_count, 0);
-  EXPECT_LE(summary.episode.distance_to_goal_m, 0.5);
-  EXPECT_LE(record.beyond_goal_m, kBeyondGoalTolerance_m);
-  // The car pulled out beside the truck and came back into our lane once: one stretch against
-  // traffic, within what a pass of the 10 m truck may drive.
-  EXPECT_GT(record.longest_wrong_way_m, 10.0);
-  EXPECT_NEAR(record.wrong_way_m, record.longest_wrong_way_m, 1e-9);
-  EXPECT_LE(record.longest_wrong_way_m, nav::passAllowance(10.0));
-  EXPECT_EQ(record.excess_wrong_way_m, 0.0);
-  // Back in our lane behind the truck: from the stretch's end on, never again in the oncoming
-  // lane, and behind the truck's rear where the car returned.
-  const world::Road& road = summary.scenario.road;
-  const world::Obstacle& truck = summary.scenario.obstacles.front();
-  bool left = false;
-  bool returned = false;
-  for (const nav::TrajectorySample& sample : summary.episode.trajectory) {
-    const auto lane = road.laneAt(geometry::position(sample.pose));
-    const bool oncoming = lane && lane->lane->id == "oncoming";
-    if (oncoming) {
-      EXPECT_FALSE(returned) << "back in the oncoming lane at t=" << sample.time_s;
-      left = true;
-    } else if (left && !returned) {
-      returned = true;
-      EXPECT_LT(sample.pose.x, truck.poseAt(sample.time_s).x - 0.5 * truck.length)
-          << "returned at t=" << sample.time_s << " ahead of the truck's rear";
-    }
-  }
-  EXPECT_TRUE(returned);
-  const auto end = road.laneAt(geometry::position(summary.episode.trajectory.back().pose));
-  ASSERT_TRUE(end.has_value());
-  EXPECT_EQ(end->lane->id, "ego");
-  const nlohmann::json json = toJson(record);
-  EXPECT_EQ(json.at("longest_wrong_way_m"), record.longest_wrong_way_m);
-  EXPECT_EQ(json.at("beyond_goal_m"), record.beyond_goal_m);
-}
-
-TEST(ScenarioRunner, ATruckThatDrivesOffSlowlyWhenTheCarIsNearlyPastItIsPassed) {
-  std::ostringstream log;
-  const auto run = runScenario(scenarioPath("moving_blocker_truck_drives_off_3mps"),
-                               settingsFor("slow_truck", true), log);
-  ASSERT_TRUE(run.ok()) << run.error();
-  const RunSummary& summary = run.value();
-  const RunRecord record = toRunRecord(summary);
-  EXPECT_TRUE(summary.matchesExpectation()) << summary.verdict << "\n" << log.str();
-  EXPECT_EQ(summary.episode.collision_count, 0);
-  EXPECT_EQ(record.excess_wrong_way_m, 0.0);
-  EXPECT_LE(record.beyond_goal_m, kBeyondGoalTolerance_m);
-  // The car came back into our lane ahead of the truck's front.
-  const world::Road& road = summary.scenario.road;
-  const world::Obstacle& truck = summary.scenario.obstacles.front();
-  bool left = false;
-  for (const nav::TrajectorySample& sample : summary.episode.trajectory) {
-    const auto lane = road.laneAt(geometry::position(sample.pose));
-    if (lane && lane->lane->id == "oncoming") {
-      left = true;
-    } else if (left) {
-      EXPECT_GT(sample.pose.x, truck.poseAt(sample.time_s).x + 0.5 * truck.length)
-          << "returned at t=" << sample.time_s;
-      break;
-    }
-  }
-  EXPECT_TRUE(left);
-}
-
 /// Runs a scene of road users in the given mode; it must reach its goal as expected with no
 /// collision, end in our lane, and drive no further against traffic than its passes needed.
 RunSummary runRoadUserScene(const std::string& scene, bool use_agents) {
@@ -621,6 +548,58 @@ RunSummary runRoadUserScene(const std::string& scene, bool use_agents) {
   const auto end = road.laneAt(geometry::position(summary.episode.trajectory.back().pose));
   EXPECT_TRUE(end.has_value() && end->lane->id == "ego") << "ends in our lane";
   return summary;
+}
+
+TEST(ScenarioRunner, ATruckThatDrivesOffBesideTheCarIsLeftAheadAndTheCarReturnsBehindIt) {
+  const RunSummary summary = runRoadUserScene("moving_blocker_truck_drives_off_6mps", true);
+  ASSERT_FALSE(summary.episode.trajectory.empty());
+  const RunRecord record = toRunRecord(summary);
+  // The car pulled out beside the truck and came back into our lane once: one stretch against
+  // traffic, within what a pass of the 10 m truck may drive.
+  EXPECT_GT(record.longest_wrong_way_m, 10.0);
+  EXPECT_NEAR(record.wrong_way_m, record.longest_wrong_way_m, 1e-9);
+  EXPECT_LE(record.longest_wrong_way_m, nav::passAllowance(10.0));
+  // Back in our lane behind the truck: from the stretch's end on, never again in the oncoming
+  // lane, and behind the truck's rear where the car returned.
+  const world::Road& road = summary.scenario.road;
+  const world::Obstacle& truck = summary.scenario.obstacles.front();
+  bool left = false;
+  bool returned = false;
+  for (const nav::TrajectorySample& sample : summary.episode.trajectory) {
+    const auto lane = road.laneAt(geometry::position(sample.pose));
+    const bool oncoming = lane && lane->lane->id == "oncoming";
+    if (oncoming) {
+      EXPECT_FALSE(returned) << "back in the oncoming lane at t=" << sample.time_s;
+      left = true;
+    } else if (left && !returned) {
+      returned = true;
+      EXPECT_LT(sample.pose.x, truck.poseAt(sample.time_s).x - 0.5 * truck.length)
+          << "returned at t=" << sample.time_s << " ahead of the truck's rear";
+    }
+  }
+  EXPECT_TRUE(returned);
+  const nlohmann::json json = toJson(record);
+  EXPECT_EQ(json.at("longest_wrong_way_m"), record.longest_wrong_way_m);
+  EXPECT_EQ(json.at("beyond_goal_m"), record.beyond_goal_m);
+}
+
+TEST(ScenarioRunner, ATruckThatDrivesOffSlowlyWhenTheCarIsNearlyPastItIsPassed) {
+  const RunSummary summary = runRoadUserScene("moving_blocker_truck_drives_off_3mps", true);
+  // The car came back into our lane ahead of the truck's front.
+  const world::Road& road = summary.scenario.road;
+  const world::Obstacle& truck = summary.scenario.obstacles.front();
+  bool left = false;
+  for (const nav::TrajectorySample& sample : summary.episode.trajectory) {
+    const auto lane = road.laneAt(geometry::position(sample.pose));
+    if (lane && lane->lane->id == "oncoming") {
+      left = true;
+    } else if (left) {
+      EXPECT_GT(sample.pose.x, truck.poseAt(sample.time_s).x + 0.5 * truck.length)
+          << "returned at t=" << sample.time_s;
+      break;
+    }
+  }
+  EXPECT_TRUE(left);
 }
 
 TEST(ScenarioRunner, TwoSlowCyclistsNineMetresApartAreFollowedAsSlowTrafficWithoutTheAgents) {
