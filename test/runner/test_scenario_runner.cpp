@@ -620,9 +620,9 @@ TEST(RunRecord, CountsTheMonitorsInterventionsByKindAndKeepsEachThroughJson) {
   summary.mode = "baseline";
   using control::InterventionKind;
   summary.episode.interventions = {
-      {InterventionKind::approach, "arc meets a return", {5, -2, 0.1}, 3.5},
-      {InterventionKind::stop, "in the stop zone", {6, -2, 0.1}, 4.0},
-      {InterventionKind::approach, "again", {6, -2, 0.1}, 9.0}};
+      {InterventionKind::approach, "arc meets a return", {5, -2, 0.1}, 3.5, {}, {}},
+      {InterventionKind::stop, "in the stop zone", {6, -2, 0.1}, 4.0, {}, {}},
+      {InterventionKind::approach, "again", {6, -2, 0.1}, 9.0, {}, {}}};
   const RunRecord record = toRunRecord(summary);
   EXPECT_EQ(record.interventionCount(), 3);
   EXPECT_EQ(record.interventions, (std::map<std::string, int>{{"approach", 2}, {"stop", 1}}));

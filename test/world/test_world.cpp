@@ -419,7 +419,7 @@ TEST(Road, TheRoadDescribedFromItsOtherEndKeepsEveryPointInItsLane) {
   EXPECT_NEAR(other.givenCenterline().points().front().x(), 100.0, 1e-12);
   EXPECT_EQ(other.findLane("east")->direction, LaneDirection::backward);
   EXPECT_DOUBLE_EQ(other.findLane("east")->offset, 1.75);
-  for (const Vec2 point : {Vec2(20.0, -1.75), Vec2(20.0, 1.75), Vec2(85.0, 17.0)}) {
+  for (const Vec2& point : {Vec2(20.0, -1.75), Vec2(20.0, 1.75), Vec2(85.0, 17.0)}) {
     const auto before = road.laneAt(point);
     const auto after = other.laneAt(point);
     ASSERT_TRUE(before && after);
