@@ -1,7 +1,10 @@
 #include "prompts_to_pavement/agents/prompts.hpp"
 
 #include <fstream>
+#include <optional>
+#include <set>
 #include <sstream>
+#include <vector>
 
 namespace p2p::agents {
 namespace {
@@ -33,6 +36,49 @@ std::string splitAt(std::string& text, const std::string& marker) {
   return trimNewlines(after);
 }
 
+/// The placeholders each section of an agent's prompt may hold: what its requests fill in
+/// (agents.cpp). A prompt that holds another fails to load, before any incident needs it.
+struct SectionPlaceholders {
+  const char* section;
+  const std::string AgentPrompt::*text;
+  std::set<std::string> allowed;
+};
+
+std::vector<SectionPlaceholders> placeholdersOf(const std::string& agent) {
+  const bool generator = agent == "generator";
+  std::set<std::string> user{"failure_context"};
+  if (agent == "planner") user = {"scene", "failure_context", "operator_instruction"};
+  if (generator) user = {"subgoal"};
+  return {{"system", &AgentPrompt::system_template,
+           generator ? std::set<std::string>{"catalog"} : std::set<std::string>{}},
+          {"user", &AgentPrompt::user_template, user},
+          {"library", &AgentPrompt::library_template,
+           generator ? std::set<std::string>{"patches"} : std::set<std::string>{}},
+          {"repair", &AgentPrompt::repair_template, {"problems"}}};
+}
+
+/// Why `prompt` holds a placeholder its requests never fill, or nullopt.
+std::optional<std::string> unknownPlaceholder(const AgentPrompt& prompt, const std::string& file) {
+  for (const SectionPlaceholders& section : placeholdersOf(prompt.name)) {
+    const std::string& text = prompt.*section.text;
+    for (auto open = text.find("{{"); open != std::string::npos; open = text.find("{{", open + 2)) {
+      const auto close = text.find("}}", open);
+      if (close == std::string::npos) break;
+      const std::string key = text.substr(open + 2, close - open - 2);
+      if (section.allowed.count(key) == 0) {
+        std::string known;
+        for (const std::string& allowed : section.allowed) {
+          known += (known.empty() ? "" : ", ") + ("{{" + allowed + "}}");
+        }
+        return file + ": the " + section.section + " section holds {{" + key +
+               "}}, which its requests never fill (" +
+               (known.empty() ? "it may hold none" : "it may hold " + known) + ")";
+      }
+    }
+  }
+  return std::nullopt;
+}
+
 Result<AgentPrompt> loadAgent(const std::string& directory, const std::string& name) {
   AgentPrompt prompt;
   prompt.name = name;
@@ -46,6 +92,9 @@ Result<AgentPrompt> loadAgent(const std::string& directory, const std::string& n
   prompt.system_template = trimNewlines(text);
   if (prompt.user_template.empty()) {
     return Error{ErrorKind::kConfig, base + ".md has no '" + kUserMarker + "' section"};
+  }
+  if (const auto unknown = unknownPlaceholder(prompt, base + ".md")) {
+    return Error{ErrorKind::kConfig, *unknown};
   }
 
   auto schema_text = readFile(base + ".schema.json");

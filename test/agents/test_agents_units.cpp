@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include "prompts_to_pavement/agents/agents.hpp"
 #include "prompts_to_pavement/agents/catalog_text.hpp"
@@ -186,6 +188,31 @@ TEST(Prompts, UnknownPlaceholderIsAnError) {
   const auto filled = fillTemplate("a {{y}}", {{"x", "1"}});
   ASSERT_FALSE(filled.ok());
   EXPECT_EQ(filled.error().message, "prompt placeholder {{y}} has no value");
+}
+
+TEST(Prompts, APlaceholderNoRequestFillsFailsTheLoadNamingTheFileAndSection) {
+  // The shipped prompts, with the Generator's library placeholder moved into its user turn.
+  const std::filesystem::path folder =
+      std::filesystem::temp_directory_path() / "p2p_prompts_misplaced_placeholder";
+  std::filesystem::remove_all(folder);
+  std::filesystem::copy(kSourceDir + "/prompts", folder);
+  std::string generator;
+  {
+    std::ifstream in(folder / "generator.md");
+    generator.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  const auto user = generator.find("<!-- user -->");
+  ASSERT_NE(user, std::string::npos);
+  generator.insert(user + std::string("<!-- user -->").size(), "\n{{patches}}");
+  std::ofstream(folder / "generator.md") << generator;
+  const auto library = PromptLibrary::load(folder.string());
+  ASSERT_FALSE(library.ok());
+  EXPECT_EQ(library.error().kind, ErrorKind::kConfig);
+  EXPECT_EQ(library.error().message,
+            (folder / "generator").string() +
+                ".md: the user section holds {{patches}}, which its requests never fill (it "
+                "may hold {{subgoal}})");
+  std::filesystem::remove_all(folder);
 }
 
 TEST(Config, ShippedConfigPointsAtTheOfflineBackend) {
