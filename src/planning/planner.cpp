@@ -1,8 +1,11 @@
 #include "prompts_to_pavement/planning/planner.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "lane_lattice.hpp"
 #include "ompl_search.hpp"
@@ -53,9 +56,9 @@ PlanResult Planner::plan(const geometry::Pose2D& start, const geometry::Pose2D& 
       }
     }
   }
-  bool out_of_time = false;
-  PlanResult answer = search(start, goal, costmap, out_of_time);
-  if (!out_of_time) {
+  bool depends_on_more = false;
+  PlanResult answer = search(start, goal, costmap, depends_on_more);
+  if (!depends_on_more) {
     std::lock_guard<std::mutex> lock(remembered_->mutex);
     remembered_->queries.push_back({start, goal, costmap.revision(), answer});
     if (remembered_->queries.size() > kRememberedQueries) remembered_->queries.pop_front();
@@ -69,10 +72,14 @@ std::size_t Planner::repeatedQueries() const {
 }
 
 PlanResult Planner::search(const geometry::Pose2D& start, const geometry::Pose2D& goal,
-                           const Costmap& costmap, bool& out_of_time) const {
+                           const Costmap& costmap, bool& depends_on_more) const {
   const auto begin = std::chrono::steady_clock::now();
   const std::string policy(toString(costmap.lanePolicy()));
   if (!costmap.isFootprintFree(start)) {
+    // What follows depends on obstacles that the lane policy's surfaces hide from the
+    // costmap's revision (a post on the shoulder under keep_lane).
+    depends_on_more = true;
+    if (auto back = planBackIntoPolicy(start, goal, costmap, depends_on_more)) return *back;
     return PlanFailure{PlanFailureKind::start_in_collision,
                        "start " + describe(start) +
                            ": the car's footprint overlaps an obstacle "
@@ -117,7 +124,7 @@ PlanResult Planner::search(const geometry::Pose2D& start, const geometry::Pose2D
         std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
     OmplSearch found =
         planWithOmpl(start, goal, costmap, settings_, 1e-3 * settings_.time_budget_ms - used_s);
-    out_of_time = found.out_of_time;
+    depends_on_more = depends_on_more || found.out_of_time;
     if (found.path && isPathFree(*found.path, costmap)) {
       return PlannedPath{std::move(*found.path), PlanStage::ompl};
     }
@@ -127,6 +134,42 @@ PlanResult Planner::search(const geometry::Pose2D& start, const geometry::Pose2D
                          " under " + policy + " (lane lattice and " +
                          std::to_string(settings_.ompl_max_iterations) +
                          " RRTConnect iterations found none)"};
+}
+
+std::optional<PlanResult> Planner::planBackIntoPolicy(const geometry::Pose2D& start,
+                                                      const geometry::Pose2D& goal,
+                                                      const Costmap& costmap,
+                                                      bool& depends_on_more) const {
+  if (road_ == nullptr) return std::nullopt;
+  const geometry::PolylineProjection at = road_->locate(geometry::position(start));
+  std::vector<const world::Lane*> lanes;
+  for (const world::Lane& lane : road_->lanes()) lanes.push_back(&lane);
+  std::sort(lanes.begin(), lanes.end(), [&](const world::Lane* a, const world::Lane* b) {
+    return std::abs(a->offset - at.lateral_m) < std::abs(b->offset - at.lateral_m);
+  });
+  for (const LanePolicy wider : {LanePolicy::allow_shoulder, LanePolicy::allow_oncoming}) {
+    if (wider == costmap.lanePolicy()) continue;
+    Costmap widened = costmap;
+    widened.setLanePolicy(wider);
+    if (!widened.isFootprintFree(start)) continue;
+    for (const world::Lane* lane : lanes) {
+      const double forward = lane->direction == world::LaneDirection::forward ? 1.0 : -1.0;
+      for (double ahead = kRejoinAheadMin_m; ahead <= kRejoinAheadMax_m; ahead += 4.0) {
+        const geometry::Pose2D rejoin = road_->lanePoseAt(*lane, at.station_m + forward * ahead);
+        // A lane of the car's direction, where the query's own policy permits the car.
+        if (std::cos(rejoin.yaw - start.yaw) <= 0.0 || !costmap.isFootprintFree(rejoin)) continue;
+        const PlanResult back = search(start, rejoin, widened, depends_on_more);
+        if (!back.ok()) continue;
+        const PlanResult rest = search(rejoin, goal, costmap, depends_on_more);
+        if (!rest.ok()) return rest;
+        Path joined = back.path();
+        joined.poses.insert(joined.poses.end(), rest.path().poses.begin() + 1,
+                            rest.path().poses.end());
+        return PlanResult(PlannedPath{std::move(joined), back.stage()});
+      }
+    }
+  }
+  return std::nullopt;
 }
 
 }  // namespace p2p::planning

@@ -151,6 +151,56 @@ TEST_F(PlannerFailures, StartInsideAnObstacleIsStartInCollision) {
       << result.failure().message;
 }
 
+/// The first pose of `path` from which on every pose is free under the costmap's policy.
+std::size_t firstPoseBackInPolicy(const Path& path, const Costmap& costmap) {
+  std::size_t first = path.poses.size();
+  while (first > 0 && costmap.isFootprintFree(path.poses[first - 1])) --first;
+  return first;
+}
+
+TEST(PlannerBackIntoPolicy, AStartOverTheShouldersLineUnderKeepLaneDrivesBackIntoTheLaneThenOn) {
+  // A 2 m shoulder: the car stood aside on it (for a car cutting in), its right side 0.75 m
+  // over the lane's edge: not drivable under keep_lane, clear under allow_shoulder.
+  const world::Road road(geometry::Polyline({{0.0, 0.0}, {100.0, 0.0}}),
+                         {{"ego", -1.75, 3.5, world::LaneDirection::forward},
+                          {"oncoming", 1.75, 3.5, world::LaneDirection::backward}},
+                         2.0);
+  const Costmap costmap = test::makeTwoLaneCostmap(road);
+  PlannerSettings settings;
+  settings.ompl_max_iterations = 300;
+  const Planner planner(settings, &road);
+  const Pose2D aside{10.0, -3.4, -0.05};
+  ASSERT_FALSE(costmap.isFootprintFree(aside));
+  const PlanResult result = planner.plan(aside, {80.0, -1.75, 0.0}, costmap);
+  ASSERT_TRUE(result.ok()) << result.failure().message;
+  const Path& path = result.path();
+  EXPECT_DOUBLE_EQ(path.poses.front().x, aside.x);
+  EXPECT_DOUBLE_EQ(path.poses.front().y, aside.y);
+  EXPECT_NEAR(path.poses.back().x, 80.0, 1e-6);
+  const std::size_t back = firstPoseBackInPolicy(path, costmap);
+  ASSERT_LT(back, path.poses.size());
+  EXPECT_LE(path.poses[back].x, aside.x + Planner::kRejoinAheadMax_m)
+      << "back in the lane within the rejoin stretch, and in it from there on";
+  for (const Pose2D& pose : path.poses) EXPECT_GE(pose.y, aside.y - 0.2) << "no further out";
+
+  // A post on the shoulder beside it: the start touches an obstacle, whatever the policy.
+  Costmap with_post = costmap;
+  with_post.markBoxes({{{12.0, -4.2}, 0.0, 1.0, 0.6}});
+  const PlanResult touching = planner.plan(aside, {80.0, -1.75, 0.0}, with_post);
+  ASSERT_FALSE(touching.ok());
+  EXPECT_EQ(touching.failure().kind, PlanFailureKind::start_in_collision);
+}
+
+TEST_F(PlannerFailures, AStartOverTheCentreLineUnderKeepLaneDrivesBackIntoItsOwnLane) {
+  const Pose2D over{10.0, -0.4, 0.1};
+  ASSERT_FALSE(costmap_.isFootprintFree(over));
+  const PlanResult result = planner_.plan(over, {80.0, -1.75, 0.0}, costmap_);
+  ASSERT_TRUE(result.ok()) << result.failure().message;
+  const std::size_t back = firstPoseBackInPolicy(result.path(), costmap_);
+  ASSERT_LT(back, result.path().poses.size());
+  EXPECT_LE(result.path().poses[back].x, over.x + Planner::kRejoinAheadMax_m);
+}
+
 TEST_F(PlannerFailures, GoalOnAnObstacleIsGoalInCollision) {
   costmap_.markBoxes({{{80.0, -1.75}, 0.0, 4.5, 1.8}});
   const PlanResult result = planner_.plan(start_, {79.0, -1.75, 0.0}, costmap_);

@@ -602,6 +602,15 @@ TEST(ScenarioRunner, ATruckThatDrivesOffSlowlyWhenTheCarIsNearlyPastItIsPassed) 
   EXPECT_TRUE(left);
 }
 
+TEST(ScenarioRunner, ACarThatMovedAsideForACarCuttingInPlansBackIntoItsLaneFromWhereItStands) {
+  // On a 35° bend an oncoming car cuts 0.7 m into our lane; the car moves toward the
+  // shoulder and stops turned, its footprint over the lane's edge: the baseline plans back
+  // into the lane from there instead of failing with start_in_collision.
+  const RunSummary summary = runRoadUserScene("invading_oncoming_35deg_cut_0_7m", false);
+  EXPECT_EQ(summary.pipeline_runs, 0);
+  EXPECT_EQ(summary.episode.outcome, nav::EpisodeOutcome::goal_reached);
+}
+
 TEST(ScenarioRunner, TwoSlowCyclistsNineMetresApartAreFollowedAsSlowTrafficWithoutTheAgents) {
   const RunSummary summary = runRoadUserScene("cyclist_group_pair_9m_oncoming", true);
   EXPECT_EQ(summary.pipeline_runs, 0);

@@ -4,6 +4,7 @@
 #include <deque>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <variant>
 
@@ -96,14 +97,20 @@ class Planner {
 
   /// A query repeated from the same start to the same goal over a costmap of the same
   /// revision as one of the last kRememberedQueries is answered with the earlier answer,
-  /// unless the wall-time safety net had ended that search: the answer depends on nothing
-  /// else, so a car standing in a world that does not change does not search again (a tree
-  /// replanning each second while it waits, to each of the goals a pass tries beside a
-  /// blockage).
+  /// unless the wall-time safety net had ended that search or the start lay outside the lane
+  /// policy's area: the answer depends on nothing else, so a car standing in a world that
+  /// does not change does not search again (a tree replanning each second while it waits, to
+  /// each of the goals a pass tries beside a blockage). A start outside the lane policy's
+  /// area but clear under a wider one is planned back into a permitted lane first
+  /// (planBackIntoPolicy).
   PlanResult plan(const geometry::Pose2D& start, const geometry::Pose2D& goal,
                   const Costmap& costmap) const;
   /// How many queries were answered with an earlier answer.
   std::size_t repeatedQueries() const;
+  /// A start outside the area the lane policy permits rejoins a permitted lane this far
+  /// ahead (planBackIntoPolicy).
+  static constexpr double kRejoinAheadMin_m = 8.0;
+  static constexpr double kRejoinAheadMax_m = 16.0;
 
  private:
   /// Queries answered by a search that the wall time did not cut short, the newest last.
@@ -122,8 +129,20 @@ class Planner {
   /// verification rolls out at once.
   static constexpr std::size_t kRememberedQueries = 32;
 
+  /// Sets `depends_on_more` where the answer depends on more than the start, the goal and
+  /// the costmap's revision (the wall time cut the search short, or the start lay outside
+  /// the lane policy's area): such an answer is not remembered.
   PlanResult search(const geometry::Pose2D& start, const geometry::Pose2D& goal,
-                    const Costmap& costmap, bool& out_of_time) const;
+                    const Costmap& costmap, bool& depends_on_more) const;
+  /// For a start outside the area the costmap's lane policy permits but clear under a wider
+  /// one (the car moved toward the shoulder for a car cutting in, or stopped turned): a path
+  /// back into a permitted lane of the car's direction, at most kRejoinAheadMax_m ahead,
+  /// planned under the wider policy, then the query's path from there under its own. The
+  /// query's failure from the rejoin pose where only that part fails; nullopt where the
+  /// start is not clear under any wider policy or no way back is found.
+  std::optional<PlanResult> planBackIntoPolicy(const geometry::Pose2D& start,
+                                               const geometry::Pose2D& goal, const Costmap& costmap,
+                                               bool& depends_on_more) const;
 
   PlannerSettings settings_;
   const world::Road* road_;
